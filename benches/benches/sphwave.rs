@@ -1,0 +1,54 @@
+//! The sphwave criterion harness.
+//!
+//! `cargo bench -p sphwave-benches` runs it; `-- neighbours` selects the grid group.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use sphwave_benches::square_lattice;
+use sphwave_core::{Real, Vector2};
+use sphwave_kernels::{Kernel, WendlandC2};
+use sphwave_neighbours::CellGrid;
+use std::hint::black_box;
+
+/// Building the grid and one full neighbour sweep (a kernel sum over each particle's
+/// neighbours, the shape of the SPH density summation) on a 2D lattice of spacing dp,
+/// for h = sqrt(2) dp (DualSPHysics's coefh = 1 in 2D) and h = 2 dp (the paper's).
+fn neighbours(c: &mut Criterion) {
+    let dp: Real = 0.01;
+    let mut group = c.benchmark_group("neighbours");
+    group.sample_size(10);
+    for n in [10_000usize, 100_000, 1_000_000] {
+        let (points, side) = square_lattice(n, dp);
+        group.throughput(Throughput::Elements(points.len() as u64));
+        for (label, h) in [("h=sqrt2dp", Real::sqrt(2.0) * dp), ("h=2dp", 2.0 * dp)] {
+            let kernel = WendlandC2::<2>::new(h).unwrap();
+            let lo = Vector2::from_element(-dp);
+            let hi = Vector2::from_element(side + dp);
+            let mut grid = CellGrid::<2>::new(lo, hi, kernel.support_radius()).unwrap();
+            let mut sums = vec![0.0; points.len()];
+            group.bench_with_input(
+                BenchmarkId::new(format!("build/{label}"), n),
+                &points,
+                |b, p| b.iter(|| grid.build(black_box(p), None).unwrap()),
+            );
+            grid.build(&points, None).unwrap();
+            group.bench_with_input(
+                BenchmarkId::new(format!("sweep/{label}"), n),
+                &points,
+                |b, _| {
+                    b.iter(|| {
+                        grid.par_for_each(&mut sums, |k, s| {
+                            let mut acc = 0.0;
+                            grid.for_each_neighbour(k, |_, _, r2| acc += kernel.value(r2.sqrt()));
+                            *s = acc;
+                        });
+                        black_box(&sums);
+                    })
+                },
+            );
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, neighbours);
+criterion_main!(benches);

@@ -1,0 +1,65 @@
+//! The error type shared by the sphwave library crates.
+
+use crate::Real;
+
+/// A specialised `Result` whose error is [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Everything that can go wrong in the sphwave library crates.
+///
+/// Each variant carries the context needed to find the cause: the parameter's name and
+/// value, the particle's id and position, and so on.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A parameter is outside its valid range (a negative spacing, a NaN, ...).
+    #[error("invalid parameter `{name}` = {value}: {reason}")]
+    InvalidParameter {
+        /// The parameter's name.
+        name: &'static str,
+        /// Its value.
+        value: Real,
+        /// What was expected.
+        reason: &'static str,
+    },
+    /// A particle lies outside the region that a grid or domain covers.
+    #[error("particle {id} at {position:?} is outside the domain {min:?} .. {max:?}")]
+    ParticleOutsideDomain {
+        /// The particle's stable id.
+        id: u32,
+        /// Its position.
+        position: Vec<Real>,
+        /// The domain's lower corner.
+        min: Vec<Real>,
+        /// The domain's upper corner.
+        max: Vec<Real>,
+    },
+    /// A particle holds a NaN or an infinite value.
+    #[error("particle {id} has a non-finite {quantity}: {value}")]
+    NonFinite {
+        /// The particle's stable id.
+        id: u32,
+        /// The quantity that is not finite ("position", "density", ...).
+        quantity: &'static str,
+        /// The offending value.
+        value: Real,
+    },
+    /// Arrays that must have the same length do not.
+    #[error("length mismatch: {what} has {found} entries, expected {expected}")]
+    LengthMismatch {
+        /// Which array.
+        what: &'static str,
+        /// Its length.
+        found: usize,
+        /// The length it must have.
+        expected: usize,
+    },
+    /// A grid would need more cells than can be addressed or stored.
+    #[error("the grid would need {cells} cells, more than the limit of {limit}")]
+    TooManyCells {
+        /// The number of cells asked for.
+        cells: u128,
+        /// The largest number allowed.
+        limit: usize,
+    },
+}

@@ -1,0 +1,363 @@
+//! The cell-linked-list grid.
+
+use crate::CandidateRanges;
+use rayon::prelude::*;
+use sphwave_core::{Error, Real, Result, Vector, assert_supported_dimension};
+
+/// The most cells a grid may have (the cell index is stored in a `u32`).
+const MAX_CELLS: usize = (u32::MAX - 1) as usize;
+
+/// Marks a particle whose position lies outside the grid (or is not finite).
+const OUTSIDE: u32 = u32::MAX;
+
+/// Particles below this count are processed in one rayon task.
+const PARALLEL_CHUNK: usize = 1024;
+
+/// A uniform grid of square (cubic) cells of side `radius` over an axis-aligned box,
+/// holding particles counting-sorted by cell.
+///
+/// Two particles are neighbours when they are closer than `radius` (strictly): with the
+/// radius set to the kernel support 2h, the neighbours are exactly the particles with a
+/// non-zero kernel weight.
+///
+/// After [`CellGrid::build`], particle `k` in sorted order is particle `order()[k]` of
+/// the input; all queries use sorted indices. A solver that also stores its particles in
+/// this order (see `Particles::permute` in sphwave-core) reads each cell's particles as
+/// one contiguous block.
+#[derive(Debug, Clone)]
+pub struct CellGrid<const D: usize> {
+    min: Vector<D>,
+    max: Vector<D>,
+    radius: Real,
+    inv_cell: Real,
+    dims: [usize; D],
+    /// `cell_start[c] .. cell_start[c + 1]` are the sorted indices of cell `c`.
+    cell_start: Vec<usize>,
+    /// The cell of each sorted particle.
+    sorted_cell: Vec<u32>,
+    /// Sorted index -> input index.
+    order: Vec<usize>,
+    /// Input index -> sorted index.
+    rank: Vec<usize>,
+    /// Positions in sorted order.
+    sorted_positions: Vec<Vector<D>>,
+    /// The cell of each input particle (scratch).
+    keys: Vec<u32>,
+}
+
+impl<const D: usize> CellGrid<D> {
+    /// An empty grid over the box `min .. max` with neighbour radius (and cell side)
+    /// `radius`.
+    ///
+    /// Errors: a non-finite or non-positive radius, a box with `max <= min` on an axis,
+    /// or a box that would need more than about 4 * 10^9 cells.
+    pub fn new(min: Vector<D>, max: Vector<D>, radius: Real) -> Result<Self> {
+        assert_supported_dimension::<D>();
+        if !(radius.is_finite() && radius > 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "radius",
+                value: radius,
+                reason: "the neighbour radius must be positive and finite",
+            });
+        }
+        let mut dims = [1usize; D];
+        let mut cells: u128 = 1;
+        for a in 0..D {
+            let extent = max[a] - min[a];
+            if !(min[a].is_finite() && max[a].is_finite() && extent > 0.0) {
+                return Err(Error::InvalidParameter {
+                    name: "domain extent",
+                    value: extent,
+                    reason: "the grid's upper corner must exceed its lower corner on every axis",
+                });
+            }
+            let n = (extent / radius).ceil().max(1.0);
+            if n > MAX_CELLS as Real {
+                return Err(Error::TooManyCells {
+                    cells: u128::MAX,
+                    limit: MAX_CELLS,
+                });
+            }
+            dims[a] = n as usize;
+            cells = cells.saturating_mul(n as u128);
+        }
+        if cells > MAX_CELLS as u128 {
+            return Err(Error::TooManyCells {
+                cells,
+                limit: MAX_CELLS,
+            });
+        }
+        Ok(Self {
+            min,
+            max,
+            radius,
+            inv_cell: 1.0 / radius,
+            dims,
+            cell_start: vec![0; cells as usize + 1],
+            sorted_cell: Vec::new(),
+            order: Vec::new(),
+            rank: Vec::new(),
+            sorted_positions: Vec::new(),
+            keys: Vec::new(),
+        })
+    }
+
+    /// The neighbour radius, which is also the cell side.
+    #[inline]
+    pub fn radius(&self) -> Real {
+        self.radius
+    }
+
+    /// The number of cells along each axis.
+    #[inline]
+    pub fn dims(&self) -> [usize; D] {
+        self.dims
+    }
+
+    /// The total number of cells.
+    #[inline]
+    pub fn cell_count(&self) -> usize {
+        self.cell_start.len() - 1
+    }
+
+    /// The number of particles in the grid.
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.order.len()
+    }
+
+    /// Whether the grid holds no particle.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        self.order.is_empty()
+    }
+
+    /// Sorted index -> input index.
+    #[inline]
+    pub fn order(&self) -> &[usize] {
+        &self.order
+    }
+
+    /// The sorted index of input particle `i`.
+    #[inline]
+    pub fn sorted_index_of(&self, i: usize) -> usize {
+        self.rank[i]
+    }
+
+    /// The positions in sorted order.
+    #[inline]
+    pub fn sorted_positions(&self) -> &[Vector<D>] {
+        &self.sorted_positions
+    }
+
+    /// The cell of sorted particle `k`.
+    #[inline]
+    pub fn cell_of(&self, k: usize) -> usize {
+        self.sorted_cell[k] as usize
+    }
+
+    /// The sorted indices held by cell `c`.
+    #[inline]
+    pub fn cell_particles(&self, c: usize) -> std::ops::Range<usize> {
+        self.cell_start[c]..self.cell_start[c + 1]
+    }
+
+    /// The cell of a position, or `None` outside the box or for a non-finite position.
+    /// Points on the upper faces of the box belong to the last cell.
+    #[inline]
+    pub fn cell_index(&self, x: &Vector<D>) -> Option<usize> {
+        let mut index = 0usize;
+        let mut stride = 1usize;
+        for a in 0..D {
+            // `!(a <= b)` rather than `a > b` so that NaN lands outside.
+            if !(x[a] >= self.min[a] && x[a] <= self.max[a]) {
+                return None;
+            }
+            let c = (((x[a] - self.min[a]) * self.inv_cell) as usize).min(self.dims[a] - 1);
+            index += c * stride;
+            stride *= self.dims[a];
+        }
+        Some(index)
+    }
+
+    /// Sorts `positions` into the grid. `ids`, when given, are the particles' stable ids,
+    /// used to name a particle in an error; otherwise the input index names it.
+    ///
+    /// The cell keys are computed in parallel; the stable counting sort then fixes the
+    /// order uniquely (by cell, then by input index), whatever the number of threads.
+    ///
+    /// Errors: a particle outside the box or with a non-finite coordinate (the first such
+    /// particle in input order is named), or `ids` of the wrong length. On error the grid
+    /// is left empty.
+    pub fn build(&mut self, positions: &[Vector<D>], ids: Option<&[u32]>) -> Result<()> {
+        let n = positions.len();
+        if let Some(ids) = ids
+            && ids.len() != n
+        {
+            return Err(Error::LengthMismatch {
+                what: "ids",
+                found: ids.len(),
+                expected: n,
+            });
+        }
+        self.keys.resize(n, 0);
+        {
+            let mut keys = std::mem::take(&mut self.keys);
+            let this = &*self;
+            keys.par_iter_mut()
+                .zip(positions.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(|(key, x)| {
+                    *key = this.cell_index(x).map_or(OUTSIDE, |c| c as u32);
+                });
+            self.keys = keys;
+        }
+        if let Some(bad) = self.keys.iter().position(|&k| k == OUTSIDE) {
+            self.clear();
+            let x = &positions[bad];
+            let id = ids.map_or(bad as u32, |ids| ids[bad]);
+            if let Some(&value) = x.iter().find(|c| !c.is_finite()) {
+                return Err(Error::NonFinite {
+                    id,
+                    quantity: "position",
+                    value,
+                });
+            }
+            return Err(Error::ParticleOutsideDomain {
+                id,
+                position: x.iter().copied().collect(),
+                min: self.min.iter().copied().collect(),
+                max: self.max.iter().copied().collect(),
+            });
+        }
+
+        // Counting sort, stable in the input index.
+        self.cell_start.fill(0);
+        for &k in &self.keys {
+            self.cell_start[k as usize + 1] += 1;
+        }
+        for c in 1..self.cell_start.len() {
+            self.cell_start[c] += self.cell_start[c - 1];
+        }
+        self.order.resize(n, 0);
+        self.rank.resize(n, 0);
+        self.sorted_cell.resize(n, 0);
+        // `cell_start[c]` is used as the insertion cursor of cell c, then restored.
+        for (i, &k) in self.keys.iter().enumerate() {
+            let slot = &mut self.cell_start[k as usize];
+            self.order[*slot] = i;
+            self.rank[i] = *slot;
+            self.sorted_cell[*slot] = k;
+            *slot += 1;
+        }
+        for c in (1..self.cell_start.len()).rev() {
+            self.cell_start[c] = self.cell_start[c - 1];
+        }
+        self.cell_start[0] = 0;
+
+        self.sorted_positions.resize(n, Vector::zeros());
+        let order = &self.order;
+        self.sorted_positions
+            .par_iter_mut()
+            .with_min_len(PARALLEL_CHUNK)
+            .enumerate()
+            .for_each(|(k, x)| *x = positions[order[k]]);
+        Ok(())
+    }
+
+    fn clear(&mut self) {
+        self.order.clear();
+        self.rank.clear();
+        self.sorted_cell.clear();
+        self.sorted_positions.clear();
+        self.cell_start.fill(0);
+    }
+
+    /// The contiguous ranges of sorted indices that hold every particle of cell `c`'s
+    /// block of 3^D cells, one range per row of cells along x.
+    pub fn candidate_ranges(&self, c: usize) -> CandidateRanges {
+        let mut coords = [0usize; D];
+        let mut rest = c;
+        for a in 0..D {
+            coords[a] = rest % self.dims[a];
+            rest /= self.dims[a];
+        }
+        let x_lo = coords[0].saturating_sub(1);
+        let x_hi = (coords[0] + 1).min(self.dims[0] - 1);
+        let mut ranges = CandidateRanges::new();
+        // Offsets over the axes 1..D, z slowest, each in -1, 0, 1.
+        let rows = 3usize.pow(D as u32 - 1);
+        'rows: for row in 0..rows {
+            let mut base = 0usize;
+            let mut stride = self.dims[0];
+            let mut digits = row;
+            for a in 1..D {
+                let offset = (digits % 3) as isize - 1;
+                digits /= 3;
+                let ca = coords[a] as isize + offset;
+                if ca < 0 || ca >= self.dims[a] as isize {
+                    continue 'rows;
+                }
+                base += ca as usize * stride;
+                stride *= self.dims[a];
+            }
+            ranges.push(self.cell_start[base + x_lo]..self.cell_start[base + x_hi + 1]);
+        }
+        ranges
+    }
+
+    /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of sorted particle
+    /// `k` (closer than the radius, `j != k`), in a fixed order: by candidate range, then
+    /// by sorted index.
+    #[inline]
+    pub fn for_each_neighbour<F>(&self, k: usize, mut f: F)
+    where
+        F: FnMut(usize, Vector<D>, Real),
+    {
+        let xk = self.sorted_positions[k];
+        let r2max = self.radius * self.radius;
+        let ranges = self.candidate_ranges(self.cell_of(k));
+        for range in ranges.as_slice() {
+            for j in range.clone() {
+                let r = xk - self.sorted_positions[j];
+                let r2 = r.norm_squared();
+                if r2 < r2max && j != k {
+                    f(j, r, r2);
+                }
+            }
+        }
+    }
+
+    /// Calls `per_particle(k, &mut out[k])` for every sorted particle `k`, in parallel
+    /// over fixed-size chunks. Each entry is written by one call only, so results do not
+    /// depend on the thread count as long as `per_particle` itself is deterministic.
+    ///
+    /// # Panics
+    /// Panics if `out` does not have one entry per particle.
+    pub fn par_for_each<T, F>(&self, out: &mut [T], per_particle: F)
+    where
+        T: Send,
+        F: Fn(usize, &mut T) + Sync + Send,
+    {
+        assert_eq!(out.len(), self.len(), "one output entry per particle");
+        out.par_iter_mut()
+            .with_min_len(PARALLEL_CHUNK)
+            .enumerate()
+            .for_each(|(k, o)| per_particle(k, o));
+    }
+
+    /// Every particle's neighbours as input indices in increasing order, indexed by
+    /// input index; a convenience for tests and diagnostics (it allocates).
+    pub fn neighbour_lists(&self) -> Vec<Vec<usize>> {
+        let mut sorted: Vec<Vec<usize>> = vec![Vec::new(); self.len()];
+        self.par_for_each(&mut sorted, |k, list| {
+            self.for_each_neighbour(k, |j, _, _| list.push(self.order[j]));
+            list.sort_unstable();
+        });
+        let mut lists = vec![Vec::new(); self.len()];
+        for (k, list) in sorted.into_iter().enumerate() {
+            lists[self.order[k]] = list;
+        }
+        lists
+    }
+}

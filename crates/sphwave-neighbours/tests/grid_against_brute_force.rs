@@ -1,0 +1,165 @@
+//! The cell grid against the O(N^2) reference.
+
+use proptest::prelude::*;
+use sphwave_core::{Error, Real, Vector, Vector2};
+use sphwave_neighbours::{CellGrid, brute_force};
+
+fn grid_lists<const D: usize>(
+    positions: &[Vector<D>],
+    lo: Real,
+    hi: Real,
+    radius: Real,
+) -> Vec<Vec<usize>> {
+    let mut grid =
+        CellGrid::<D>::new(Vector::from_element(lo), Vector::from_element(hi), radius).unwrap();
+    grid.build(positions, None).unwrap();
+    check_sorted_by_cell(&grid);
+    grid.neighbour_lists()
+}
+
+/// The sorted particles are grouped by cell, in increasing cell order, and each cell's
+/// range holds exactly its particles.
+fn check_sorted_by_cell<const D: usize>(grid: &CellGrid<D>) {
+    let mut total = 0;
+    for c in 0..grid.cell_count() {
+        let range = grid.cell_particles(c);
+        total += range.len();
+        for k in range {
+            assert_eq!(grid.cell_of(k), c);
+            assert_eq!(grid.cell_index(&grid.sorted_positions()[k]), Some(c));
+        }
+    }
+    assert_eq!(total, grid.len());
+    for (k, &i) in grid.order().iter().enumerate() {
+        assert_eq!(grid.sorted_index_of(i), k);
+    }
+}
+
+fn cloud<const D: usize>(
+    max_len: usize,
+    lo: Real,
+    hi: Real,
+) -> impl Strategy<Value = Vec<Vector<D>>> {
+    prop::collection::vec(prop::array::uniform3(lo..=hi), 0..max_len).prop_map(|v| {
+        v.into_iter()
+            .map(|a| Vector::<D>::from_fn(|k, _| a[k]))
+            .collect()
+    })
+}
+
+/// Points snapped to a lattice of spacing `radius / 2`, so that many sit exactly on cell
+/// faces, edges and corners, and many pairs are exactly one radius apart.
+fn snapped<const D: usize>(max_len: usize, cells: u32) -> impl Strategy<Value = Vec<Vector<D>>> {
+    prop::collection::vec(prop::array::uniform3(0..=2 * cells), 1..max_len).prop_map(|v| {
+        v.into_iter()
+            .map(|a| Vector::<D>::from_fn(|k, _| a[k] as Real * 0.5))
+            .collect()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn random_cloud_2d(points in cloud::<2>(300, -1.0, 2.0), radius in 0.05f64..1.5) {
+        prop_assert_eq!(grid_lists(&points, -1.0, 2.0, radius), brute_force::neighbour_lists(&points, radius));
+    }
+
+    #[test]
+    fn random_cloud_3d(points in cloud::<3>(300, -1.0, 2.0), radius in 0.05f64..1.5) {
+        prop_assert_eq!(grid_lists(&points, -1.0, 2.0, radius), brute_force::neighbour_lists(&points, radius));
+    }
+
+    #[test]
+    fn points_on_faces_and_corners_2d(points in snapped::<2>(200, 6)) {
+        prop_assert_eq!(grid_lists(&points, 0.0, 6.0, 1.0), brute_force::neighbour_lists(&points, 1.0));
+    }
+
+    #[test]
+    fn points_on_faces_and_corners_3d(points in snapped::<3>(200, 4)) {
+        prop_assert_eq!(grid_lists(&points, 0.0, 4.0, 1.0), brute_force::neighbour_lists(&points, 1.0));
+    }
+
+    #[test]
+    fn sparse_cloud_with_empty_cells(points in cloud::<2>(12, 0.0, 50.0)) {
+        prop_assert_eq!(grid_lists(&points, 0.0, 50.0, 4.0), brute_force::neighbour_lists(&points, 4.0));
+    }
+
+    #[test]
+    fn all_particles_in_one_cell(points in cloud::<3>(100, 0.0, 0.999)) {
+        let lists = grid_lists(&points, 0.0, 5.0, 1.0);
+        prop_assert_eq!(&lists, &brute_force::neighbour_lists(&points, 1.0));
+        // Every particle sits in cell 0.
+        let mut grid = CellGrid::<3>::new(Vector::zeros(), Vector::from_element(5.0), 1.0).unwrap();
+        grid.build(&points, None).unwrap();
+        prop_assert_eq!(grid.cell_particles(0).len(), points.len());
+    }
+}
+
+#[test]
+fn single_particle_has_no_neighbours() {
+    let points = [Vector2::new(0.5, 0.5)];
+    assert_eq!(
+        grid_lists(&points, 0.0, 1.0, 0.3),
+        vec![Vec::<usize>::new()]
+    );
+}
+
+#[test]
+fn no_particles_is_fine() {
+    let points: [Vector<2>; 0] = [];
+    assert!(grid_lists(&points, 0.0, 1.0, 0.3).is_empty());
+}
+
+#[test]
+fn particle_outside_the_grid_is_a_clear_error() {
+    let mut grid = CellGrid::<2>::new(Vector::zeros(), Vector2::new(1.0, 1.0), 0.1).unwrap();
+    let points = [
+        Vector2::new(0.5, 0.5),
+        Vector2::new(1.2, 0.5),
+        Vector2::new(-3.0, 0.0),
+    ];
+    let err = grid.build(&points, Some(&[7, 8, 9])).unwrap_err();
+    match &err {
+        Error::ParticleOutsideDomain { id, position, .. } => {
+            assert_eq!(*id, 8);
+            assert_eq!(position, &vec![1.2, 0.5]);
+        }
+        other => panic!("unexpected error {other:?}"),
+    }
+    assert!(err.to_string().contains("particle 8"), "{err}");
+    assert!(grid.is_empty());
+
+    let nan = [Vector2::new(Real::NAN, 0.5)];
+    assert!(matches!(
+        grid.build(&nan, None),
+        Err(Error::NonFinite { id: 0, .. })
+    ));
+    // The grid stays usable.
+    grid.build(&points[..1], None).unwrap();
+    assert_eq!(grid.len(), 1);
+}
+
+#[test]
+fn upper_faces_belong_to_the_grid() {
+    let points = [
+        Vector2::new(1.0, 1.0),
+        Vector2::new(0.95, 1.0),
+        Vector2::new(0.0, 0.0),
+    ];
+    assert_eq!(
+        grid_lists(&points, 0.0, 1.0, 0.1),
+        brute_force::neighbour_lists(&points, 0.1)
+    );
+}
+
+#[test]
+fn bad_grids_are_refused() {
+    assert!(CellGrid::<2>::new(Vector::zeros(), Vector2::new(1.0, 1.0), 0.0).is_err());
+    assert!(CellGrid::<2>::new(Vector::zeros(), Vector2::new(1.0, -1.0), 0.1).is_err());
+    assert!(CellGrid::<2>::new(Vector::zeros(), Vector2::new(Real::NAN, 1.0), 0.1).is_err());
+    assert!(matches!(
+        CellGrid::<3>::new(Vector::zeros(), Vector::from_element(1e6), 1e-3),
+        Err(Error::TooManyCells { .. })
+    ));
+}
