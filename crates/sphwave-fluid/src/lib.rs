@@ -1,7 +1,17 @@
-//! Fluid models for weakly compressible SPH.
+//! Fluid models for weakly compressible SPH: the physics of one pair of particles, as
+//! small pure functions over particle data.
 //!
-//! For now: the equations of state that close the system, pressure from density
-//! ([`EquationOfState`], with [`Tait`] and [`LinearEos`]).
+//! - [`EquationOfState`]: pressure from density ([`Tait`], paper eq. 9; [`LinearEos`]).
+//! - [`pressure_acceleration`] and [`density_rate`]: the momentum (eq. 4) and continuity
+//!   (eq. 3) pair terms.
+//! - [`Viscosity`]: [`MonaghanArtificial`] (eq. 7-8), [`Laminar`] (Lo & Shao 2002),
+//!   [`Inviscid`].
+//! - [`DensityDiffusion`]: [`MolteniColagrossi2009`] (eq. 5), [`Fourtakas2019`],
+//!   [`NoDiffusion`].
+//!
+//! None of these functions loops over particles or knows about threads: the solver's
+//! loop driver (crate `sphwave`) calls them for each neighbour pair, and a GPU or MPI back
+//! end can call the same functions.
 //!
 //! ```
 //! use sphwave_fluid::{EquationOfState, Tait};
@@ -13,6 +23,12 @@
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod density_diffusions;
 mod equations_of_state;
+mod pairs;
+mod viscosities;
 
+pub use density_diffusions::{DensityDiffusion, Fourtakas2019, MolteniColagrossi2009, NoDiffusion};
 pub use equations_of_state::{EquationOfState, LinearEos, Tait};
+pub use pairs::{PairState, convective_rate, density_rate, pressure_acceleration};
+pub use viscosities::{Inviscid, Laminar, MonaghanArtificial, Viscosity};

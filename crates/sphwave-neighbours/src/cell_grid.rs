@@ -13,12 +13,18 @@ const OUTSIDE: u32 = u32::MAX;
 /// Particles below this count are processed in one rayon task.
 const PARALLEL_CHUNK: usize = 1024;
 
-/// A uniform grid of square (cubic) cells of side `radius` over an axis-aligned box,
-/// holding particles counting-sorted by cell.
+/// A uniform grid of square (cubic) cells of side `radius + skin` over an axis-aligned
+/// box, holding particles counting-sorted by cell.
 ///
 /// Two particles are neighbours when they are closer than `radius` (strictly): with the
 /// radius set to the kernel support 2h, the neighbours are exactly the particles with a
 /// non-zero kernel weight.
+///
+/// With a skin, the grid stays exact while particles move: if no particle has moved more
+/// than `skin / 2` since the build, two particles now closer than `radius` were closer
+/// than `radius + skin` (one cell side) at the build, so they lie in the same or
+/// adjacent cells. [`CellGrid::is_valid_for`] checks that rule and
+/// [`CellGrid::for_each_neighbour_at`] visits neighbours at the current positions.
 ///
 /// After [`CellGrid::build`], particle `k` in sorted order is particle `order()[k]` of
 /// the input; all queries use sorted indices. A solver that also stores its particles in
@@ -29,6 +35,7 @@ pub struct CellGrid<const D: usize> {
     min: Vector<D>,
     max: Vector<D>,
     radius: Real,
+    skin: Real,
     inv_cell: Real,
     dims: [usize; D],
     /// `cell_start[c] .. cell_start[c + 1]` are the sorted indices of cell `c`.
@@ -52,6 +59,15 @@ impl<const D: usize> CellGrid<D> {
     /// Errors: a non-finite or non-positive radius, a box with `max <= min` on an axis,
     /// or a box that would need more than about 4 * 10^9 cells.
     pub fn new(min: Vector<D>, max: Vector<D>, radius: Real) -> Result<Self> {
+        Self::with_skin(min, max, radius, 0.0)
+    }
+
+    /// An empty grid with neighbour radius `radius` and cells of side `radius + skin`,
+    /// which stays valid until a particle has moved `skin / 2` from its position at the
+    /// last build.
+    ///
+    /// Errors: as [`CellGrid::new`], and a negative or non-finite skin.
+    pub fn with_skin(min: Vector<D>, max: Vector<D>, radius: Real, skin: Real) -> Result<Self> {
         assert_supported_dimension::<D>();
         if !(radius.is_finite() && radius > 0.0) {
             return Err(Error::InvalidParameter {
@@ -60,6 +76,14 @@ impl<const D: usize> CellGrid<D> {
                 reason: "the neighbour radius must be positive and finite",
             });
         }
+        if !(skin.is_finite() && skin >= 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "skin",
+                value: skin,
+                reason: "the skin must be zero or positive and finite",
+            });
+        }
+        let cell_side = radius + skin;
         let mut dims = [1usize; D];
         let mut cells: u128 = 1;
         for a in 0..D {
@@ -71,7 +95,7 @@ impl<const D: usize> CellGrid<D> {
                     reason: "the grid's upper corner must exceed its lower corner on every axis",
                 });
             }
-            let n = (extent / radius).ceil().max(1.0);
+            let n = (extent / cell_side).ceil().max(1.0);
             if n > MAX_CELLS as Real {
                 return Err(Error::TooManyCells {
                     cells: u128::MAX,
@@ -91,7 +115,8 @@ impl<const D: usize> CellGrid<D> {
             min,
             max,
             radius,
-            inv_cell: 1.0 / radius,
+            skin,
+            inv_cell: 1.0 / cell_side,
             dims,
             cell_start: vec![0; cells as usize + 1],
             sorted_cell: Vec::new(),
@@ -102,10 +127,28 @@ impl<const D: usize> CellGrid<D> {
         })
     }
 
-    /// The neighbour radius, which is also the cell side.
+    /// The neighbour radius.
     #[inline]
     pub fn radius(&self) -> Real {
         self.radius
+    }
+
+    /// The skin: cells have side `radius + skin`.
+    #[inline]
+    pub fn skin(&self) -> Real {
+        self.skin
+    }
+
+    /// The grid's lower corner.
+    #[inline]
+    pub fn min(&self) -> Vector<D> {
+        self.min
+    }
+
+    /// The grid's upper corner.
+    #[inline]
+    pub fn max(&self) -> Vector<D> {
+        self.max
     }
 
     /// The number of cells along each axis.
@@ -320,6 +363,48 @@ impl<const D: usize> CellGrid<D> {
         for range in ranges.as_slice() {
             for j in range.clone() {
                 let r = xk - self.sorted_positions[j];
+                let r2 = r.norm_squared();
+                if r2 < r2max && j != k {
+                    f(j, r, r2);
+                }
+            }
+        }
+    }
+
+    /// Whether the grid is still exact for `positions` (in sorted order, one per
+    /// particle): every particle lies inside the box, and none has moved more than
+    /// `skin / 2` since the build. A non-finite position makes it invalid.
+    pub fn is_valid_for(&self, positions: &[Vector<D>]) -> bool {
+        if positions.len() != self.len() {
+            return false;
+        }
+        let limit = 0.25 * self.skin * self.skin;
+        positions
+            .par_iter()
+            .zip(self.sorted_positions.par_iter())
+            .with_min_len(PARALLEL_CHUNK)
+            .all(|(x, x0)| {
+                let d2 = (x - x0).norm_squared();
+                // Written so that NaN fails every comparison and makes the grid invalid.
+                d2 <= limit && (0..D).all(|a| x[a] >= self.min[a] && x[a] <= self.max[a])
+            })
+    }
+
+    /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of sorted particle
+    /// `k` at the current `positions` (in sorted order), in the same fixed order as
+    /// [`CellGrid::for_each_neighbour`]. Exact while [`CellGrid::is_valid_for`] holds.
+    #[inline]
+    pub fn for_each_neighbour_at<F>(&self, k: usize, positions: &[Vector<D>], mut f: F)
+    where
+        F: FnMut(usize, Vector<D>, Real),
+    {
+        let xk = positions[k];
+        let r2max = self.radius * self.radius;
+        let ranges = self.candidate_ranges(self.cell_of(k));
+        for range in ranges.as_slice() {
+            for (j, xj) in positions[range.clone()].iter().enumerate() {
+                let j = j + range.start;
+                let r = xk - xj;
                 let r2 = r.norm_squared();
                 if r2 < r2max && j != k {
                     f(j, r, r2);

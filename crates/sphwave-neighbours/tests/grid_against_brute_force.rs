@@ -163,3 +163,44 @@ fn bad_grids_are_refused() {
         Err(Error::TooManyCells { .. })
     ));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Particles moved by up to skin / 2 after the build: the grid stays valid and still
+    /// finds exactly the brute-force neighbours at the new positions.
+    #[test]
+    fn skin_keeps_the_grid_exact(points in cloud::<2>(200, 0.0, 3.0),
+                                 moves in prop::collection::vec(prop::array::uniform2(-1.0f64..1.0), 200),
+                                 radius in 0.1f64..0.8, skin_rel in 0.0f64..0.5) {
+        let skin = skin_rel * radius;
+        let mut grid = CellGrid::<2>::with_skin(Vector2::from_element(-1.0), Vector2::from_element(4.0), radius, skin).unwrap();
+        grid.build(&points, None).unwrap();
+        let moved: Vec<Vector2> = grid.sorted_positions().iter().zip(&moves).map(|(x, m)| {
+            let d = Vector2::new(m[0], m[1]);
+            let n = d.norm().max(1e-300);
+            x + d / n * (0.499 * skin * n.min(1.0))
+        }).collect();
+        prop_assert!(grid.is_valid_for(&moved));
+        let mut lists: Vec<Vec<usize>> = vec![Vec::new(); moved.len()];
+        for (k, list) in lists.iter_mut().enumerate() {
+            grid.for_each_neighbour_at(k, &moved, |j, _, _| list.push(j));
+            list.sort_unstable();
+        }
+        prop_assert_eq!(lists, brute_force::neighbour_lists(&moved, radius));
+    }
+}
+
+#[test]
+fn moving_past_half_the_skin_invalidates_the_grid() {
+    let points = [Vector2::new(1.0, 1.0), Vector2::new(2.0, 2.0)];
+    let mut grid =
+        CellGrid::<2>::with_skin(Vector2::zeros(), Vector2::new(3.0, 3.0), 0.5, 0.2).unwrap();
+    grid.build(&points, None).unwrap();
+    assert!(grid.is_valid_for(grid.sorted_positions()));
+    let far = [Vector2::new(1.11, 1.0), Vector2::new(2.0, 2.0)];
+    assert!(!grid.is_valid_for(&far));
+    let nan = [Vector2::new(Real::NAN, 1.0), Vector2::new(2.0, 2.0)];
+    assert!(!grid.is_valid_for(&nan));
+    assert!(!grid.is_valid_for(&points[..1]));
+}

@@ -1,0 +1,149 @@
+//! Delta-SPH density diffusion terms added to the continuity equation.
+//!
+//! sphwave applies them to fluid-fluid pairs only, as DualSPHysics's "full" variant
+//! (its other variants switch the term off near walls); the loop driver enforces that.
+
+use crate::{EquationOfState, PairState, Tait};
+use sphwave_core::{Error, Real, Result};
+
+/// A density diffusion pair term: its contribution to drho_i/dt from neighbour j.
+pub trait DensityDiffusion: Copy + Send + Sync + std::fmt::Debug {
+    /// The diffusive density rate of i due to j; `dz = z_i - z_j` is the pair's vertical
+    /// separation (the last component of r).
+    fn density_rate<const D: usize>(&self, pair: &PairState<D>, dz: Real) -> Real;
+}
+
+/// No density diffusion: plain continuity (paper eq. 3 alone).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NoDiffusion;
+
+impl DensityDiffusion for NoDiffusion {
+    #[inline]
+    fn density_rate<const D: usize>(&self, _pair: &PairState<D>, _dz: Real) -> Real {
+        0.0
+    }
+}
+
+fn check_delta(delta: Real) -> Result<Real> {
+    if delta.is_finite() && delta >= 0.0 {
+        Ok(delta)
+    } else {
+        Err(Error::InvalidParameter {
+            name: "delta",
+            value: delta,
+            reason: "the diffusion coefficient must be zero or positive and finite",
+        })
+    }
+}
+
+fn check_positive(name: &'static str, value: Real) -> Result<Real> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value,
+            reason: "must be positive and finite",
+        })
+    }
+}
+
+/// The delta-SPH diffusion of Molteni & Colagrossi (2009), Comput. Phys. Commun. 180.
+///
+/// Lin et al. (2022), eq. 5: drho_i/dt gains delta h c0 sum_j psi_ij . grad_i W_ij V_j,
+/// with psi_ij = 2 (rho_j - rho_i) (x_j - x_i) / (r_ij^2 + eta^2), V_j = m_j / rho_j,
+/// eta^2 = 0.01 h^2 and delta = 0.1. With grad_i W_ij = F (x_i - x_j) the term is
+/// -2 delta h c0 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j: since F < 0 it raises rho_i
+/// where the neighbour is denser, a diffusion.
+///
+/// At hydrostatic rest the density grows with depth, so this term does not vanish: it
+/// slowly moves mass upwards (Fourtakas et al. 2019). See [`Fourtakas2019`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MolteniColagrossi2009 {
+    coefficient: Real,
+    eta2: Real,
+}
+
+impl MolteniColagrossi2009 {
+    /// The term with coefficient `delta` (0.1 in the paper), smoothing length `h` and
+    /// sound speed `c0`.
+    pub fn new(delta: Real, h: Real, c0: Real) -> Result<Self> {
+        let delta = check_delta(delta)?;
+        let h = check_positive("h", h)?;
+        let c0 = check_positive("c0", c0)?;
+        Ok(Self {
+            coefficient: 2.0 * delta * h * c0,
+            eta2: 0.01 * h * h,
+        })
+    }
+}
+
+impl DensityDiffusion for MolteniColagrossi2009 {
+    #[inline]
+    fn density_rate<const D: usize>(&self, pair: &PairState<D>, _dz: Real) -> Real {
+        let volume_j = pair.mass_j / pair.rho_j;
+        -self.coefficient * (pair.rho_j - pair.rho_i) * pair.grad_factor * pair.r2
+            / (pair.r2 + self.eta2)
+            * volume_j
+    }
+}
+
+/// The delta-SPH diffusion with the hydrostatic correction of Fourtakas, Domínguez,
+/// Vacondio & Rogers (2019), Comput. Fluids 190, "Local uniform stencil (LUST) boundary
+/// condition for arbitrary 3-D boundaries in parallel SPH", eq. 9-11 (DualSPHysics's
+/// "Fourtakas full").
+///
+/// It is the term of [`MolteniColagrossi2009`] with rho_j - rho_i replaced by
+/// (rho_j - rho_i) - rho_ji^H, where rho_ji^H = rho0 [(1 + rho0 g (z_i - z_j) / B)^(1/gamma)
+/// - 1] is the hydrostatic density difference of the pair for the Tait equation
+/// (positive when j lies below i). At hydrostatic rest the two differences cancel and the
+/// diffusion vanishes, so it no longer moves mass upwards.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fourtakas2019 {
+    coefficient: Real,
+    eta2: Real,
+    rho0: Real,
+    /// rho0 g / B.
+    gz_over_b: Real,
+    inv_gamma: Real,
+}
+
+impl Fourtakas2019 {
+    /// The term with coefficient `delta` (0.1 in DualSPHysics's cases), smoothing length
+    /// `h`, gravity `g` (> 0, m/s^2) and the Tait equation of the fluid (which gives c0,
+    /// rho0, B and gamma).
+    pub fn new(delta: Real, h: Real, g: Real, eos: &Tait) -> Result<Self> {
+        let delta = check_delta(delta)?;
+        let h = check_positive("h", h)?;
+        if !(g.is_finite() && g >= 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "g",
+                value: g,
+                reason: "gravity must be zero or positive and finite",
+            });
+        }
+        let rho0 = eos.reference_density();
+        Ok(Self {
+            coefficient: 2.0 * delta * h * eos.reference_sound_speed(),
+            eta2: 0.01 * h * h,
+            rho0,
+            gz_over_b: rho0 * g / eos.b(),
+            inv_gamma: 1.0 / eos.gamma(),
+        })
+    }
+
+    /// The hydrostatic density difference rho_j - rho_i of a pair with z_i - z_j = `dz`.
+    #[inline]
+    pub fn hydrostatic_difference(&self, dz: Real) -> Real {
+        self.rho0 * ((1.0 + self.gz_over_b * dz).powf(self.inv_gamma) - 1.0)
+    }
+}
+
+impl DensityDiffusion for Fourtakas2019 {
+    #[inline]
+    fn density_rate<const D: usize>(&self, pair: &PairState<D>, dz: Real) -> Real {
+        let volume_j = pair.mass_j / pair.rho_j;
+        let drho = pair.rho_j - pair.rho_i - self.hydrostatic_difference(dz);
+        -self.coefficient * drho * pair.grad_factor * pair.r2 / (pair.r2 + self.eta2) * volume_j
+    }
+}

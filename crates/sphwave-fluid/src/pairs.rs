@@ -1,0 +1,64 @@
+//! The state of one interacting pair, as the pair terms read it, and the two
+//! conservation-law pair terms of the paper (momentum and continuity).
+
+use sphwave_core::{Real, Vector};
+
+/// What the pair terms need to know about particle i and its neighbour j.
+///
+/// Conventions: `r = x_i - x_j`, `v = v_i - v_j`, and the kernel gradient with respect
+/// to x_i is `grad_i W_ij = grad_factor * r` (see `sphwave_kernels::Kernel`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairState<const D: usize> {
+    /// x_i - x_j (m).
+    pub r: Vector<D>,
+    /// |x_i - x_j|^2 (m^2).
+    pub r2: Real,
+    /// v_i - v_j (m/s).
+    pub v: Vector<D>,
+    /// F with grad_i W_ij = F (x_i - x_j); negative inside the support.
+    pub grad_factor: Real,
+    /// m_j (kg).
+    pub mass_j: Real,
+    /// rho_i (kg/m^3).
+    pub rho_i: Real,
+    /// rho_j (kg/m^3).
+    pub rho_j: Real,
+}
+
+impl<const D: usize> PairState<D> {
+    /// grad_i W_ij.
+    #[inline]
+    pub fn grad(&self) -> Vector<D> {
+        self.r * self.grad_factor
+    }
+}
+
+/// The pressure part of the momentum equation for the pair (i, j).
+///
+/// Lin et al. (2022), eq. 4 (Monaghan 1992): dv_i/dt = -sum_j m_j (P_i / rho_i^2 +
+/// P_j / rho_j^2) grad_i W_ij + ...; `p_over_rho2_i` = P_i / rho_i^2 and likewise for j,
+/// computed once per particle and stage. The term is antisymmetric in (i, j) once
+/// multiplied by m_i, so the pair forces conserve linear momentum exactly.
+#[inline]
+pub fn pressure_acceleration<const D: usize>(
+    pair: &PairState<D>,
+    p_over_rho2_i: Real,
+    p_over_rho2_j: Real,
+) -> Vector<D> {
+    pair.r * (-pair.mass_j * (p_over_rho2_i + p_over_rho2_j) * pair.grad_factor)
+}
+
+/// The continuity equation's pair term.
+///
+/// Lin et al. (2022), eq. 3: drho_i/dt = sum_j m_j v_ij . grad_i W_ij.
+#[inline]
+pub fn density_rate<const D: usize>(pair: &PairState<D>) -> Real {
+    pair.mass_j * pair.grad_factor * pair.v.dot(&pair.r)
+}
+
+/// The pair's contribution to the convective time-step limit: h |v_ij . r_ij| /
+/// (r_ij^2 + eta^2), with eta^2 = 0.01 h^2 (Monaghan & Kos 1999, eq. 19).
+#[inline]
+pub fn convective_rate<const D: usize>(pair: &PairState<D>, h: Real, eta2: Real) -> Real {
+    h * pair.v.dot(&pair.r).abs() / (pair.r2 + eta2)
+}

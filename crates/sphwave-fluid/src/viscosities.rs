@@ -1,0 +1,128 @@
+//! Viscosity models: the viscous part of the momentum equation for one pair.
+
+use crate::PairState;
+use sphwave_core::{Error, Real, Result, Vector};
+
+/// A viscous pair term: the acceleration of particle i due to neighbour j.
+pub trait Viscosity: Copy + Send + Sync + std::fmt::Debug {
+    /// The viscous acceleration of i due to j.
+    fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D>;
+}
+
+fn check(name: &'static str, value: Real, allow_zero: bool) -> Result<Real> {
+    if value.is_finite() && (value > 0.0 || (allow_zero && value == 0.0)) {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value,
+            reason: if allow_zero {
+                "must be zero or positive and finite"
+            } else {
+                "must be positive and finite"
+            },
+        })
+    }
+}
+
+/// Monaghan's artificial viscosity.
+///
+/// Lin et al. (2022), eq. 7-8 (Monaghan 1992): the momentum equation gains
+/// -sum_j m_j Pi_ij grad_i W_ij, with Pi_ij = -alpha c_ij mu_ij / rho_ij when
+/// v_ij . r_ij < 0 (approaching particles) and 0 otherwise; mu_ij = h v_ij . r_ij /
+/// (r_ij^2 + eta^2), eta^2 = 0.01 h^2, rho_ij = (rho_i + rho_j) / 2. As in DualSPHysics,
+/// c_ij is the reference sound speed c0. The paper's cases use alpha = 0.01.
+///
+/// ```
+/// use sphwave_fluid::{MonaghanArtificial, PairState, Viscosity};
+/// use sphwave_core::Vector2;
+/// let visc = MonaghanArtificial::new(0.01, 20.0, 0.01).unwrap();
+/// // Two particles approaching along x: the viscous force pushes i back (+x).
+/// let pair = PairState { r: Vector2::new(0.01, 0.0), r2: 1e-4, v: Vector2::new(-1.0, 0.0),
+///     grad_factor: -100.0, mass_j: 0.1, rho_i: 1000.0, rho_j: 1000.0 };
+/// assert!(visc.acceleration(&pair).x > 0.0);
+/// // Receding particles feel nothing.
+/// let receding = PairState { v: Vector2::new(1.0, 0.0), ..pair };
+/// assert_eq!(visc.acceleration(&receding), Vector2::zeros());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MonaghanArtificial {
+    alpha: Real,
+    c0: Real,
+    h: Real,
+    eta2: Real,
+}
+
+impl MonaghanArtificial {
+    /// Artificial viscosity with coefficient `alpha`, sound speed `c0` and smoothing
+    /// length `h`.
+    pub fn new(alpha: Real, c0: Real, h: Real) -> Result<Self> {
+        let h = check("h", h, false)?;
+        Ok(Self {
+            alpha: check("alpha", alpha, true)?,
+            c0: check("c0", c0, false)?,
+            h,
+            eta2: 0.01 * h * h,
+        })
+    }
+
+    /// The coefficient alpha.
+    pub fn alpha(&self) -> Real {
+        self.alpha
+    }
+}
+
+impl Viscosity for MonaghanArtificial {
+    #[inline]
+    fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
+        let vr = pair.v.dot(&pair.r);
+        if vr >= 0.0 {
+            return Vector::zeros();
+        }
+        let mu = self.h * vr / (pair.r2 + self.eta2);
+        let pi = -self.alpha * self.c0 * mu * 2.0 / (pair.rho_i + pair.rho_j);
+        pair.r * (-pair.mass_j * pi * pair.grad_factor)
+    }
+}
+
+/// Laminar viscosity in the form of Lo & Shao (2002), Appl. Ocean Res. 24, eq. 8 (as in
+/// DualSPHysics's documentation): nu grad^2 v_i = sum_j m_j 4 nu (r_ij . grad_i W_ij) /
+/// ((rho_i + rho_j)(r_ij^2 + eta^2)) v_ij, with kinematic viscosity nu (1e-6 m^2/s for
+/// water) and eta^2 = 0.01 h^2.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Laminar {
+    nu: Real,
+    eta2: Real,
+}
+
+impl Laminar {
+    /// Laminar viscosity with kinematic viscosity `nu` (m^2/s) and smoothing length `h`.
+    pub fn new(nu: Real, h: Real) -> Result<Self> {
+        let h = check("h", h, false)?;
+        Ok(Self {
+            nu: check("nu", nu, true)?,
+            eta2: 0.01 * h * h,
+        })
+    }
+}
+
+impl Viscosity for Laminar {
+    #[inline]
+    fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
+        let r_dot_grad = pair.grad_factor * pair.r2;
+        let coefficient = pair.mass_j * 4.0 * self.nu * r_dot_grad
+            / ((pair.rho_i + pair.rho_j) * (pair.r2 + self.eta2));
+        pair.v * coefficient
+    }
+}
+
+/// No viscosity at all (for tests of the inviscid equations).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inviscid;
+
+impl Viscosity for Inviscid {
+    #[inline]
+    fn acceleration<const D: usize>(&self, _pair: &PairState<D>) -> Vector<D> {
+        Vector::zeros()
+    }
+}

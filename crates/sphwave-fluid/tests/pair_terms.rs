@@ -1,0 +1,125 @@
+//! Physical properties of the pair terms: momentum conservation, dissipation, and the
+//! hydrostatic balance of the density diffusion.
+
+use proptest::prelude::*;
+use sphwave_core::{Real, Vector2};
+use sphwave_fluid::{
+    DensityDiffusion, EquationOfState, Fourtakas2019, Laminar, MolteniColagrossi2009,
+    MonaghanArtificial, PairState, Tait, Viscosity, density_rate, pressure_acceleration,
+};
+use sphwave_kernels::{Kernel, WendlandC2};
+
+const H: Real = 0.02;
+
+fn pair(
+    xi: Vector2,
+    xj: Vector2,
+    vi: Vector2,
+    vj: Vector2,
+    rho_i: Real,
+    rho_j: Real,
+    mj: Real,
+) -> PairState<2> {
+    let k = WendlandC2::<2>::new(H).unwrap();
+    let r = xi - xj;
+    PairState {
+        r,
+        r2: r.norm_squared(),
+        v: vi - vj,
+        grad_factor: k.gradient_factor(r.norm()),
+        mass_j: mj,
+        rho_i,
+        rho_j,
+    }
+}
+
+fn swapped(p: &PairState<2>, mi: Real) -> PairState<2> {
+    PairState {
+        r: -p.r,
+        v: -p.v,
+        mass_j: mi,
+        rho_i: p.rho_j,
+        rho_j: p.rho_i,
+        ..*p
+    }
+}
+
+fn v2() -> impl Strategy<Value = Vector2> {
+    (-1.0f64..1.0, -1.0f64..1.0).prop_map(|(a, b)| Vector2::new(a, b))
+}
+
+proptest! {
+    #[test]
+    fn pair_forces_conserve_momentum(d in v2(), vi in v2(), vj in v2(), rho_i in 980.0f64..1020.0, rho_j in 980.0f64..1020.0,
+                                     mi in 0.1f64..1.0, mj in 0.1f64..1.0) {
+        let xi = Vector2::zeros();
+        let xj = d * (1.9 * H / d.norm().max(1e-9)) * 0.9;
+        let eos = Tait::new(1000.0, 30.0).unwrap();
+        let p = pair(xi, xj, vi, vj, rho_i, rho_j, mj);
+        let q = swapped(&p, mi);
+        let (pi2, pj2) = (eos.pressure(rho_i) / (rho_i * rho_i), eos.pressure(rho_j) / (rho_j * rho_j));
+        let f_ij = pressure_acceleration(&p, pi2, pj2) * mi;
+        let f_ji = pressure_acceleration(&q, pj2, pi2) * mj;
+        prop_assert!((f_ij + f_ji).norm() <= 1e-12 * f_ij.norm().max(1e-300));
+
+        let visc = MonaghanArtificial::new(0.01, 30.0, H).unwrap();
+        let lam = Laminar::new(1e-6, H).unwrap();
+        for (a, b) in [(visc.acceleration(&p) * mi, visc.acceleration(&q) * mj), (lam.acceleration(&p) * mi, lam.acceleration(&q) * mj)] {
+            prop_assert!((a + b).norm() <= 1e-12 * a.norm().max(1e-300));
+            // Viscous forces never feed the pair's kinetic energy: power = F_ij . v_ij <= 0.
+            prop_assert!(a.dot(&p.v) <= 1e-15);
+        }
+    }
+
+    #[test]
+    fn continuity_compresses_approaching_pairs(d in v2(), speed in 0.01f64..1.0) {
+        let xj = d * (1.5 * H / d.norm().max(1e-9));
+        // i moves towards j: its density must grow.
+        let p = pair(Vector2::zeros(), xj, xj / xj.norm() * speed, Vector2::zeros(), 1000.0, 1000.0, 0.4);
+        prop_assert!(density_rate(&p) > 0.0);
+    }
+
+    #[test]
+    fn diffusion_flows_from_dense_to_light(d in v2(), drho in 0.1f64..10.0) {
+        let xj = d * (1.5 * H / d.norm().max(1e-9));
+        let p = pair(Vector2::zeros(), xj, Vector2::zeros(), Vector2::zeros(), 1000.0, 1000.0 + drho, 0.4);
+        let mc = MolteniColagrossi2009::new(0.1, H, 30.0).unwrap();
+        prop_assert!(mc.density_rate(&p, p.r.y) > 0.0);
+        let same = pair(Vector2::zeros(), xj, Vector2::zeros(), Vector2::zeros(), 1000.0, 1000.0, 0.4);
+        prop_assert_eq!(mc.density_rate(&same, 0.0), 0.0);
+    }
+
+    /// At hydrostatic rest the Fourtakas term nearly vanishes while the Molteni-Colagrossi
+    /// term does not. Its pair form takes the hydrostatic difference as if i were at the
+    /// surface, so it cancels the true difference up to the Tait curvature: the left-over
+    /// fraction is 1 - (1 + x)^(1/gamma - 1) ~ (gamma - 1) g (d - z) / c0^2, x = rho0 g (d - z) / B.
+    #[test]
+    fn fourtakas_vanishes_at_hydrostatic_rest(zi in 0.05f64..0.95, angle in 0.0f64..6.283, dist in 0.2f64..1.9) {
+        let (g, depth) = (9.81, 1.0);
+        let c0 = 20.0 * (g * depth as Real).sqrt();
+        let eos = Tait::new(1000.0, c0).unwrap();
+        let xi = Vector2::new(0.0, zi);
+        let xj = xi + Vector2::new(angle.cos(), angle.sin()) * (dist * H);
+        let rho_i = eos.hydrostatic_density(g, depth, xi.y).unwrap();
+        let rho_j = eos.hydrostatic_density(g, depth, xj.y).unwrap();
+        let p = pair(xi, xj, Vector2::zeros(), Vector2::zeros(), rho_i, rho_j, 1000.0 * H * H / 4.0);
+        let dz = xi.y - xj.y;
+        let ft = Fourtakas2019::new(0.1, H, g, &eos).unwrap().density_rate(&p, dz);
+        let mc = MolteniColagrossi2009::new(0.1, H, eos.reference_sound_speed()).unwrap().density_rate(&p, dz);
+        let curvature = 6.0 * g * (depth - xi.y.min(xj.y)) / (c0 * c0);
+        prop_assert!(ft.abs() <= 1.2 * curvature * mc.abs() + 1e-9, "Fourtakas {ft} vs Molteni-Colagrossi {mc}");
+        if dz.abs() > 0.1 * H {
+            prop_assert!(mc.abs() > 0.0);
+        }
+    }
+}
+
+#[test]
+fn bad_coefficients_are_refused() {
+    let eos = Tait::new(1000.0, 30.0).unwrap();
+    assert!(MonaghanArtificial::new(-0.1, 30.0, H).is_err());
+    assert!(MonaghanArtificial::new(0.01, 30.0, Real::NAN).is_err());
+    assert!(Laminar::new(-1e-6, H).is_err());
+    assert!(MolteniColagrossi2009::new(Real::INFINITY, H, 30.0).is_err());
+    assert!(Fourtakas2019::new(0.1, H, -9.81, &eos).is_err());
+}
