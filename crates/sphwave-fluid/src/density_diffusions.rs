@@ -94,10 +94,11 @@ impl DensityDiffusion for MolteniColagrossi2009 {
 /// "Fourtakas full").
 ///
 /// It is the term of [`MolteniColagrossi2009`] with rho_j - rho_i replaced by
-/// (rho_j - rho_i) - rho_ji^H, where rho_ji^H = rho0 [(1 + rho0 g (z_i - z_j) / B)^(1/gamma)
-/// - 1] is the hydrostatic density difference of the pair for the Tait equation
-/// (positive when j lies below i). At hydrostatic rest the two differences cancel and the
-/// diffusion vanishes, so it no longer moves mass upwards.
+/// (rho_j - rho_i) - rho_ji^H, where the hydrostatic density difference of the pair for
+/// the Tait equation is rho_ji^H = rho0 (1 + rho0 g (z_i - z_j) / B)^(1/gamma) - rho0
+/// (positive when j lies below i). At hydrostatic rest the two differences cancel, up to
+/// the curvature of the Tait equation (a fraction of about (gamma - 1) g (d - z) / c0^2),
+/// so the term no longer moves mass upwards.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Fourtakas2019 {
     coefficient: Real,
