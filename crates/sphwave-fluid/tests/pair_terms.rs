@@ -94,7 +94,7 @@ proptest! {
     /// surface, so it cancels the true difference up to the Tait curvature: the left-over
     /// fraction is 1 - (1 + x)^(1/gamma - 1) ~ (gamma - 1) g (d - z) / c0^2, x = rho0 g (d - z) / B.
     #[test]
-    fn fourtakas_vanishes_at_hydrostatic_rest(zi in 0.05f64..0.95, angle in 0.0f64..6.283, dist in 0.2f64..1.9) {
+    fn fourtakas_vanishes_at_hydrostatic_rest(zi in 0.05f64..0.95, angle in 0.0f64..std::f64::consts::TAU, dist in 0.2f64..1.9) {
         let (g, depth) = (9.81, 1.0);
         let c0 = 20.0 * (g * depth as Real).sqrt();
         let eos = Tait::new(1000.0, c0).unwrap();
