@@ -54,6 +54,17 @@ pub enum Error {
         /// The length it must have.
         expected: usize,
     },
+    /// A boundary particle had to be excluded from the computation: the walls would leak,
+    /// so the run cannot go on.
+    #[error("boundary particle {id} at {position:?} failed: {reason}")]
+    BoundaryParticleLost {
+        /// The particle's stable id.
+        id: u32,
+        /// Its position.
+        position: Vec<Real>,
+        /// Why it was excluded.
+        reason: &'static str,
+    },
     /// A grid would need more cells than can be addressed or stored.
     #[error("the grid would need {cells} cells, more than the limit of {limit}")]
     TooManyCells {

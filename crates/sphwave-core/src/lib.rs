@@ -26,5 +26,5 @@ mod permutations;
 
 pub use dimensions::{Real, Vector, Vector2, Vector3, assert_supported_dimension};
 pub use errors::{Error, Result};
-pub use particles::{BodyId, ParticleKind, Particles};
+pub use particles::{BodyId, ParticleKind, Particles, retain_by_mask};
 pub use permutations::permute_into;

@@ -119,6 +119,34 @@ impl<const D: usize> Particles<D> {
         self.id.extend((0..other.len() as u32).map(|k| base + k));
     }
 
+    /// Keeps the particles for which `keep(i)` is true, in their order, and returns how
+    /// many were removed.
+    pub fn retain_indices(&mut self, mut keep: impl FnMut(usize) -> bool) -> usize {
+        let mask: Vec<bool> = (0..self.len()).map(&mut keep).collect();
+        let before = self.len();
+        retain_by_mask(&mut self.position, &mask);
+        retain_by_mask(&mut self.velocity, &mask);
+        retain_by_mask(&mut self.density, &mask);
+        retain_by_mask(&mut self.pressure, &mask);
+        retain_by_mask(&mut self.mass, &mask);
+        retain_by_mask(&mut self.kind, &mask);
+        retain_by_mask(&mut self.body, &mask);
+        retain_by_mask(&mut self.id, &mask);
+        before - self.len()
+    }
+
+    /// Copies particle `i` (with its id) to the end of `other`.
+    pub fn copy_particle_to(&self, i: usize, other: &mut Particles<D>) {
+        other.position.push(self.position[i]);
+        other.velocity.push(self.velocity[i]);
+        other.density.push(self.density[i]);
+        other.pressure.push(self.pressure[i]);
+        other.mass.push(self.mass[i]);
+        other.kind.push(self.kind[i]);
+        other.body.push(self.body[i]);
+        other.id.push(self.id[i]);
+    }
+
     /// The number of particles of the given kind.
     pub fn count_kind(&self, kind: ParticleKind) -> usize {
         self.kind.iter().filter(|&&k| k == kind).count()
@@ -229,6 +257,16 @@ impl<const D: usize> Particles<D> {
     }
 }
 
+/// Keeps `v[i]` where `mask[i]` is true, in order.
+pub fn retain_by_mask<T>(v: &mut Vec<T>, mask: &[bool]) {
+    let mut k = 0;
+    v.retain(|_| {
+        let keep = mask[k];
+        k += 1;
+        keep
+    });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -302,5 +340,9 @@ mod tests {
         assert_eq!(p.id, [0, 1, 2, 3, 4, 5]);
         assert_eq!(p.total_mass(), 3.0);
         assert_eq!(p.count_kind(ParticleKind::FixedBoundary), 4);
+        let removed = p.retain_indices(|i| i % 2 == 0);
+        assert_eq!(removed, 3);
+        assert_eq!(p.id, [0, 2, 4]);
+        assert!(p.validate().is_ok());
     }
 }

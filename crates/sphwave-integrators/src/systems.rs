@@ -1,0 +1,29 @@
+//! What an integrator needs from the physics.
+
+use crate::State;
+use sphwave_core::{Real, Result};
+
+/// The extreme values of one rate evaluation, from which the time step follows.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Rates {
+    /// max_i |a_i| over fluid particles, gravity left out (m/s^2).
+    pub max_acceleration: Real,
+    /// max_ij h |v_ij . r_ij| / (r_ij^2 + eta^2) over all pairs (m/s).
+    pub max_convective: Real,
+}
+
+/// The physics as the integrators see it.
+pub trait System<const D: usize> {
+    /// Computes `state.acceleration` and `state.density_rate` at the current positions,
+    /// velocities and densities, and the pressures. It may reorder the whole state
+    /// (`State::permute`), for instance to keep particles sorted by cell.
+    fn evaluate(&mut self, state: &mut State<D>) -> Result<Rates>;
+
+    /// Sets the positions and velocities of prescribed (moving) boundary particles to
+    /// their values at time `t`.
+    fn prescribe(&self, state: &mut State<D>, t: Real);
+
+    /// Called after every density update: applies constraints such as the DBC floor
+    /// (boundary density never below rho0).
+    fn constrain(&self, state: &mut State<D>);
+}
