@@ -1,0 +1,250 @@
+//! The weakly compressible SPH right-hand side: the loop that drives the pair terms of
+//! `sphwave-fluid` over the neighbours of every particle.
+
+use rayon::prelude::*;
+use sphwave_boundaries::{Motion, dbc_density_floor};
+use sphwave_core::{BodyId, ParticleKind, Real, Result, Vector};
+use sphwave_fluid::{
+    DensityDiffusion, EquationOfState, PairState, Viscosity, convective_rate, density_rate,
+    pressure_acceleration,
+};
+use sphwave_integrators::{Rates, State, System};
+use sphwave_kernels::Kernel;
+use sphwave_neighbours::CellGrid;
+
+/// Particles below this count form one rayon task.
+const CHUNK: usize = 512;
+
+/// A prescribed motion attached to a body.
+pub(crate) struct BodyMotion<const D: usize> {
+    pub body: BodyId,
+    pub motion: Box<dyn Motion<D>>,
+}
+
+/// The delta-SPH right-hand side with dynamic boundary particles.
+///
+/// For a fluid particle i, over all neighbours j (fluid and boundary):
+/// dv_i/dt = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) grad_i W_ij + viscous terms + g
+/// (paper eq. 4, 7-8) and drho_i/dt = sum_j m_j v_ij . grad_i W_ij (eq. 3), plus the
+/// density diffusion over fluid neighbours only (eq. 5; DualSPHysics's "full" variant).
+///
+/// For a boundary particle i (DBC, Crespo et al. 2007), over fluid neighbours only: the
+/// same continuity equation (no diffusion), and the force per unit mass of the fluid on
+/// it (pressure and viscosity, no gravity), which is stored for load probes and never
+/// applied.
+///
+/// Each particle's sums run over its neighbours in the grid's fixed order, one particle
+/// per task, so the result does not depend on the number of threads.
+pub struct WcsphForces<const D: usize, K, E, V, Df> {
+    pub(crate) kernel: K,
+    pub(crate) eos: E,
+    pub(crate) viscosity: V,
+    pub(crate) diffusion: Df,
+    pub(crate) gravity: Vector<D>,
+    pub(crate) h: Real,
+    pub(crate) eta2: Real,
+    pub(crate) grid: CellGrid<D>,
+    pub(crate) motions: Vec<BodyMotion<D>>,
+    p_over_rho2: Vec<Real>,
+    convective: Vec<Real>,
+    rebuilds: u64,
+}
+
+impl<const D: usize, K, E, V, Df> WcsphForces<D, K, E, V, Df>
+where
+    K: Kernel<D>,
+    E: EquationOfState,
+    V: Viscosity,
+    Df: DensityDiffusion,
+{
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        kernel: K,
+        eos: E,
+        viscosity: V,
+        diffusion: Df,
+        gravity: Vector<D>,
+        grid: CellGrid<D>,
+        motions: Vec<BodyMotion<D>>,
+    ) -> Self {
+        let h = kernel.smoothing_length();
+        Self {
+            kernel,
+            eos,
+            viscosity,
+            diffusion,
+            gravity,
+            h,
+            eta2: 0.01 * h * h,
+            grid,
+            motions,
+            p_over_rho2: Vec::new(),
+            convective: Vec::new(),
+            rebuilds: 0,
+        }
+    }
+
+    /// How many times the neighbour grid has been rebuilt.
+    pub fn rebuilds(&self) -> u64 {
+        self.rebuilds
+    }
+
+    /// The kernel.
+    pub fn kernel(&self) -> &K {
+        &self.kernel
+    }
+
+    /// The equation of state.
+    pub fn eos(&self) -> &E {
+        &self.eos
+    }
+
+    /// The neighbour grid, valid for the state's particle order after an evaluation.
+    pub fn grid(&self) -> &CellGrid<D> {
+        &self.grid
+    }
+
+    /// Rebuilds the grid, and reorders the state into its cell order, unless the grid is
+    /// still exact for the current positions.
+    pub(crate) fn update_grid(&mut self, state: &mut State<D>) -> Result<()> {
+        if !self.grid.is_valid_for(&state.particles.position) {
+            self.grid
+                .build(&state.particles.position, Some(&state.particles.id))?;
+            state.permute(self.grid.order());
+            self.rebuilds += 1;
+        }
+        Ok(())
+    }
+}
+
+impl<const D: usize, K, E, V, Df> System<D> for WcsphForces<D, K, E, V, Df>
+where
+    K: Kernel<D>,
+    E: EquationOfState,
+    V: Viscosity,
+    Df: DensityDiffusion,
+{
+    fn evaluate(&mut self, state: &mut State<D>) -> Result<Rates> {
+        self.update_grid(state)?;
+        let n = state.len();
+        let eos = self.eos;
+        self.p_over_rho2.resize(n, 0.0);
+        self.convective.resize(n, 0.0);
+        {
+            let p = &mut state.particles;
+            p.pressure
+                .par_iter_mut()
+                .zip(self.p_over_rho2.par_iter_mut())
+                .zip(p.density.par_iter())
+                .with_min_len(CHUNK)
+                .for_each(|((pressure, p2), &rho)| {
+                    *pressure = eos.pressure(rho);
+                    *p2 = *pressure / (rho * rho);
+                });
+        }
+
+        let particles = &state.particles;
+        let (x, v, rho, m, kind) = (
+            &particles.position[..],
+            &particles.velocity[..],
+            &particles.density[..],
+            &particles.mass[..],
+            &particles.kind[..],
+        );
+        let p2 = &self.p_over_rho2[..];
+        let grid = &self.grid;
+        let (kernel, viscosity, diffusion) = (self.kernel, self.viscosity, self.diffusion);
+        let (gravity, h, eta2) = (self.gravity, self.h, self.eta2);
+
+        state
+            .acceleration
+            .par_iter_mut()
+            .zip(state.density_rate.par_iter_mut())
+            .zip(self.convective.par_iter_mut())
+            .enumerate()
+            .with_min_len(CHUNK)
+            .for_each(|(i, ((acc, drho), conv))| {
+                let fluid_i = kind[i] == ParticleKind::Fluid;
+                let (vi, rho_i, p2_i) = (v[i], rho[i], p2[i]);
+                let mut a = Vector::<D>::zeros();
+                let mut d = 0.0;
+                let mut c: Real = 0.0;
+                grid.for_each_neighbour_at(i, x, |j, r, r2| {
+                    let fluid_j = kind[j] == ParticleKind::Fluid;
+                    if !fluid_i && !fluid_j {
+                        return;
+                    }
+                    let pair = PairState {
+                        r,
+                        r2,
+                        v: vi - v[j],
+                        grad_factor: kernel.gradient_factor(r2.sqrt()),
+                        mass_j: m[j],
+                        rho_i,
+                        rho_j: rho[j],
+                    };
+                    a += pressure_acceleration(&pair, p2_i, p2[j]) + viscosity.acceleration(&pair);
+                    d += density_rate(&pair);
+                    if fluid_i && fluid_j {
+                        d += diffusion.density_rate(&pair, r[D - 1]);
+                    }
+                    c = c.max(convective_rate(&pair, h, eta2));
+                });
+                *acc = if fluid_i { a + gravity } else { a };
+                *drho = d;
+                *conv = c;
+            });
+
+        let max_acceleration = state
+            .acceleration
+            .par_iter()
+            .zip(kind.par_iter())
+            .with_min_len(CHUNK)
+            .filter(|(_, k)| **k == ParticleKind::Fluid)
+            .map(|(a, _)| (a - gravity).norm())
+            .reduce(|| 0.0, Real::max);
+        let max_convective = self
+            .convective
+            .par_iter()
+            .with_min_len(CHUNK)
+            .copied()
+            .reduce(|| 0.0, Real::max);
+        Ok(Rates {
+            max_acceleration,
+            max_convective,
+        })
+    }
+
+    fn prescribe(&self, state: &mut State<D>, t: Real) {
+        if self.motions.is_empty() {
+            return;
+        }
+        let p = &mut state.particles;
+        for i in 0..p.len() {
+            if p.kind[i] != ParticleKind::MovingBoundary {
+                continue;
+            }
+            if let Some(m) = self.motions.iter().find(|m| m.body == p.body[i]) {
+                p.position[i] = state.origin[i] + m.motion.displacement(t);
+                p.velocity[i] = m.motion.velocity(t);
+            }
+        }
+    }
+
+    fn constrain(&self, state: &mut State<D>) {
+        let rho0 = self.eos.reference_density();
+        let eos = self.eos;
+        let p = &mut state.particles;
+        p.density
+            .par_iter_mut()
+            .zip(p.pressure.par_iter_mut())
+            .zip(p.kind.par_iter())
+            .with_min_len(CHUNK)
+            .for_each(|((rho, pressure), kind)| {
+                if kind.is_boundary() {
+                    *rho = dbc_density_floor(*rho, rho0);
+                }
+                *pressure = eos.pressure(*rho);
+            });
+    }
+}

@@ -1,0 +1,33 @@
+//! sphwave: weakly compressible delta-SPH for free-surface flows, built first for
+//! coastal engineering (solitary waves, piston wave makers, structures in a flume).
+//!
+//! This facade crate assembles the layers of the workspace into a [`Simulation`]:
+//!
+//! - `sphwave-core`: `Real`, `Vector<D>`, `Particles`, `Error`;
+//! - `sphwave-kernels`: `WendlandC2`, `CubicSpline`;
+//! - `sphwave-neighbours`: the cell grid;
+//! - `sphwave-fluid`: equations of state, pair terms, viscosities, density diffusion;
+//! - `sphwave-boundaries`: dynamic boundary particles, motions, particle placement;
+//! - `sphwave-integrators`: symplectic and Verlet schemes, the variable time step.
+//!
+//! Each is re-exported under its short name ([`core`], [`kernels`], ...).
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+mod forces;
+mod models;
+mod observers;
+mod parameters;
+mod simulation;
+
+pub use forces::WcsphForces;
+pub use models::{EosFromParameters, FromParameters};
+pub use observers::{NoObserver, Observer, StepReport};
+pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};
+pub use simulation::{ExclusionCounts, Simulation, SimulationBuilder};
+
+pub use sphwave_boundaries as boundaries;
+pub use sphwave_core as core;
+pub use sphwave_fluid as fluid;
+pub use sphwave_integrators as integrators;
+pub use sphwave_kernels as kernels;
+pub use sphwave_neighbours as neighbours;

@@ -1,0 +1,478 @@
+//! The simulation and its typed builder.
+
+use crate::forces::{BodyMotion, WcsphForces};
+use crate::models::{EosFromParameters, FromParameters};
+use crate::{Derived, NoObserver, Observer, Parameters, StepReport};
+use rayon::prelude::*;
+use sphwave_boundaries::Motion;
+use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
+use sphwave_fluid::{
+    DensityDiffusion, EquationOfState, Fourtakas2019, MonaghanArtificial, Tait, Viscosity,
+};
+use sphwave_integrators::{Integrator, State, Symplectic, System, TimeStepControl};
+use sphwave_kernels::{Kernel, WendlandC2};
+use sphwave_neighbours::CellGrid;
+use std::marker::PhantomData;
+
+/// Why fluid particles were excluded from the computation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ExclusionCounts {
+    /// Left the domain.
+    pub outside: usize,
+    /// A NaN or infinite position, velocity or density.
+    pub non_finite: usize,
+    /// Density outside the limits.
+    pub density: usize,
+}
+
+impl ExclusionCounts {
+    /// All exclusions.
+    pub fn total(&self) -> usize {
+        self.outside + self.non_finite + self.density
+    }
+}
+
+/// A weakly compressible delta-SPH simulation: particles, the physics (kernel `K`,
+/// equation of state `E`, viscosity `V`, density diffusion `Df`) and an integrator `I`,
+/// all chosen at compile time, so the pair loop is monomorphised.
+///
+/// Made by [`SimulationBuilder`]; driven by [`Simulation::step`] and
+/// [`Simulation::run_until`].
+pub struct Simulation<const D: usize, K, E, V, Df, I> {
+    state: State<D>,
+    forces: WcsphForces<D, K, E, V, Df>,
+    integrator: I,
+    control: TimeStepControl,
+    derived: Derived,
+    domain: (Vector<D>, Vector<D>),
+    excluded: Particles<D>,
+    exclusions: ExclusionCounts,
+    clamped_steps: u64,
+    fluid_depth: Real,
+    mask: Vec<bool>,
+}
+
+/// Why a particle fails the checks after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    Keep,
+    Outside,
+    NonFinite,
+    Density,
+}
+
+impl<const D: usize, K, E, V, Df, I> Simulation<D, K, E, V, Df, I>
+where
+    K: Kernel<D>,
+    E: EquationOfState,
+    V: Viscosity,
+    Df: DensityDiffusion,
+    I: Integrator<D>,
+{
+    /// Advances the run by one time step.
+    ///
+    /// After the step, a fluid particle that has left the domain, holds a non-finite
+    /// value or whose density left the limits is excluded from the computation and
+    /// counted ([`Simulation::exclusions`]); a boundary particle in that state is an
+    /// error ([`Error::BoundaryParticleLost`]), since the walls would leak.
+    pub fn step(&mut self) -> Result<StepReport> {
+        let info = self
+            .integrator
+            .step(&mut self.state, &mut self.forces, &self.control)?;
+        if info.clamped {
+            self.clamped_steps += 1;
+        }
+        let newly_excluded = self.exclude_failed()?;
+        Ok(StepReport {
+            step: self.state.step,
+            time: self.state.time,
+            dt: info.dt,
+            clamped: info.clamped,
+            newly_excluded,
+            total_excluded: self.exclusions.total(),
+        })
+    }
+
+    /// Steps until the simulated time reaches `t_end`, calling `observer` after every
+    /// step. Returns the report of the last step (or a report of the current state if
+    /// no step was needed).
+    pub fn run_until<O: Observer<D>>(
+        &mut self,
+        t_end: Real,
+        observer: &mut O,
+    ) -> Result<StepReport> {
+        let mut last = StepReport {
+            step: self.state.step,
+            time: self.state.time,
+            total_excluded: self.exclusions.total(),
+            ..StepReport::default()
+        };
+        while self.state.time < t_end {
+            last = self.step()?;
+            observer.observe(&last, &self.state)?;
+        }
+        Ok(last)
+    }
+
+    /// Steps until `t_end` with no observer.
+    pub fn run_to(&mut self, t_end: Real) -> Result<StepReport> {
+        self.run_until(t_end, &mut NoObserver)
+    }
+
+    fn exclude_failed(&mut self) -> Result<usize> {
+        let (lo, hi) = self.domain;
+        let (rho_lo, rho_hi) = self.derived.parameters.density_limits;
+        let p = &self.state.particles;
+        let verdicts: Vec<Verdict> = (0..p.len())
+            .into_par_iter()
+            .with_min_len(1024)
+            .map(|i| {
+                let (x, v, rho) = (&p.position[i], &p.velocity[i], p.density[i]);
+                if !(x.iter().all(|c| c.is_finite())
+                    && v.iter().all(|c| c.is_finite())
+                    && rho.is_finite())
+                {
+                    Verdict::NonFinite
+                } else if (0..D).any(|a| x[a] < lo[a] || x[a] > hi[a]) {
+                    Verdict::Outside
+                } else if p.kind[i] == ParticleKind::Fluid && (rho < rho_lo || rho > rho_hi) {
+                    Verdict::Density
+                } else {
+                    Verdict::Keep
+                }
+            })
+            .collect();
+        if verdicts.iter().all(|&v| v == Verdict::Keep) {
+            return Ok(0);
+        }
+        if let Some(i) =
+            (0..p.len()).find(|&i| verdicts[i] != Verdict::Keep && p.kind[i].is_boundary())
+        {
+            return Err(Error::BoundaryParticleLost {
+                id: p.id[i],
+                position: p.position[i].iter().copied().collect(),
+                reason: match verdicts[i] {
+                    Verdict::NonFinite => "non-finite position, velocity or density",
+                    _ => "left the domain",
+                },
+            });
+        }
+        self.mask.clear();
+        let mut removed = 0;
+        for (i, &verdict) in verdicts.iter().enumerate() {
+            match verdict {
+                Verdict::Keep => {}
+                Verdict::Outside => self.exclusions.outside += 1,
+                Verdict::NonFinite => self.exclusions.non_finite += 1,
+                Verdict::Density => self.exclusions.density += 1,
+            }
+            if verdict != Verdict::Keep {
+                p.copy_particle_to(i, &mut self.excluded);
+                removed += 1;
+            }
+            self.mask.push(verdict == Verdict::Keep);
+        }
+        self.state.retain(&self.mask);
+        Ok(removed)
+    }
+
+    /// The current state: particles (in the solver's cell order), rates, time.
+    pub fn state(&self) -> &State<D> {
+        &self.state
+    }
+
+    /// The simulated time (s).
+    pub fn time(&self) -> Real {
+        self.state.time
+    }
+
+    /// The particles excluded so far, with their values when they were excluded.
+    pub fn excluded(&self) -> &Particles<D> {
+        &self.excluded
+    }
+
+    /// The exclusions so far, by cause.
+    pub fn exclusions(&self) -> ExclusionCounts {
+        self.exclusions
+    }
+
+    /// How many steps were held at the time-step floor.
+    pub fn clamped_steps(&self) -> u64 {
+        self.clamped_steps
+    }
+
+    /// The derived parameters: h, c0 and the parameters they came from.
+    pub fn derived(&self) -> &Derived {
+        &self.derived
+    }
+
+    /// The still-water depth the sound speed was based on (m).
+    pub fn fluid_depth(&self) -> Real {
+        self.fluid_depth
+    }
+
+    /// The time-step control.
+    pub fn time_step_control(&self) -> &TimeStepControl {
+        &self.control
+    }
+
+    /// The right-hand side: kernel, equation of state, neighbour grid.
+    pub fn forces(&self) -> &WcsphForces<D, K, E, V, Df> {
+        &self.forces
+    }
+
+    /// The domain: a fluid particle outside it is excluded.
+    pub fn domain(&self) -> (Vector<D>, Vector<D>) {
+        self.domain
+    }
+
+    /// The time step the next step would take from the current state, found by one rate
+    /// evaluation (which leaves the state's positions, velocities and densities as they
+    /// are, possibly reordered).
+    pub fn first_time_step(&mut self) -> Result<Real> {
+        let rates = self.forces.evaluate(&mut self.state)?;
+        Ok(self.control.dt(&rates).0)
+    }
+}
+
+/// The typed builder of a [`Simulation`].
+///
+/// The model types are chosen with [`SimulationBuilder::kernel`],
+/// [`SimulationBuilder::eos`], [`SimulationBuilder::viscosity`] and
+/// [`SimulationBuilder::diffusion`] (each changes the builder's type, so the choice is
+/// static); their coefficients come from the [`Parameters`]. Defaults: Wendland C2, Tait,
+/// Monaghan artificial viscosity, Fourtakas et al. (2019) diffusion, symplectic.
+///
+/// ```
+/// use sphwave::{Parameters, SimulationBuilder};
+/// use sphwave_boundaries::{Lattice, TankFaces};
+/// use sphwave_core::{BodyId, Vector2};
+/// use sphwave_fluid::Tait;
+///
+/// let dp = 0.05;
+/// let lattice = Lattice::new(dp)?;
+/// let eos = Tait::new(1000.0, 20.0 * (9.81f64 * 0.5).sqrt())?;
+/// let mut particles = lattice.fluid_block(Vector2::zeros(), Vector2::new(0.5, 0.5), 0.5, 9.81, &eos, BodyId(0))?;
+/// particles.append(&lattice.tank_walls(Vector2::zeros(), Vector2::new(0.5, 1.0), 2, TankFaces::open_top(), 1000.0, BodyId(1)));
+/// let mut sim = SimulationBuilder::new(particles, Parameters::new(dp), Vector2::new(-0.2, -0.2), Vector2::new(0.7, 1.2))
+///     .build()?;
+/// sim.run_to(0.01)?;
+/// assert!(sim.time() >= 0.01);
+/// # Ok::<(), sphwave_core::Error>(())
+/// ```
+pub struct SimulationBuilder<
+    const D: usize,
+    K = WendlandC2<D>,
+    E = Tait,
+    V = MonaghanArtificial,
+    Df = Fourtakas2019,
+    I = Symplectic,
+> {
+    particles: Particles<D>,
+    parameters: Parameters,
+    domain: (Vector<D>, Vector<D>),
+    integrator: I,
+    motions: Vec<BodyMotion<D>>,
+    fixed_dt: Option<Real>,
+    models: PhantomData<(K, E, V, Df)>,
+}
+
+impl<const D: usize> SimulationBuilder<D> {
+    /// A builder for `particles` in the domain `domain_min .. domain_max`, with the given
+    /// parameters and the default models.
+    pub fn new(
+        particles: Particles<D>,
+        parameters: Parameters,
+        domain_min: Vector<D>,
+        domain_max: Vector<D>,
+    ) -> Self {
+        Self {
+            particles,
+            parameters,
+            domain: (domain_min, domain_max),
+            integrator: Symplectic,
+            motions: Vec::new(),
+            fixed_dt: None,
+            models: PhantomData,
+        }
+    }
+}
+
+impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
+    fn retype<K2, E2, V2, Df2>(self) -> SimulationBuilder<D, K2, E2, V2, Df2, I> {
+        SimulationBuilder {
+            particles: self.particles,
+            parameters: self.parameters,
+            domain: self.domain,
+            integrator: self.integrator,
+            motions: self.motions,
+            fixed_dt: self.fixed_dt,
+            models: PhantomData,
+        }
+    }
+
+    /// Chooses the kernel type.
+    pub fn kernel<K2>(self) -> SimulationBuilder<D, K2, E, V, Df, I> {
+        self.retype()
+    }
+
+    /// Chooses the equation-of-state type.
+    pub fn eos<E2>(self) -> SimulationBuilder<D, K, E2, V, Df, I> {
+        self.retype()
+    }
+
+    /// Chooses the viscosity type.
+    pub fn viscosity<V2>(self) -> SimulationBuilder<D, K, E, V2, Df, I> {
+        self.retype()
+    }
+
+    /// Chooses the density-diffusion type.
+    pub fn diffusion<Df2>(self) -> SimulationBuilder<D, K, E, V, Df2, I> {
+        self.retype()
+    }
+
+    /// Chooses the integrator.
+    pub fn integrator<I2>(self, integrator: I2) -> SimulationBuilder<D, K, E, V, Df, I2> {
+        SimulationBuilder {
+            particles: self.particles,
+            parameters: self.parameters,
+            domain: self.domain,
+            integrator,
+            motions: self.motions,
+            fixed_dt: self.fixed_dt,
+            models: PhantomData,
+        }
+    }
+
+    /// Prescribes the motion of the moving boundary particles of `body`.
+    pub fn motion(mut self, body: BodyId, motion: Box<dyn Motion<D>>) -> Self {
+        self.motions.push(BodyMotion { body, motion });
+        self
+    }
+
+    /// Uses a fixed time step instead of the variable one.
+    pub fn fixed_time_step(mut self, dt: Real) -> Self {
+        self.fixed_dt = Some(dt);
+        self
+    }
+
+    /// Replaces the parameters.
+    pub fn parameters(mut self, parameters: Parameters) -> Self {
+        self.parameters = parameters;
+        self
+    }
+}
+
+impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I>
+where
+    K: Kernel<D> + FromParameters<E>,
+    E: EquationOfState + EosFromParameters,
+    V: Viscosity + FromParameters<E>,
+    Df: DensityDiffusion + FromParameters<E>,
+    I: Integrator<D>,
+{
+    /// Checks the parameters and particles, derives h and c0, builds the models and the
+    /// neighbour grid, and sets the initial pressures.
+    ///
+    /// Errors: invalid parameters, invalid particles (non-finite values, non-positive
+    /// mass or density), no fluid particle, a particle outside the domain, a moving
+    /// boundary without a motion.
+    pub fn build(self) -> Result<Simulation<D, K, E, V, Df, I>> {
+        let parameters = self.parameters;
+        parameters.validate()?;
+        let particles = self.particles;
+        particles.validate()?;
+        let (lo, hi) = self.domain;
+        let fluid_z: Vec<Real> = (0..particles.len())
+            .filter(|&i| particles.kind[i] == ParticleKind::Fluid)
+            .map(|i| particles.position[i][D - 1])
+            .collect();
+        if fluid_z.is_empty() {
+            return Err(Error::InvalidParameter {
+                name: "fluid particles",
+                value: 0.0,
+                reason: "a simulation needs at least one fluid particle",
+            });
+        }
+        let zmax = fluid_z.iter().copied().fold(Real::NEG_INFINITY, Real::max);
+        let zmin = fluid_z.iter().copied().fold(Real::INFINITY, Real::min);
+        let fluid_depth = zmax - zmin + parameters.dp;
+        let h = parameters.smoothing_length::<D>()?;
+        let c0 = parameters.reference_sound_speed(fluid_depth)?;
+        let derived = Derived { parameters, h, c0 };
+
+        for i in 0..particles.len() {
+            let x = &particles.position[i];
+            if (0..D).any(|a| x[a] < lo[a] || x[a] > hi[a]) {
+                return Err(Error::ParticleOutsideDomain {
+                    id: particles.id[i],
+                    position: x.iter().copied().collect(),
+                    min: lo.iter().copied().collect(),
+                    max: hi.iter().copied().collect(),
+                });
+            }
+            if particles.kind[i] == ParticleKind::MovingBoundary
+                && !self.motions.iter().any(|m| m.body == particles.body[i])
+            {
+                return Err(Error::InvalidParameter {
+                    name: "body",
+                    value: particles.body[i].0 as Real,
+                    reason: "a moving boundary particle belongs to a body with no motion",
+                });
+            }
+        }
+
+        let eos = E::from_parameters(&derived)?;
+        let kernel = K::from_parameters(&derived, &eos)?;
+        let viscosity = V::from_parameters(&derived, &eos)?;
+        let diffusion = Df::from_parameters(&derived, &eos)?;
+        let support = kernel.support_radius();
+        let skin = parameters.skin_fraction * support;
+        // The grid reaches one cell beyond the domain, so that a particle that leaves the
+        // domain during a step is still sorted and then excluded after the step.
+        let margin = support + skin;
+        let grid_lo = lo.map(|c| c - margin);
+        let grid_hi = hi.map(|c| c + margin);
+        let grid = CellGrid::with_skin(grid_lo, grid_hi, support, skin)?;
+        let mut gravity = Vector::<D>::zeros();
+        gravity[D - 1] = -parameters.gravity;
+
+        let mut control = TimeStepControl::new(h, c0)?.with_cfl(parameters.cfl)?;
+        if let Some(dt) = self.fixed_dt {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(Error::InvalidParameter {
+                    name: "dt",
+                    value: dt,
+                    reason: "a fixed time step must be positive and finite",
+                });
+            }
+            control.fixed = Some(dt);
+        }
+
+        let forces = WcsphForces::new(
+            kernel,
+            eos,
+            viscosity,
+            diffusion,
+            gravity,
+            grid,
+            self.motions,
+        );
+        let mut state = State::new(particles);
+        forces.prescribe(&mut state, 0.0);
+        forces.constrain(&mut state);
+        Ok(Simulation {
+            state,
+            forces,
+            integrator: self.integrator,
+            control,
+            derived,
+            domain: (lo, hi),
+            excluded: Particles::new(),
+            exclusions: ExclusionCounts::default(),
+            clamped_steps: 0,
+            fluid_depth,
+            mask: Vec::new(),
+        })
+    }
+}

@@ -1,0 +1,112 @@
+//! Shared set-ups for the solver tests.
+#![allow(dead_code)]
+
+use sphwave::{Parameters, SoundSpeed};
+use sphwave_boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave_core::{BodyId, Particles, Real, Vector};
+use sphwave_fluid::{EquationOfState, Tait};
+
+pub const FLUID: BodyId = BodyId(0);
+pub const WALLS: BodyId = BodyId(1);
+
+/// A still tank: water of depth `depth` filling a tank `width` wide (and deep in 3D),
+/// walls `layers` thick on the bottom and sides, hydrostatic densities in water and
+/// walls. Returns particles, parameters and the domain.
+pub fn still_tank<const D: usize>(
+    depth: Real,
+    width: Real,
+    dp: Real,
+    layers: usize,
+    coefsound: Real,
+) -> (Particles<D>, Parameters, Vector<D>, Vector<D>) {
+    let lattice = Lattice::new(dp).unwrap();
+    let mut parameters = Parameters::new(dp);
+    parameters.sound_speed = SoundSpeed::Coefsound {
+        coefsound,
+        depth: Some(depth),
+    };
+    let c0 = parameters.reference_sound_speed(depth).unwrap();
+    let eos = Tait::new(parameters.rho0, c0).unwrap();
+    let g = parameters.gravity;
+    let mut top = Vector::<D>::from_element(width);
+    top[D - 1] = depth;
+    let mut particles = lattice
+        .fluid_block(Vector::<D>::zeros(), top, depth, g, &eos, FLUID)
+        .unwrap();
+    let mut tank_top = top;
+    tank_top[D - 1] = 1.3 * depth;
+    let mut walls = lattice.tank_walls(
+        Vector::<D>::zeros(),
+        tank_top,
+        layers,
+        TankFaces::open_top(),
+        eos.reference_density(),
+        WALLS,
+    );
+    set_hydrostatic_density(&mut walls, &eos, g, depth).unwrap();
+    particles.append(&walls);
+    let margin = (layers as Real + 2.0) * dp;
+    let lo = Vector::<D>::from_element(-margin);
+    let mut hi = Vector::<D>::from_element(width + margin);
+    hi[D - 1] = 1.5 * depth;
+    (particles, parameters, lo, hi)
+}
+
+/// The Shepard-normalised SPH interpolation of the fluid pressure at `x`:
+/// sum_j P_j W_j V_j / sum_j W_j V_j over fluid particles, V_j = m_j / rho_j.
+pub fn fluid_pressure_at<const D: usize, K: sphwave_kernels::Kernel<D>>(
+    p: &Particles<D>,
+    kernel: &K,
+    x: &Vector<D>,
+) -> Real {
+    let (mut num, mut den) = (0.0, 0.0);
+    for j in 0..p.len() {
+        if p.kind[j] != sphwave_core::ParticleKind::Fluid {
+            continue;
+        }
+        let w = kernel.value((x - p.position[j]).norm()) * p.mass[j] / p.density[j];
+        num += w * p.pressure[j];
+        den += w;
+    }
+    num / den
+}
+
+/// A dam break: a water column `width` x `height` at the left of a tank `length` long,
+/// for tests that need the particles to move.
+pub fn dam_break(
+    dp: Real,
+    width: Real,
+    height: Real,
+    length: Real,
+) -> (Particles<2>, Parameters, Vector<2>, Vector<2>) {
+    let lattice = Lattice::new(dp).unwrap();
+    let parameters = Parameters::new(dp);
+    let c0 = parameters.reference_sound_speed(height).unwrap();
+    let eos = Tait::new(parameters.rho0, c0).unwrap();
+    let g = parameters.gravity;
+    let mut particles = lattice
+        .fluid_block(
+            Vector::<2>::zeros(),
+            Vector::<2>::new(width, height),
+            height,
+            g,
+            &eos,
+            FLUID,
+        )
+        .unwrap();
+    let walls = lattice.tank_walls(
+        Vector::<2>::zeros(),
+        Vector::<2>::new(length, 1.5 * height),
+        2,
+        TankFaces::open_top(),
+        eos.reference_density(),
+        WALLS,
+    );
+    particles.append(&walls);
+    (
+        particles,
+        parameters,
+        Vector::<2>::new(-0.1, -0.1),
+        Vector::<2>::new(length + 0.1, 3.0 * height),
+    )
+}

@@ -1,0 +1,61 @@
+//! The state is bit-identical whatever the number of threads.
+
+mod common;
+
+use sphwave::SimulationBuilder;
+use sphwave_core::Particles;
+
+fn run(threads: usize) -> (Particles<2>, Vec<u64>, Vec<u64>) {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        let (particles, parameters, lo, hi) = common::dam_break(0.01, 0.2, 0.4, 0.8);
+        let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
+            .build()
+            .unwrap();
+        let mut dts = Vec::new();
+        for _ in 0..200 {
+            dts.push(sim.step().unwrap().dt.to_bits());
+        }
+        let state = sim.state();
+        let rates = state
+            .acceleration
+            .iter()
+            .flat_map(|a| a.iter().map(|c| c.to_bits()))
+            .collect();
+        (state.particles.clone(), dts, rates)
+    })
+}
+
+fn bits(p: &Particles<2>) -> Vec<u64> {
+    let mut out = Vec::new();
+    for i in 0..p.len() {
+        out.extend(
+            p.position[i]
+                .iter()
+                .chain(p.velocity[i].iter())
+                .map(|c| c.to_bits()),
+        );
+        out.extend([
+            p.density[i].to_bits(),
+            p.pressure[i].to_bits(),
+            p.id[i] as u64,
+        ]);
+    }
+    out
+}
+
+#[test]
+fn two_hundred_steps_are_bit_identical_on_one_and_two_threads() {
+    let (p1, dt1, a1) = run(1);
+    let (p2, dt2, a2) = run(2);
+    assert_eq!(dt1, dt2, "time steps differ");
+    assert_eq!(p1.len(), p2.len());
+    assert!(
+        bits(&p1) == bits(&p2),
+        "particle state differs between 1 and 2 threads"
+    );
+    assert!(a1 == a2, "accelerations differ between 1 and 2 threads");
+}

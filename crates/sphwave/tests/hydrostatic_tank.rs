@@ -1,0 +1,131 @@
+//! A tank of still water must stay still and hydrostatic (issue 3's acceptance test).
+
+mod common;
+
+use common::*;
+use sphwave::{FromParameters, SimulationBuilder};
+use sphwave_core::{ParticleKind, Real, Vector2};
+use sphwave_fluid::{
+    DensityDiffusion, EquationOfState, Fourtakas2019, MolteniColagrossi2009, Tait,
+};
+use sphwave_kernels::Kernel;
+
+const DEPTH: Real = 1.0;
+
+struct Outcome {
+    worst_pressure_error: Real,
+    bottom_force_ratio: Real,
+    max_speed: Real,
+    surface_drift: Real,
+}
+
+fn settle<Df: DensityDiffusion + FromParameters<Tait>>() -> Outcome {
+    let dp = DEPTH / 30.0;
+    // coefsound 20 (DualSPHysics's default): the fluid compresses by about 0.25 % at the
+    // bottom. With 10 the compression, and the pressure excess it brings through the
+    // SPH gradient's 1/rho^2 weighting, reaches 3 % and this test fails.
+    let (particles, parameters, lo, hi) = still_tank::<2>(DEPTH, 1.0, dp, 2, 20.0);
+    let top_row: Vec<u32> = (0..particles.len())
+        .filter(|&i| {
+            particles.kind[i] == ParticleKind::Fluid && particles.position[i].y > DEPTH - dp
+        })
+        .map(|i| particles.id[i])
+        .collect();
+    let mean_top = |p: &sphwave_core::Particles<2>| {
+        let zs: Vec<Real> = (0..p.len())
+            .filter(|&i| top_row.contains(&p.id[i]))
+            .map(|i| p.position[i].y)
+            .collect();
+        zs.iter().sum::<Real>() / zs.len() as Real
+    };
+    let surface0 = mean_top(&particles);
+    let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
+        .diffusion::<Df>()
+        .build()
+        .unwrap();
+    let g = parameters.gravity;
+    let mut max_speed: Real = 0.0;
+    // Settle for 1 s (about three gravity-wave periods of the tank and 30 sound
+    // crossings), recording the largest speed in the second half.
+    sim.run_until(
+        1.0,
+        &mut |report: &sphwave::StepReport, state: &sphwave_integrators::State<2>| {
+            if report.time > 0.5 {
+                for i in 0..state.len() {
+                    if state.particles.kind[i] == ParticleKind::Fluid {
+                        max_speed = max_speed.max(state.particles.velocity[i].norm());
+                    }
+                }
+            }
+            Ok(())
+        },
+    )
+    .unwrap();
+    assert_eq!(sim.exclusions().total(), 0);
+    let state = sim.state();
+    let p = &state.particles;
+    let kernel = *sim.forces().kernel();
+    let h = kernel.smoothing_length();
+    let eos = *sim.forces().eos();
+    let mut worst: Real = 0.0;
+    let samples = 20;
+    for k in 0..=samples {
+        let z = 2.0 * h + (DEPTH - 4.0 * h) * k as Real / samples as Real;
+        let measured = fluid_pressure_at(p, &kernel, &Vector2::new(0.5, z));
+        let exact = eos.reference_density() * g * (DEPTH - z);
+        worst = worst.max((measured / exact - 1.0).abs());
+    }
+    let mut bottom_force = 0.0;
+    let mut weight = 0.0;
+    for i in 0..p.len() {
+        match p.kind[i] {
+            ParticleKind::Fluid => weight += p.mass[i] * g,
+            _ if p.position[i].y < 0.0 => bottom_force += p.mass[i] * state.acceleration[i].y,
+            _ => {}
+        }
+    }
+    Outcome {
+        worst_pressure_error: worst,
+        bottom_force_ratio: -bottom_force / weight,
+        max_speed,
+        surface_drift: (mean_top(p) - surface0).abs() / dp,
+    }
+}
+
+fn check(name: &str, o: Outcome) {
+    let speed_bound = 0.02 * (9.81 * DEPTH).sqrt();
+    eprintln!(
+        "{name}: pressure error {:.4}, bottom force / weight {:.4}, max speed {:.4} m/s (bound {:.4}), surface drift {:.3} dp",
+        o.worst_pressure_error, o.bottom_force_ratio, o.max_speed, speed_bound, o.surface_drift
+    );
+    assert!(
+        o.worst_pressure_error < 0.02,
+        "{name}: centreline pressure off by {:.2} %",
+        100.0 * o.worst_pressure_error
+    );
+    assert!(
+        (o.bottom_force_ratio - 1.0).abs() < 0.02,
+        "{name}: bottom force / weight = {}",
+        o.bottom_force_ratio
+    );
+    assert!(
+        o.max_speed < speed_bound,
+        "{name}: max speed {} m/s",
+        o.max_speed
+    );
+    assert!(
+        o.surface_drift < 0.5,
+        "{name}: surface drifted {} dp",
+        o.surface_drift
+    );
+}
+
+#[test]
+fn still_water_stays_hydrostatic_with_fourtakas_diffusion() {
+    check("Fourtakas2019", settle::<Fourtakas2019>());
+}
+
+#[test]
+fn still_water_stays_hydrostatic_with_molteni_colagrossi_diffusion() {
+    check("MolteniColagrossi2009", settle::<MolteniColagrossi2009>());
+}
