@@ -2,6 +2,16 @@
 
 use crate::Real;
 
+impl Error {
+    /// An [`Error::Io`] for `path` from an I/O error.
+    pub fn io(path: impl AsRef<std::path::Path>, err: &std::io::Error) -> Self {
+        Error::Io {
+            path: path.as_ref().display().to_string(),
+            message: err.to_string(),
+        }
+    }
+}
+
 /// A specialised `Result` whose error is [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
@@ -64,6 +74,14 @@ pub enum Error {
         position: Vec<Real>,
         /// Why it was excluded.
         reason: &'static str,
+    },
+    /// Reading or writing a file failed.
+    #[error("I/O error on {path}: {message}")]
+    Io {
+        /// The file or folder.
+        path: String,
+        /// What the operating system said.
+        message: String,
     },
     /// A grid would need more cells than can be addressed or stored.
     #[error("the grid would need {cells} cells, more than the limit of {limit}")]

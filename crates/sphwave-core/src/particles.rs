@@ -135,6 +135,13 @@ impl<const D: usize> Particles<D> {
         before - self.len()
     }
 
+    /// Keeps the particles whose position satisfies `keep`, in their order, and returns
+    /// how many were removed (for instance, to cut a body's shape out of a fluid block).
+    pub fn retain_by_position(&mut self, mut keep: impl FnMut(&Vector<D>) -> bool) -> usize {
+        let mask: Vec<bool> = self.position.iter().map(&mut keep).collect();
+        self.retain_indices(|i| mask[i])
+    }
+
     /// Copies particle `i` (with its id) to the end of `other`.
     pub fn copy_particle_to(&self, i: usize, other: &mut Particles<D>) {
         other.position.push(self.position[i]);

@@ -107,7 +107,12 @@ pub struct Fourtakas2019 {
     /// rho0 g / B.
     gz_over_b: Real,
     inv_gamma: Real,
+    /// The binomial coefficients binom(1/gamma, k), k = 1 ..= 6.
+    series: [Real; 6],
 }
+
+/// Below this |x| the power (1 + x)^(1/gamma) is summed as a binomial series.
+const SERIES_LIMIT: Real = 1e-2;
 
 impl Fourtakas2019 {
     /// The term with coefficient `delta` (0.1 in DualSPHysics's cases), smoothing length
@@ -124,19 +129,40 @@ impl Fourtakas2019 {
             });
         }
         let rho0 = eos.reference_density();
+        let inv_gamma = 1.0 / eos.gamma();
+        let mut series = [0.0; 6];
+        let mut c = 1.0;
+        for (k, s) in series.iter_mut().enumerate() {
+            c *= (inv_gamma - k as Real) / (k as Real + 1.0);
+            *s = c;
+        }
         Ok(Self {
             coefficient: 2.0 * delta * h * eos.reference_sound_speed(),
             eta2: 0.01 * h * h,
             rho0,
             gz_over_b: rho0 * g / eos.b(),
-            inv_gamma: 1.0 / eos.gamma(),
+            inv_gamma,
+            series,
         })
     }
 
-    /// The hydrostatic density difference rho_j - rho_i of a pair with z_i - z_j = `dz`.
+    /// The hydrostatic density difference rho_j - rho_i of a pair with z_i - z_j = `dz`:
+    /// rho0 [(1 + x)^(1/gamma) - 1] with x = rho0 g dz / B.
+    ///
+    /// Within a kernel support x is tiny (|x| <= 2 h gamma g / c0^2, about 1e-4 in the
+    /// paper's cases), so the power is summed as its binomial series
+    /// sum_(k=1..6) binom(1/gamma, k) x^k, whose truncation error is below 1e-13 of the
+    /// result for |x| < 0.01, instead of a `powf` per pair; larger |x| use `powf`.
     #[inline]
     pub fn hydrostatic_difference(&self, dz: Real) -> Real {
-        self.rho0 * ((1.0 + self.gz_over_b * dz).powf(self.inv_gamma) - 1.0)
+        let x = self.gz_over_b * dz;
+        if x.abs() < SERIES_LIMIT {
+            let s = &self.series;
+            let poly = s[0] + x * (s[1] + x * (s[2] + x * (s[3] + x * (s[4] + x * s[5]))));
+            self.rho0 * x * poly
+        } else {
+            self.rho0 * ((1.0 + x).powf(self.inv_gamma) - 1.0)
+        }
     }
 }
 

@@ -123,3 +123,21 @@ fn bad_coefficients_are_refused() {
     assert!(MolteniColagrossi2009::new(Real::INFINITY, H, 30.0).is_err());
     assert!(Fourtakas2019::new(0.1, H, -9.81, &eos).is_err());
 }
+
+#[test]
+fn hydrostatic_difference_series_matches_the_power() {
+    let eos = Tait::new(1000.0, 20.0).unwrap();
+    let ft = Fourtakas2019::new(0.1, H, 9.81, &eos).unwrap();
+    // dz up to 3 m at c0 = 20 m/s takes x = rho0 g dz / B (up to 0.5) past the series'
+    // range, so both branches are checked.
+    for k in -300..=300 {
+        let dz = k as Real * 0.01;
+        let x = 1000.0 * 9.81 * dz / eos.b();
+        let exact = 1000.0 * ((1.0 + x).powf(1.0 / 7.0) - 1.0);
+        let got = ft.hydrostatic_difference(dz);
+        assert!(
+            (got - exact).abs() <= 1e-12 * exact.abs().max(1e-300) + 1e-15,
+            "dz {dz}: {got} vs {exact}"
+        );
+    }
+}

@@ -14,15 +14,19 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod forces;
+mod gauges;
 mod models;
 mod observers;
 mod parameters;
+mod series;
 mod simulation;
 
 pub use forces::WcsphForces;
+pub use gauges::{FreeSurfaceGauge, GaugeRecorder};
 pub use models::{EosFromParameters, FromParameters};
 pub use observers::{NoObserver, Observer, StepReport};
 pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};
+pub use series::{CsvSeries, SeriesRow, read_csv_series};
 pub use simulation::{ExclusionCounts, Simulation, SimulationBuilder};
 
 pub use sphwave_boundaries as boundaries;
@@ -31,3 +35,4 @@ pub use sphwave_fluid as fluid;
 pub use sphwave_integrators as integrators;
 pub use sphwave_kernels as kernels;
 pub use sphwave_neighbours as neighbours;
+pub use sphwave_wavemakers as wavemakers;

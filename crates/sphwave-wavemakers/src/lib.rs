@@ -1,0 +1,31 @@
+//! Piston wave makers for solitary waves, and the solitary-wave theory that checks them.
+//!
+//! A [`Piston`] moves a block of moving boundary particles along x by a
+//! [`SolitaryLaw`]: [`Rayleigh`] (the paper's), [`Goring1978`] or [`KdV`]. Each law gives
+//! the paddle position x_s(tau) over one stroke, tau = min(t - t0, T_f) - T_f/2; the piston
+//! is still before t0 and after the stroke.
+//!
+//! [`theory`] holds the first-order (Rayleigh / Green-Naghdi) and Grimshaw (1971)
+//! third-order solitary waves, their celerities, and the time at which a law's crest
+//! passes a given x.
+//!
+//! ```
+//! use sphwave_wavemakers::{Piston, Rayleigh, SolitaryLaw};
+//! use sphwave_boundaries::Motion;
+//! let law = Rayleigh::new(0.1, 0.5, 9.81).unwrap();
+//! approx::assert_relative_eq!(law.stroke(), 0.56569, epsilon = 1e-5);
+//! let piston = Piston::new(law, 1.0);
+//! // Still before t0 = 1 s, a full stroke after t0 + T_f.
+//! assert_eq!(Motion::<2>::displacement(&piston, 0.5).x, 0.0);
+//! let end = 1.0 + law.duration() + 1.0;
+//! approx::assert_relative_eq!(Motion::<2>::displacement(&piston, end).x, law.position(law.duration() / 2.0) - law.position(-law.duration() / 2.0));
+//! assert_eq!(Motion::<2>::velocity(&piston, end).x, 0.0);
+//! ```
+#![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+mod laws;
+mod pistons;
+pub mod theory;
+
+pub use laws::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
+pub use pistons::Piston;

@@ -1,0 +1,100 @@
+//! DualSPHysics's 2D dam-break validation case (CaseDambreakVal2D), the benchmark that
+//! sphwave's speed is measured against.
+//!
+//! A water column 1 m wide and 2 m high at the left of a tank 4 m long and 3 m high
+//! (bottom, left and right walls), dp = 0.01 m (20,000 fluid particles), coefh 1.0,
+//! Wendland C2, artificial viscosity alpha = 0.02, Fourtakas et al. (2019) density
+//! diffusion delta = 0.1, coefsound 20, CFL 0.2, symplectic, 0.5 s simulated.
+
+use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::core::{BodyId, Real, Result, Vector2};
+use sphwave::fluid::{EquationOfState, Fourtakas2019, MonaghanArtificial, Tait};
+use sphwave::integrators::Symplectic;
+use sphwave::kernels::WendlandC2;
+use sphwave::{Parameters, Simulation, SimulationBuilder, SmoothingLength, SoundSpeed};
+
+/// The dam-break simulation type: Wendland C2, Tait, artificial viscosity, Fourtakas
+/// diffusion, symplectic.
+pub type DamBreak =
+    Simulation<2, WendlandC2<2>, Tait, MonaghanArtificial, Fourtakas2019, Symplectic>;
+
+/// The case's geometry and resolution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DamBreakCase {
+    /// The particle spacing (m); 0.01 in DualSPHysics's case.
+    pub dp: Real,
+    /// Width of the water column (m).
+    pub column_width: Real,
+    /// Height of the water column (m).
+    pub column_height: Real,
+    /// Length of the tank (m).
+    pub tank_length: Real,
+    /// Height of the tank walls (m).
+    pub tank_height: Real,
+    /// Wall thickness in particle layers.
+    pub wall_layers: usize,
+}
+
+impl Default for DamBreakCase {
+    fn default() -> Self {
+        Self {
+            dp: 0.01,
+            column_width: 1.0,
+            column_height: 2.0,
+            tank_length: 4.0,
+            tank_height: 3.0,
+            wall_layers: 1,
+        }
+    }
+}
+
+impl DamBreakCase {
+    /// The parameters of DualSPHysics's case at this spacing.
+    pub fn parameters(&self) -> Parameters {
+        let mut p = Parameters::new(self.dp);
+        p.smoothing = SmoothingLength::Coefh(1.0);
+        p.sound_speed = SoundSpeed::Coefsound {
+            coefsound: 20.0,
+            depth: Some(self.column_height),
+        };
+        p.alpha = 0.02;
+        p.delta = 0.1;
+        p.cfl = 0.2;
+        p
+    }
+
+    /// Builds the simulation.
+    pub fn build(&self) -> Result<DamBreak> {
+        let parameters = self.parameters();
+        let lattice = Lattice::new(self.dp)?;
+        let c0 = parameters.reference_sound_speed(self.column_height)?;
+        let eos = Tait::new(parameters.rho0, c0)?;
+        let g = parameters.gravity;
+        let mut particles = lattice.fluid_block(
+            Vector2::zeros(),
+            Vector2::new(self.column_width, self.column_height),
+            self.column_height,
+            g,
+            &eos,
+            BodyId(0),
+        )?;
+        let mut walls = lattice.tank_walls(
+            Vector2::zeros(),
+            Vector2::new(self.tank_length, self.tank_height),
+            self.wall_layers,
+            TankFaces::open_top(),
+            eos.reference_density(),
+            BodyId(1),
+        );
+        set_hydrostatic_density(&mut walls, &eos, g, self.column_height)?;
+        particles.append(&walls);
+        let margin = (self.wall_layers as Real + 1.0) * self.dp;
+        SimulationBuilder::new(
+            particles,
+            parameters,
+            Vector2::new(-margin, -margin),
+            Vector2::new(self.tank_length + margin, self.tank_height + 1.0),
+        )
+        .build()
+    }
+}

@@ -1,0 +1,4 @@
+//! The cases of sphwave, as functions that build a [`sphwave::Simulation`], so that the
+//! binaries, the tests and the benchmarks all run the same set-up.
+
+pub mod dam_break;
