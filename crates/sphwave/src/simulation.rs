@@ -50,6 +50,7 @@ pub struct Simulation<const D: usize, K, E, V, Df, I> {
     clamped_steps: u64,
     fluid_depth: Real,
     mask: Vec<bool>,
+    verdicts: Vec<Verdict>,
 }
 
 /// Why a particle fails the checks after a step.
@@ -123,12 +124,15 @@ where
         let (lo, hi) = self.domain;
         let (rho_lo, rho_hi) = self.derived.parameters.density_limits;
         let p = &self.state.particles;
-        let verdicts: Vec<Verdict> = (0..p.len())
-            .into_par_iter()
+        let mut verdicts = std::mem::take(&mut self.verdicts);
+        verdicts.resize(p.len(), Verdict::Keep);
+        verdicts
+            .par_iter_mut()
+            .enumerate()
             .with_min_len(1024)
-            .map(|i| {
+            .for_each(|(i, verdict)| {
                 let (x, v, rho) = (&p.position[i], &p.velocity[i], p.density[i]);
-                if !(x.iter().all(|c| c.is_finite())
+                *verdict = if !(x.iter().all(|c| c.is_finite())
                     && v.iter().all(|c| c.is_finite())
                     && rho.is_finite())
                 {
@@ -139,9 +143,15 @@ where
                     Verdict::Density
                 } else {
                     Verdict::Keep
-                }
-            })
-            .collect();
+                };
+            });
+        let result = self.apply_verdicts(&verdicts);
+        self.verdicts = verdicts;
+        result
+    }
+
+    fn apply_verdicts(&mut self, verdicts: &[Verdict]) -> Result<usize> {
+        let p = &self.state.particles;
         if verdicts.iter().all(|&v| v == Verdict::Keep) {
             return Ok(0);
         }
@@ -473,6 +483,7 @@ where
             clamped_steps: 0,
             fluid_depth,
             mask: Vec::new(),
+            verdicts: Vec::new(),
         })
     }
 }
