@@ -1,4 +1,6 @@
-//! The cases of sphwave, as functions that build a [`sphwave::Simulation`], so that the
-//! binaries, the tests and the benchmarks all run the same set-up.
+//! The cases of sphwave, as functions that build and run a [`sphwave::Simulation`], so
+//! that the binaries, the tests and the benchmarks all run the same set-up.
 
 pub mod dam_break;
+pub mod plots;
+pub mod solitary_flume;

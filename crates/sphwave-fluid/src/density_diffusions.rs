@@ -61,7 +61,6 @@ fn check_positive(name: &'static str, value: Real) -> Result<Real> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MolteniColagrossi2009 {
     coefficient: Real,
-    eta2: Real,
 }
 
 impl MolteniColagrossi2009 {
@@ -73,7 +72,6 @@ impl MolteniColagrossi2009 {
         let c0 = check_positive("c0", c0)?;
         Ok(Self {
             coefficient: 2.0 * delta * h * c0,
-            eta2: 0.01 * h * h,
         })
     }
 }
@@ -81,10 +79,12 @@ impl MolteniColagrossi2009 {
 impl DensityDiffusion for MolteniColagrossi2009 {
     #[inline]
     fn density_rate<const D: usize>(&self, pair: &PairState<D>, _dz: Real) -> Real {
-        let volume_j = pair.mass_j / pair.rho_j;
-        -self.coefficient * (pair.rho_j - pair.rho_i) * pair.grad_factor * pair.r2
-            / (pair.r2 + self.eta2)
-            * volume_j
+        -self.coefficient
+            * (pair.rho_j - pair.rho_i)
+            * pair.grad_factor
+            * pair.r2
+            * pair.inv_r2_eta2
+            * pair.volume_j
     }
 }
 
@@ -102,7 +102,6 @@ impl DensityDiffusion for MolteniColagrossi2009 {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Fourtakas2019 {
     coefficient: Real,
-    eta2: Real,
     rho0: Real,
     /// rho0 g / B.
     gz_over_b: Real,
@@ -138,7 +137,6 @@ impl Fourtakas2019 {
         }
         Ok(Self {
             coefficient: 2.0 * delta * h * eos.reference_sound_speed(),
-            eta2: 0.01 * h * h,
             rho0,
             gz_over_b: rho0 * g / eos.b(),
             inv_gamma,
@@ -169,8 +167,7 @@ impl Fourtakas2019 {
 impl DensityDiffusion for Fourtakas2019 {
     #[inline]
     fn density_rate<const D: usize>(&self, pair: &PairState<D>, dz: Real) -> Real {
-        let volume_j = pair.mass_j / pair.rho_j;
         let drho = pair.rho_j - pair.rho_i - self.hydrostatic_difference(dz);
-        -self.coefficient * drho * pair.grad_factor * pair.r2 / (pair.r2 + self.eta2) * volume_j
+        -self.coefficient * drho * pair.grad_factor * pair.r2 * pair.inv_r2_eta2 * pair.volume_j
     }
 }

@@ -23,9 +23,40 @@ pub struct PairState<const D: usize> {
     pub rho_i: Real,
     /// rho_j (kg/m^3).
     pub rho_j: Real,
+    /// V_j = m_j / rho_j (m^3; m^2 in 2D), computed once per particle and stage.
+    pub volume_j: Real,
+    /// 1 / (r^2 + eta^2) with eta^2 = 0.01 h^2, shared by the viscosity, the diffusion
+    /// and the time-step terms so that each pair divides once.
+    pub inv_r2_eta2: Real,
 }
 
 impl<const D: usize> PairState<D> {
+    /// The pair state from its primary quantities, for smoothing length `h`
+    /// (eta^2 = 0.01 h^2); the solver's loop fills the derived fields from per-particle
+    /// arrays instead.
+    pub fn new(
+        r: Vector<D>,
+        v: Vector<D>,
+        grad_factor: Real,
+        mass_j: Real,
+        rho_i: Real,
+        rho_j: Real,
+        h: Real,
+    ) -> Self {
+        let r2 = r.norm_squared();
+        Self {
+            r,
+            r2,
+            v,
+            grad_factor,
+            mass_j,
+            rho_i,
+            rho_j,
+            volume_j: mass_j / rho_j,
+            inv_r2_eta2: 1.0 / (r2 + 0.01 * h * h),
+        }
+    }
+
     /// grad_i W_ij.
     #[inline]
     pub fn grad(&self) -> Vector<D> {
@@ -59,6 +90,6 @@ pub fn density_rate<const D: usize>(pair: &PairState<D>) -> Real {
 /// The pair's contribution to the convective time-step limit: h |v_ij . r_ij| /
 /// (r_ij^2 + eta^2), with eta^2 = 0.01 h^2 (Monaghan & Kos 1999, eq. 19).
 #[inline]
-pub fn convective_rate<const D: usize>(pair: &PairState<D>, h: Real, eta2: Real) -> Real {
-    h * pair.v.dot(&pair.r).abs() / (pair.r2 + eta2)
+pub fn convective_rate<const D: usize>(pair: &PairState<D>, h: Real) -> Real {
+    h * pair.v.dot(&pair.r).abs() * pair.inv_r2_eta2
 }

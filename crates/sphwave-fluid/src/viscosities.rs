@@ -38,8 +38,7 @@ fn check(name: &'static str, value: Real, allow_zero: bool) -> Result<Real> {
 /// use sphwave_core::Vector2;
 /// let visc = MonaghanArtificial::new(0.01, 20.0, 0.01).unwrap();
 /// // Two particles approaching along x: the viscous force pushes i back (+x).
-/// let pair = PairState { r: Vector2::new(0.01, 0.0), r2: 1e-4, v: Vector2::new(-1.0, 0.0),
-///     grad_factor: -100.0, mass_j: 0.1, rho_i: 1000.0, rho_j: 1000.0 };
+/// let pair = PairState::new(Vector2::new(0.01, 0.0), Vector2::new(-1.0, 0.0), -100.0, 0.1, 1000.0, 1000.0, 0.01);
 /// assert!(visc.acceleration(&pair).x > 0.0);
 /// // Receding particles feel nothing.
 /// let receding = PairState { v: Vector2::new(1.0, 0.0), ..pair };
@@ -50,7 +49,6 @@ pub struct MonaghanArtificial {
     alpha: Real,
     c0: Real,
     h: Real,
-    eta2: Real,
 }
 
 impl MonaghanArtificial {
@@ -62,7 +60,6 @@ impl MonaghanArtificial {
             alpha: check("alpha", alpha, true)?,
             c0: check("c0", c0, false)?,
             h,
-            eta2: 0.01 * h * h,
         })
     }
 
@@ -79,7 +76,7 @@ impl Viscosity for MonaghanArtificial {
         if vr >= 0.0 {
             return Vector::zeros();
         }
-        let mu = self.h * vr / (pair.r2 + self.eta2);
+        let mu = self.h * vr * pair.inv_r2_eta2;
         let pi = -self.alpha * self.c0 * mu * 2.0 / (pair.rho_i + pair.rho_j);
         pair.r * (-pair.mass_j * pi * pair.grad_factor)
     }
@@ -92,16 +89,14 @@ impl Viscosity for MonaghanArtificial {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Laminar {
     nu: Real,
-    eta2: Real,
 }
 
 impl Laminar {
     /// Laminar viscosity with kinematic viscosity `nu` (m^2/s) and smoothing length `h`.
     pub fn new(nu: Real, h: Real) -> Result<Self> {
-        let h = check("h", h, false)?;
+        check("h", h, false)?;
         Ok(Self {
             nu: check("nu", nu, true)?,
-            eta2: 0.01 * h * h,
         })
     }
 }
@@ -110,8 +105,8 @@ impl Viscosity for Laminar {
     #[inline]
     fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
         let r_dot_grad = pair.grad_factor * pair.r2;
-        let coefficient = pair.mass_j * 4.0 * self.nu * r_dot_grad
-            / ((pair.rho_i + pair.rho_j) * (pair.r2 + self.eta2));
+        let coefficient =
+            pair.mass_j * 4.0 * self.nu * r_dot_grad * pair.inv_r2_eta2 / (pair.rho_i + pair.rho_j);
         pair.v * coefficient
     }
 }

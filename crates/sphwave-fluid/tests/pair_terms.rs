@@ -22,26 +22,11 @@ fn pair(
 ) -> PairState<2> {
     let k = WendlandC2::<2>::new(H).unwrap();
     let r = xi - xj;
-    PairState {
-        r,
-        r2: r.norm_squared(),
-        v: vi - vj,
-        grad_factor: k.gradient_factor(r.norm()),
-        mass_j: mj,
-        rho_i,
-        rho_j,
-    }
+    PairState::new(r, vi - vj, k.gradient_factor(r.norm()), mj, rho_i, rho_j, H)
 }
 
 fn swapped(p: &PairState<2>, mi: Real) -> PairState<2> {
-    PairState {
-        r: -p.r,
-        v: -p.v,
-        mass_j: mi,
-        rho_i: p.rho_j,
-        rho_j: p.rho_i,
-        ..*p
-    }
+    PairState::new(-p.r, -p.v, p.grad_factor, mi, p.rho_j, p.rho_i, H)
 }
 
 fn v2() -> impl Strategy<Value = Vector2> {

@@ -26,6 +26,8 @@
 pub mod brute_force;
 mod candidate_ranges;
 mod cell_grid;
+mod neighbour_lists;
 
 pub use candidate_ranges::CandidateRanges;
 pub use cell_grid::CellGrid;
+pub use neighbour_lists::NeighbourList;

@@ -204,3 +204,37 @@ fn moving_past_half_the_skin_invalidates_the_grid() {
     assert!(!grid.is_valid_for(&nan));
     assert!(!grid.is_valid_for(&points[..1]));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The Verlet lists find exactly the brute-force neighbours after moves of up to half
+    /// the skin, in the same order as the grid's own visit.
+    #[test]
+    fn neighbour_lists_match_the_grid_and_brute_force(points in cloud::<2>(200, 0.0, 3.0),
+                                 moves in prop::collection::vec(prop::array::uniform2(-1.0f64..1.0), 200),
+                                 radius in 0.1f64..0.8, skin_rel in 0.0f64..0.5) {
+        let skin = skin_rel * radius;
+        let mut grid = CellGrid::<2>::with_skin(Vector2::from_element(-1.0), Vector2::from_element(4.0), radius, skin).unwrap();
+        grid.build(&points, None).unwrap();
+        let mut list = sphwave_neighbours::NeighbourList::new();
+        list.rebuild(&grid);
+        let moved: Vec<Vector2> = grid.sorted_positions().iter().zip(&moves).map(|(x, m)| {
+            let d = Vector2::new(m[0], m[1]);
+            let n = d.norm().max(1e-300);
+            x + d / n * (0.499 * skin * n.min(1.0))
+        }).collect();
+        for k in 0..moved.len() {
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            list.for_each_neighbour_at(k, &moved, |j, _, _| a.push(j));
+            grid.for_each_neighbour_at(k, &moved, |j, _, _| b.push(j));
+            prop_assert_eq!(&a, &b);
+        }
+        let mut lists: Vec<Vec<usize>> = vec![Vec::new(); moved.len()];
+        for (k, l) in lists.iter_mut().enumerate() {
+            list.for_each_neighbour_at(k, &moved, |j, _, _| l.push(j));
+            l.sort_unstable();
+        }
+        prop_assert_eq!(lists, brute_force::neighbour_lists(&moved, radius));
+    }
+}

@@ -10,7 +10,7 @@ use sphwave_fluid::{
 };
 use sphwave_integrators::{Rates, State, System};
 use sphwave_kernels::Kernel;
-use sphwave_neighbours::CellGrid;
+use sphwave_neighbours::{CellGrid, NeighbourList};
 
 /// Particles below this count form one rayon task.
 const CHUNK: usize = 512;
@@ -33,8 +33,9 @@ pub(crate) struct BodyMotion<const D: usize> {
 /// it (pressure and viscosity, no gravity), which is stored for load probes and never
 /// applied.
 ///
-/// Each particle's sums run over its neighbours in the grid's fixed order, one particle
-/// per task, so the result does not depend on the number of threads.
+/// Each particle's sums run over its neighbours in the grid's fixed order (through the
+/// Verlet lists built with the grid), one particle per task, so the result does not
+/// depend on the number of threads.
 pub struct WcsphForces<const D: usize, K, E, V, Df> {
     pub(crate) kernel: K,
     pub(crate) eos: E,
@@ -44,8 +45,10 @@ pub struct WcsphForces<const D: usize, K, E, V, Df> {
     pub(crate) h: Real,
     pub(crate) eta2: Real,
     pub(crate) grid: CellGrid<D>,
+    list: NeighbourList,
     pub(crate) motions: Vec<BodyMotion<D>>,
     p_over_rho2: Vec<Real>,
+    volume: Vec<Real>,
     convective: Vec<Real>,
     rebuilds: u64,
 }
@@ -77,8 +80,10 @@ where
             h,
             eta2: 0.01 * h * h,
             grid,
+            list: NeighbourList::new(),
             motions,
             p_over_rho2: Vec::new(),
+            volume: Vec::new(),
             convective: Vec::new(),
             rebuilds: 0,
         }
@@ -104,16 +109,23 @@ where
         &self.grid
     }
 
-    /// Rebuilds the grid, and reorders the state into its cell order, unless the grid is
-    /// still exact for the current positions.
+    /// Rebuilds the grid and the neighbour lists, and reorders the state into the grid's
+    /// cell order, unless the grid is still exact for the current positions (no particle
+    /// has moved half the skin since the last build).
     pub(crate) fn update_grid(&mut self, state: &mut State<D>) -> Result<()> {
         if !self.grid.is_valid_for(&state.particles.position) {
             self.grid
                 .build(&state.particles.position, Some(&state.particles.id))?;
             state.permute(self.grid.order());
+            self.list.rebuild(&self.grid);
             self.rebuilds += 1;
         }
         Ok(())
+    }
+
+    /// The Verlet neighbour lists, valid with the grid.
+    pub fn neighbour_list(&self) -> &NeighbourList {
+        &self.list
     }
 }
 
@@ -129,17 +141,21 @@ where
         let n = state.len();
         let eos = self.eos;
         self.p_over_rho2.resize(n, 0.0);
+        self.volume.resize(n, 0.0);
         self.convective.resize(n, 0.0);
         {
+            // Per particle, once per stage: P, P / rho^2 and V = m / rho.
             let p = &mut state.particles;
             p.pressure
                 .par_iter_mut()
                 .zip(self.p_over_rho2.par_iter_mut())
-                .zip(p.density.par_iter())
+                .zip(self.volume.par_iter_mut())
+                .zip(p.density.par_iter().zip(p.mass.par_iter()))
                 .with_min_len(CHUNK)
-                .for_each(|((pressure, p2), &rho)| {
+                .for_each(|(((pressure, p2), vol), (&rho, &m))| {
                     *pressure = eos.pressure(rho);
                     *p2 = *pressure / (rho * rho);
+                    *vol = m / rho;
                 });
         }
 
@@ -151,8 +167,8 @@ where
             &particles.mass[..],
             &particles.kind[..],
         );
-        let p2 = &self.p_over_rho2[..];
-        let grid = &self.grid;
+        let (p2, vol) = (&self.p_over_rho2[..], &self.volume[..]);
+        let list = &self.list;
         let (kernel, viscosity, diffusion) = (self.kernel, self.viscosity, self.diffusion);
         let (gravity, h, eta2) = (self.gravity, self.h, self.eta2);
 
@@ -169,7 +185,7 @@ where
                 let mut a = Vector::<D>::zeros();
                 let mut d = 0.0;
                 let mut c: Real = 0.0;
-                grid.for_each_neighbour_at(i, x, |j, r, r2| {
+                list.for_each_neighbour_at(i, x, |j, r, r2| {
                     let fluid_j = kind[j] == ParticleKind::Fluid;
                     if !fluid_i && !fluid_j {
                         return;
@@ -182,13 +198,15 @@ where
                         mass_j: m[j],
                         rho_i,
                         rho_j: rho[j],
+                        volume_j: vol[j],
+                        inv_r2_eta2: 1.0 / (r2 + eta2),
                     };
                     a += pressure_acceleration(&pair, p2_i, p2[j]) + viscosity.acceleration(&pair);
                     d += density_rate(&pair);
                     if fluid_i && fluid_j {
                         d += diffusion.density_rate(&pair, r[D - 1]);
                     }
-                    c = c.max(convective_rate(&pair, h, eta2));
+                    c = c.max(convective_rate(&pair, h));
                 });
                 *acc = if fluid_i { a + gravity } else { a };
                 *drho = d;

@@ -1,0 +1,133 @@
+//! Verlet neighbour lists: each particle's neighbours within the radius plus the skin,
+//! stored once per grid build and reused until the grid must be rebuilt.
+
+use crate::CellGrid;
+use rayon::prelude::*;
+use sphwave_core::{Real, Vector};
+
+const CHUNK: usize = 1024;
+
+/// The neighbours of every particle within `radius + skin` of it at the last build, in
+/// compressed rows (CSR), in the grid's fixed visiting order.
+///
+/// While no particle has moved more than `skin / 2` since the build (the rule that
+/// [`CellGrid::is_valid_for`] checks), two particles now closer than `radius` were closer
+/// than `radius + skin` at the build, so they are in each other's lists: visiting a list
+/// and keeping the entries closer than `radius` finds exactly the neighbours, in the same
+/// order as [`CellGrid::for_each_neighbour_at`], but over about a third of the
+/// candidates (in 2D, pi (2.2 h)^2 against 9 (2.2 h)^2).
+#[derive(Debug, Clone, Default)]
+pub struct NeighbourList {
+    offsets: Vec<usize>,
+    indices: Vec<u32>,
+    counts: Vec<u32>,
+    radius: Real,
+}
+
+impl NeighbourList {
+    /// An empty list.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Rebuilds the lists from `grid` (just built) for neighbours closer than
+    /// `grid.radius() + grid.skin()` at the grid's build positions. Two parallel passes
+    /// (count, then fill), so the result does not depend on the thread count; allocates
+    /// only when the lists grow.
+    pub fn rebuild<const D: usize>(&mut self, grid: &CellGrid<D>) {
+        let n = grid.len();
+        let cutoff = grid.radius() + grid.skin();
+        let c2 = cutoff * cutoff;
+        let x = grid.sorted_positions();
+        let within = |k: usize, f: &mut dyn FnMut(usize)| {
+            let xk = x[k];
+            for range in grid.candidate_ranges(grid.cell_of(k)).as_slice() {
+                for j in range.clone() {
+                    if j != k && (xk - x[j]).norm_squared() < c2 {
+                        f(j);
+                    }
+                }
+            }
+        };
+        self.counts.resize(n, 0);
+        self.counts
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(CHUNK)
+            .for_each(|(k, count)| {
+                let mut c = 0u32;
+                within(k, &mut |_| c += 1);
+                *count = c;
+            });
+        self.offsets.resize(n + 1, 0);
+        self.offsets[0] = 0;
+        for k in 0..n {
+            self.offsets[k + 1] = self.offsets[k] + self.counts[k] as usize;
+        }
+        self.indices.resize(self.offsets[n], 0);
+        let offsets = &self.offsets;
+        // Split the flat index array into one slice per particle, then fill in parallel.
+        let mut rows: Vec<&mut [u32]> = Vec::with_capacity(n);
+        let mut rest: &mut [u32] = &mut self.indices;
+        for k in 0..n {
+            let (row, tail) = rest.split_at_mut(offsets[k + 1] - offsets[k]);
+            rows.push(row);
+            rest = tail;
+        }
+        rows.par_iter_mut()
+            .enumerate()
+            .with_min_len(CHUNK)
+            .for_each(|(k, row)| {
+                let mut m = 0;
+                within(k, &mut |j| {
+                    row[m] = j as u32;
+                    m += 1;
+                });
+            });
+        self.radius = grid.radius();
+    }
+
+    /// The number of particles.
+    pub fn len(&self) -> usize {
+        self.counts.len()
+    }
+
+    /// Whether the list is empty.
+    pub fn is_empty(&self) -> bool {
+        self.counts.is_empty()
+    }
+
+    /// The stored candidates of particle `k` (within radius + skin at the build).
+    #[inline]
+    pub fn candidates(&self, k: usize) -> &[u32] {
+        &self.indices[self.offsets[k]..self.offsets[k + 1]]
+    }
+
+    /// The total number of stored pairs.
+    pub fn pairs(&self) -> usize {
+        self.indices.len()
+    }
+
+    /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of particle `k`
+    /// closer than the grid's radius at the current `positions`, in the list's order.
+    #[inline]
+    pub fn for_each_neighbour_at<const D: usize, F>(
+        &self,
+        k: usize,
+        positions: &[Vector<D>],
+        mut f: F,
+    ) where
+        F: FnMut(usize, Vector<D>, Real),
+    {
+        let xk = positions[k];
+        let r2max = self.radius * self.radius;
+        for &j in self.candidates(k) {
+            let j = j as usize;
+            let r = xk - positions[j];
+            let r2 = r.norm_squared();
+            if r2 < r2max {
+                f(j, r, r2);
+            }
+        }
+    }
+}

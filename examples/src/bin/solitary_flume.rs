@@ -1,0 +1,76 @@
+//! Paper case A: solitary waves in an empty flume against theory (Lin et al. 2022,
+//! table 1).
+
+use anyhow::{Context, Result};
+use clap::Parser;
+use sphwave_examples::solitary_flume::FlumeCase;
+use std::path::PathBuf;
+
+/// Solitary waves from a Rayleigh piston in an empty flume, checked against theory.
+#[derive(Debug, Parser)]
+#[command(version, about)]
+struct Args {
+    /// Wave heights H/d, comma separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.1, 0.4], help_heading = "Case")]
+    ratios: Vec<f64>,
+    /// Particle spacing over depth, dp/d0 (the paper's: 0.014).
+    #[arg(long, default_value_t = 0.05, help_heading = "Case")]
+    dp_ratio: f64,
+    /// Flume length (m); 5 m keeps the reflection away from the gauge for 4 s.
+    #[arg(long, default_value_t = 5.0, help_heading = "Case")]
+    length: f64,
+    /// Simulated time (s).
+    #[arg(long, default_value_t = 4.0, help_heading = "Case")]
+    t_end: f64,
+    /// DualSPHysics's coefsound.
+    #[arg(long, default_value_t = 20.0, help_heading = "Physics")]
+    coefsound: f64,
+    /// DualSPHysics's coefh (h = coefh sqrt(2) dp).
+    #[arg(long, default_value_t = 1.0, help_heading = "Physics")]
+    coefh: f64,
+    /// Output folder.
+    #[arg(long, default_value = "out/case-a", help_heading = "Run")]
+    out: PathBuf,
+    /// Number of threads (0: all cores).
+    #[arg(long, default_value_t = 0, help_heading = "Run")]
+    threads: usize,
+}
+
+fn main() -> Result<()> {
+    let args = Args::parse();
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()?;
+    pool.install(|| {
+        for &ratio in &args.ratios {
+            let case = FlumeCase {
+                ratio,
+                dp_ratio: args.dp_ratio,
+                length: args.length,
+                t_end: args.t_end,
+                coefsound: args.coefsound,
+                coefh: args.coefh,
+                ..FlumeCase::default()
+            };
+            println!("case A: H/d = {ratio}, dp/d = {}, flume {} m, {} s ...", args.dp_ratio, args.length, args.t_end);
+            let result = case.run(&args.out).with_context(|| format!("running H/d = {ratio}"))?;
+            result.write(&args.out).context("writing the results")?;
+            println!(
+                "  {} particles, {} steps, {:.1} s: L2 = {:.4}, crest {:.4} m (H = {:.4} m, {:+.1} %), crest at {:.3} s (theory {:.3} s, {:+.2} %)",
+                result.particles,
+                result.steps,
+                result.wall_time,
+                result.l2,
+                result.crest,
+                case.height(),
+                100.0 * (result.crest / case.height() - 1.0),
+                result.crest_time,
+                result.theory_crest_time,
+                100.0 * (result.crest_time / result.theory_crest_time - 1.0)
+            );
+        }
+        Ok(())
+    })
+}

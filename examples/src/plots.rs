@@ -1,0 +1,120 @@
+//! PNG line charts of time series (plotters), written atomically.
+
+use plotters::prelude::*;
+use sphwave::core::{Error, Real, Result};
+use std::path::Path;
+use std::sync::Once;
+
+/// DejaVu Sans (Bitstream Vera license, see `assets/DejaVuSans-LICENSE.txt`), embedded
+/// so that plots render the same on any machine, with or without system fonts.
+static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+static REGISTER: Once = Once::new();
+
+fn register_font() {
+    REGISTER.call_once(|| {
+        // The embedded font is valid, so registration only fails if plotters' font
+        // registry is already poisoned; text then falls back to nothing, not a panic.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// One curve of a chart.
+#[derive(Debug, Clone)]
+pub struct Curve<'a> {
+    /// The legend label.
+    pub label: &'a str,
+    /// The points (x, y).
+    pub points: &'a [(Real, Real)],
+    /// Drawn as markers instead of a line.
+    pub markers: bool,
+}
+
+fn plot_error(path: &Path, e: impl std::fmt::Display) -> Error {
+    Error::Io {
+        path: path.display().to_string(),
+        message: format!("plotting failed: {e}"),
+    }
+}
+
+/// Draws `curves` as a PNG line chart at `path` (written to a temporary file first, then
+/// renamed, so a reader never sees half a picture).
+pub fn line_chart(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    curves: &[Curve<'_>],
+) -> Result<()> {
+    register_font();
+    let finite = |v: &Real| v.is_finite();
+    let xs = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(|p| p.0))
+        .filter(finite);
+    let ys = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(|p| p.1))
+        .filter(finite);
+    let (x0, x1) = xs.fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), x| {
+        (a.min(x), b.max(x))
+    });
+    let (y0, y1) = ys.fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), y| {
+        (a.min(y), b.max(y))
+    });
+    if !(x0.is_finite() && y0.is_finite()) {
+        return Err(plot_error(path, "no finite data"));
+    }
+    let pad = 0.05 * (y1 - y0).max(1e-9);
+    let tmp = path.with_extension("tmp.png");
+    {
+        let root = BitMapBackend::new(&tmp, (1000, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| plot_error(path, e))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 26))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1.max(x0 + 1e-9), (y0 - pad)..(y1 + pad))
+            .map_err(|e| plot_error(path, e))?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(y_label)
+            .label_style(("sans-serif", 16))
+            .draw()
+            .map_err(|e| plot_error(path, e))?;
+        for (k, curve) in curves.iter().enumerate() {
+            let color = Palette99::pick(k).to_rgba();
+            let style = ShapeStyle::from(color).stroke_width(2);
+            let pts = curve
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.0.is_finite() && p.1.is_finite());
+            let series = if curve.markers {
+                chart.draw_series(pts.map(|p| Circle::new(p, 3, style)))
+            } else {
+                chart.draw_series(std::iter::once(PathElement::new(
+                    pts.collect::<Vec<_>>(),
+                    style,
+                )))
+            }
+            .map_err(|e| plot_error(path, e))?;
+            series.label(curve.label).legend(move |(x, y)| {
+                PathElement::new(
+                    vec![(x, y), (x + 20, y)],
+                    ShapeStyle::from(color).stroke_width(2),
+                )
+            });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 16))
+            .draw()
+            .map_err(|e| plot_error(path, e))?;
+        root.present().map_err(|e| plot_error(path, e))?;
+    }
+    std::fs::rename(&tmp, path).map_err(|e| Error::io(path, &e))
+}

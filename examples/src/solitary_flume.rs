@@ -1,0 +1,334 @@
+//! Paper case A (Lin et al. 2022, sec. 3, fig. 1, table 1): a solitary wave made by a
+//! Rayleigh piston travels down an empty flume and is measured by a free-surface gauge
+//! at x = 2 m, against the first-order (Green-Naghdi) solitary wave.
+//!
+//! The paper's flume is 12 m long, 0.2 m high, with still depth d0 = 0.143 m, waves of
+//! H/d = 0.1 and 0.4, 4 s simulated and dp/d0 = 0.014. Here the flume defaults to 5 m:
+//! the reflection from the far wall cannot reach the gauge inside the 4 s window. The
+//! wave's front (where eta = 0.002 H) runs 3.8/k ahead of its crest; for H/d = 0.4 the
+//! crest passes x = 2 m at 2.25 s, so the reflected front returns to the gauge at
+//! 2.25 - (3.8/k)/c + 2 (L - 2)/c, later than 4 s for L > 3.8 m; for H/d = 0.1 (crest at
+//! 3.28 s) L > 3.5 m suffices. The walls are 0.25 m high rather than 0.2 m so that the
+//! crest of H/d = 0.4 (0.200 m) does not touch their top; the flume is open, so the
+//! height changes nothing else.
+
+use crate::plots::{Curve, line_chart};
+use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::core::{BodyId, ParticleKind, Real, Result, Vector2};
+use sphwave::fluid::{EquationOfState, MolteniColagrossi2009, MonaghanArtificial, Tait};
+use sphwave::integrators::Symplectic;
+use sphwave::kernels::WendlandC2;
+use sphwave::wavemakers::theory::{crest_time, law_elevation};
+use sphwave::wavemakers::{Piston, Rayleigh, SolitaryLaw};
+use sphwave::{
+    FreeSurfaceGauge, GaugeRecorder, Parameters, Simulation, SimulationBuilder, SmoothingLength,
+    SoundSpeed,
+};
+use std::path::Path;
+
+/// The flume simulation: Wendland C2, Tait, artificial viscosity (alpha = 0.01) and the
+/// Molteni-Colagrossi diffusion of the paper (eq. 5), symplectic.
+pub type Flume =
+    Simulation<2, WendlandC2<2>, Tait, MonaghanArtificial, MolteniColagrossi2009, Symplectic>;
+
+/// The paddle's body id.
+pub const PADDLE: BodyId = BodyId(2);
+
+/// Case A's set-up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlumeCase {
+    /// Still depth d0 (m): 0.143.
+    pub depth: Real,
+    /// Wave height over depth, H/d: 0.1 or 0.4 in the paper.
+    pub ratio: Real,
+    /// Particle spacing over depth, dp/d0 (the paper's: 0.014).
+    pub dp_ratio: Real,
+    /// Flume length (m).
+    pub length: Real,
+    /// Wall height (m).
+    pub wall_height: Real,
+    /// Gauge position (m).
+    pub gauge_x: Real,
+    /// Simulated time (s).
+    pub t_end: Real,
+    /// Gauge sampling interval (s).
+    pub sample_interval: Real,
+    /// DualSPHysics's coefsound: c0 = coefsound sqrt(g d0).
+    pub coefsound: Real,
+    /// DualSPHysics's coefh: h = coefh sqrt(2) dp.
+    pub coefh: Real,
+    /// Wall and paddle thickness in particle layers.
+    pub wall_layers: usize,
+}
+
+impl Default for FlumeCase {
+    fn default() -> Self {
+        Self {
+            depth: 0.143,
+            ratio: 0.4,
+            dp_ratio: 0.05,
+            length: 5.0,
+            wall_height: 0.25,
+            gauge_x: 2.0,
+            t_end: 4.0,
+            sample_interval: 0.02,
+            coefsound: 20.0,
+            coefh: 1.0,
+            wall_layers: 2,
+        }
+    }
+}
+
+/// The measured wave at the gauge against theory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlumeResult {
+    /// The case.
+    pub case: FlumeCase,
+    /// (t, eta) at the gauge from SPH (m).
+    pub measured: Vec<(Real, Real)>,
+    /// (t, eta) from theory at the same times (m).
+    pub theory: Vec<(Real, Real)>,
+    /// Lin et al. (2022), eq. 19: L2 = sqrt(mean(((h_n - h_a) / h_a)^2)), h = d + eta.
+    pub l2: Real,
+    /// The largest measured elevation (m).
+    pub crest: Real,
+    /// When it passed (s), refined by a parabola through the three highest samples.
+    pub crest_time: Real,
+    /// When the theoretical crest passes (s).
+    pub theory_crest_time: Real,
+    /// The number of particles.
+    pub particles: usize,
+    /// Steps taken.
+    pub steps: u64,
+    /// Wall-clock time (s).
+    pub wall_time: Real,
+}
+
+impl FlumeCase {
+    /// The wave height H (m).
+    pub fn height(&self) -> Real {
+        self.ratio * self.depth
+    }
+
+    /// The particle spacing dp (m).
+    pub fn dp(&self) -> Real {
+        self.dp_ratio * self.depth
+    }
+
+    /// The paddle law.
+    pub fn law(&self) -> Result<Rayleigh> {
+        Rayleigh::new(self.height(), self.depth, 9.81)
+    }
+
+    /// The run's parameters.
+    pub fn parameters(&self) -> Parameters {
+        let mut p = Parameters::new(self.dp());
+        p.smoothing = SmoothingLength::Coefh(self.coefh);
+        p.sound_speed = SoundSpeed::Coefsound {
+            coefsound: self.coefsound,
+            depth: Some(self.depth),
+        };
+        p.alpha = 0.01;
+        p.delta = 0.1;
+        p
+    }
+
+    /// Builds the flume: fluid, bottom and far wall, and the piston (its face at x = 0).
+    pub fn build(&self) -> Result<Flume> {
+        let parameters = self.parameters();
+        let dp = self.dp();
+        let lattice = Lattice::new(dp)?;
+        let eos = Tait::new(
+            parameters.rho0,
+            parameters.reference_sound_speed(self.depth)?,
+        )?;
+        let g = parameters.gravity;
+        let thickness = self.wall_layers as Real * dp;
+        let mut particles = lattice.fluid_block(
+            Vector2::zeros(),
+            Vector2::new(self.length, self.depth),
+            self.depth,
+            g,
+            &eos,
+            BodyId(0),
+        )?;
+        // No wall on the left: the piston closes the flume there.
+        let faces = TankFaces {
+            lower: [false, true, true],
+            upper: [true, true, false],
+        };
+        let mut walls = lattice.tank_walls(
+            Vector2::new(-thickness, 0.0),
+            Vector2::new(self.length, self.wall_height),
+            self.wall_layers,
+            faces,
+            eos.reference_density(),
+            BodyId(1),
+        );
+        set_hydrostatic_density(&mut walls, &eos, g, self.depth)?;
+        let mut paddle = lattice.solid_box(
+            Vector2::new(-thickness, 0.0),
+            Vector2::new(0.0, self.wall_height),
+            ParticleKind::MovingBoundary,
+            eos.reference_density(),
+            PADDLE,
+        );
+        set_hydrostatic_density(&mut paddle, &eos, g, self.depth)?;
+        particles.append(&walls);
+        particles.append(&paddle);
+        let law = self.law()?;
+        let margin = thickness + 2.0 * dp;
+        SimulationBuilder::new(
+            particles,
+            parameters,
+            Vector2::new(-margin, -margin),
+            Vector2::new(self.length + margin, self.wall_height + 0.5),
+        )
+        .diffusion::<MolteniColagrossi2009>()
+        .motion(PADDLE, Box::new(Piston::new(law, 0.0)))
+        .build()
+    }
+
+    /// The theoretical elevation at the gauge at time `t`: the first-order profile with
+    /// the Rayleigh law's phase (paper eq. 14), the law's origin placed so that the
+    /// paddle face starts at x = 0.
+    pub fn theory(&self, law: &Rayleigh, t: Real) -> Real {
+        let origin = -law.position(-0.5 * law.duration());
+        law_elevation(law, 0.0, origin, self.gauge_x, t)
+    }
+
+    /// Runs the case, streaming the gauge to `out/gauge_Hd<ratio>.csv`.
+    pub fn run(&self, out: &Path) -> Result<FlumeResult> {
+        let start = std::time::Instant::now();
+        let mut sim = self.build()?;
+        let kernel = *sim.forces().kernel();
+        let dp = self.dp();
+        let tag = format!("Hd{:.2}", self.ratio);
+        let gauge = FreeSurfaceGauge::new(
+            Vector2::new(self.gauge_x, 0.0),
+            0.0,
+            self.wall_height,
+            dp / 4.0,
+        );
+        let mut recorder = GaugeRecorder::create(
+            out.join(format!("gauge_{tag}.csv")),
+            &["x2m"],
+            vec![gauge],
+            kernel,
+            self.sample_interval,
+        )?;
+        recorder.sample(0.0, &sim.state().particles)?;
+        sim.run_until(self.t_end, &mut recorder)?;
+        let law = self.law()?;
+        let measured: Vec<(Real, Real)> = recorder
+            .samples()
+            .iter()
+            .filter_map(|(t, v)| v[0].map(|z| (*t, z - self.depth)))
+            .collect();
+        let theory: Vec<(Real, Real)> = measured
+            .iter()
+            .map(|&(t, _)| (t, self.theory(&law, t)))
+            .collect();
+        let l2 = l2_error(self.depth, &measured, &theory);
+        let (crest_time, crest) = crest_of(&measured);
+        let origin = -law.position(-0.5 * law.duration());
+        Ok(FlumeResult {
+            case: *self,
+            l2,
+            crest,
+            crest_time,
+            theory_crest_time: crest_time_of(&law, origin, self.gauge_x),
+            particles: sim.state().len(),
+            steps: sim.state().step,
+            wall_time: start.elapsed().as_secs_f64(),
+            measured,
+            theory,
+        })
+    }
+}
+
+fn crest_time_of(law: &Rayleigh, origin: Real, x: Real) -> Real {
+    crest_time(law, 0.0, origin, x)
+}
+
+/// Lin et al. (2022), eq. 19: L2 = sqrt((1/N) sum_n ((h_n - h_a) / h_a)^2), where
+/// h = d + eta is the water depth at the gauge, over the samples of the series.
+pub fn l2_error(depth: Real, measured: &[(Real, Real)], theory: &[(Real, Real)]) -> Real {
+    let n = measured.len().min(theory.len());
+    if n == 0 {
+        return Real::NAN;
+    }
+    let sum: Real = measured
+        .iter()
+        .zip(theory)
+        .map(|(&(_, m), &(_, a))| {
+            let (hn, ha) = (depth + m, depth + a);
+            ((hn - ha) / ha).powi(2)
+        })
+        .sum();
+    (sum / n as Real).sqrt()
+}
+
+/// The highest sample of a series and its time, refined by the parabola through it and
+/// its two neighbours.
+pub fn crest_of(series: &[(Real, Real)]) -> (Real, Real) {
+    let Some((k, _)) = series
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.1.total_cmp(&b.1.1))
+    else {
+        return (Real::NAN, Real::NAN);
+    };
+    if k == 0 || k + 1 >= series.len() {
+        return series[k];
+    }
+    let ((t0, y0), (t1, y1), (t2, y2)) = (series[k - 1], series[k], series[k + 1]);
+    // Vertex of the parabola through three points.
+    let d0 = (y1 - y0) / (t1 - t0);
+    let d1 = (y2 - y1) / (t2 - t1);
+    let a = (d1 - d0) / (t2 - t0);
+    if a >= 0.0 {
+        return (t1, y1);
+    }
+    let b = d0 - a * (t0 + t1);
+    let tv = (-b / (2.0 * a)).clamp(t0, t2);
+    let yv = y1 + (tv - t1) * (d0 + a * (tv - t0));
+    (tv, yv.max(y1))
+}
+
+impl FlumeResult {
+    /// Writes the series (time, measured, theory) as CSV and a PNG plot into `out`.
+    pub fn write(&self, out: &Path) -> Result<()> {
+        let tag = format!("Hd{:.2}", self.case.ratio);
+        let csv_path = out.join(format!("case_a_{tag}.csv"));
+        let mut csv = sphwave::CsvSeries::create(&csv_path, &["eta_sph", "eta_theory"])?;
+        for (m, a) in self.measured.iter().zip(&self.theory) {
+            csv.push(m.0, &[Some(m.1), Some(a.1)])?;
+        }
+        let scaled = |s: &[(Real, Real)]| -> Vec<(Real, Real)> {
+            s.iter().map(|&(t, e)| (t, e / self.case.depth)).collect()
+        };
+        let (m, a) = (scaled(&self.measured), scaled(&self.theory));
+        line_chart(
+            &out.join(format!("case_a_{tag}.png")),
+            &format!(
+                "Solitary wave H/d = {:.2} at x = {} m, dp/d = {:.3}: L2 = {:.4}",
+                self.case.ratio, self.case.gauge_x, self.case.dp_ratio, self.l2
+            ),
+            "t (s)",
+            "eta / d",
+            &[
+                Curve {
+                    label: "SPH (sphwave)",
+                    points: &m,
+                    markers: false,
+                },
+                Curve {
+                    label: "first-order theory (paper eq. 14)",
+                    points: &a,
+                    markers: false,
+                },
+            ],
+        )
+    }
+}
