@@ -92,7 +92,8 @@ pub struct FlumeResult {
     pub l2: Real,
     /// The largest measured elevation (m).
     pub crest: Real,
-    /// When it passed (s), refined by a parabola through the three highest samples.
+    /// When the crest passed (s): the centre of the interval over which the measured
+    /// elevation exceeds half its maximum (see [`half_height_centre`]).
     pub crest_time: Real,
     /// When the theoretical crest passes (s).
     pub theory_crest_time: Real,
@@ -230,7 +231,8 @@ impl FlumeCase {
             .map(|&(t, _)| (t, self.theory(&law, t)))
             .collect();
         let l2 = l2_error(self.depth, &measured, &theory);
-        let (crest_time, crest) = crest_of(&measured);
+        let (_, crest) = crest_of(&measured);
+        let crest_time = half_height_centre(&measured);
         let origin = -law.position(-0.5 * law.duration());
         Ok(FlumeResult {
             case: *self,
@@ -267,6 +269,37 @@ pub fn l2_error(depth: Real, measured: &[(Real, Real)], theory: &[(Real, Real)])
         })
         .sum();
     (sum / n as Real).sqrt()
+}
+
+/// The time at the centre of the interval over which a series exceeds half its
+/// maximum, the up- and down-crossings interpolated linearly between samples.
+///
+/// For a symmetric pulse it is the crest's time; unlike the time of the highest sample
+/// it does not jump with the noise on a broad, flat crest (a wave of H/d = 0.1 at
+/// d/dp = 20 is two particles high). If the series ends above half height, the time of
+/// the highest sample is returned.
+pub fn half_height_centre(series: &[(Real, Real)]) -> Real {
+    let Some((k, &(tk, peak))) = series
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.1.total_cmp(&b.1.1))
+    else {
+        return Real::NAN;
+    };
+    let half = 0.5 * peak;
+    let crossing =
+        |a: (Real, Real), b: (Real, Real)| a.0 + (half - a.1) * (b.0 - a.0) / (b.1 - a.1);
+    let up = (1..=k)
+        .rev()
+        .find(|&i| series[i - 1].1 < half)
+        .map(|i| crossing(series[i - 1], series[i]));
+    let down = (k + 1..series.len())
+        .find(|&i| series[i].1 < half)
+        .map(|i| crossing(series[i - 1], series[i]));
+    match (up, down) {
+        (Some(u), Some(d)) => 0.5 * (u + d),
+        _ => tk,
+    }
 }
 
 /// The highest sample of a series and its time, refined by the parabola through it and
@@ -330,5 +363,38 @@ impl FlumeResult {
                 },
             ],
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pulse(centre: Real, width: Real) -> Vec<(Real, Real)> {
+        (0..400)
+            .map(|k| {
+                let t = k as Real * 0.01;
+                (t, 1.0 / ((t - centre) / width).cosh().powi(2))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn half_height_centre_finds_a_pulse() {
+        assert!((half_height_centre(&pulse(2.0, 0.3)) - 2.0).abs() < 1e-3);
+        // Noise on a flat crest moves the highest sample, not the centre.
+        let mut noisy = pulse(2.5, 0.6);
+        noisy[230].1 += 0.15;
+        assert!((half_height_centre(&noisy) - 2.5).abs() < 0.02);
+        assert!((crest_of(&noisy).0 - 2.3).abs() < 0.02);
+    }
+
+    #[test]
+    fn l2_is_zero_for_theory_and_grows_with_the_error() {
+        let a = pulse(2.0, 0.3);
+        assert_eq!(l2_error(1.0, &a, &a), 0.0);
+        let b: Vec<(Real, Real)> = a.iter().map(|&(t, e)| (t, 0.9 * e)).collect();
+        let c: Vec<(Real, Real)> = a.iter().map(|&(t, e)| (t, 0.8 * e)).collect();
+        assert!(l2_error(1.0, &b, &a) > 0.0 && l2_error(1.0, &c, &a) > 1.9 * l2_error(1.0, &b, &a));
     }
 }

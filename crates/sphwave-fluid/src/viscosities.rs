@@ -72,10 +72,9 @@ impl MonaghanArtificial {
 impl Viscosity for MonaghanArtificial {
     #[inline]
     fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
-        let vr = pair.v.dot(&pair.r);
-        if vr >= 0.0 {
-            return Vector::zeros();
-        }
+        // Only approaching pairs (v_ij . r_ij < 0) are damped: clamping v.r at zero makes
+        // mu, and the term, vanish for receding pairs without a branch in the pair loop.
+        let vr = pair.v.dot(&pair.r).min(0.0);
         let mu = self.h * vr * pair.inv_r2_eta2;
         let pi = -self.alpha * self.c0 * mu * 2.0 / (pair.rho_i + pair.rho_j);
         pair.r * (-pair.mass_j * pi * pair.grad_factor)

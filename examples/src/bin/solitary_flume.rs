@@ -58,7 +58,7 @@ fn main() -> Result<()> {
             let result = case.run(&args.out).with_context(|| format!("running H/d = {ratio}"))?;
             result.write(&args.out).context("writing the results")?;
             println!(
-                "  {} particles, {} steps, {:.1} s: L2 = {:.4}, crest {:.4} m (H = {:.4} m, {:+.1} %), crest at {:.3} s (theory {:.3} s, {:+.2} %)",
+                "  {} particles, {} steps, {:.1} s: L2 = {:.4}, crest {:.4} m (H = {:.4} m, {:+.1} %), crest (half-height centre) at {:.3} s (theory {:.3} s, {:+.2} %)",
                 result.particles,
                 result.steps,
                 result.wall_time,

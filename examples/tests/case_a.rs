@@ -1,0 +1,85 @@
+//! Paper case A at a CI-sized resolution (d/dp = 20): the Rayleigh piston makes the
+//! right solitary wave, and the gauge sees it.
+//!
+//! Bounds. At d/dp = 20 (H/dp = 8 for H/d = 0.4, 2 for 0.1) the paper's own error
+//! (L2 = 0.005 and 0.014 at d/dp = 71) is out of reach; what the test demands is that the
+//! wave is the theoretical one within the resolution's error, and that any broken piece
+//! fails: the crest within 10 % of H, its arrival within 3 % of theory, and an L2 that is
+//! a fraction of what a wrong wave gives. Each L2 bound is checked against the L2 of two
+//! wrong answers computed from theory itself: no wave at all (a paddle that does not
+//! move), and the right wave 10 % late (a wrong celerity or a mis-timed paddle).
+
+use sphwave::core::Real;
+use sphwave_examples::solitary_flume::{FlumeCase, half_height_centre, l2_error};
+
+fn case(ratio: Real, t_end: Real) -> FlumeCase {
+    FlumeCase {
+        ratio,
+        dp_ratio: 0.05,
+        // 4 m keeps the reflection from the gauge until after t_end (see FlumeCase).
+        length: 4.0,
+        t_end,
+        // c0 = 10 sqrt(g d) = 11.8 m/s, 30 times the largest flow speed of the H/d = 0.4
+        // wave (0.4 m/s), so Mach < 0.04; it halves the steps of coefsound 20.
+        coefsound: 10.0,
+        ..FlumeCase::default()
+    }
+}
+
+fn check(ratio: Real, t_end: Real, l2_bound: Real) {
+    let dir = tempfile::tempdir().unwrap();
+    let c = case(ratio, t_end);
+    let r = c.run(dir.path()).unwrap();
+    r.write(dir.path()).unwrap();
+    let h = c.height();
+    eprintln!(
+        "H/d = {ratio}: L2 {:.4}, crest {:.4} m vs H {h:.4} m, crest at {:.3} s vs {:.3} s",
+        r.l2, r.crest, r.crest_time, r.theory_crest_time
+    );
+    // The series streamed to disk parses and holds every sample.
+    let (_, rows) =
+        sphwave::read_csv_series(dir.path().join(format!("gauge_Hd{ratio:.2}.csv"))).unwrap();
+    assert_eq!(rows.len(), r.measured.len());
+    assert!(r.measured.len() as Real >= t_end / 0.02 - 1.0);
+    assert!(dir.path().join(format!("case_a_Hd{ratio:.2}.png")).exists());
+
+    assert!(
+        (r.crest / h - 1.0).abs() < 0.10,
+        "crest {} m against H = {h} m",
+        r.crest
+    );
+    // The theory's own half-height centre is its crest time: the estimator is unbiased.
+    assert!((half_height_centre(&r.theory) - r.theory_crest_time).abs() < 0.01);
+    assert!(
+        (r.crest_time / r.theory_crest_time - 1.0).abs() < 0.03,
+        "crest at {} s, theory {} s",
+        r.crest_time,
+        r.theory_crest_time
+    );
+
+    let flat: Vec<(Real, Real)> = r.theory.iter().map(|&(t, _)| (t, 0.0)).collect();
+    let law = c.law().unwrap();
+    let late: Vec<(Real, Real)> = r
+        .theory
+        .iter()
+        .map(|&(t, _)| (t, c.theory(&law, t / 1.1)))
+        .collect();
+    let l2_flat = l2_error(c.depth, &flat, &r.theory);
+    let l2_late = l2_error(c.depth, &late, &r.theory);
+    eprintln!("  wrong answers: no wave L2 {l2_flat:.4}, 10 % late L2 {l2_late:.4}");
+    assert!(
+        l2_bound < 0.5 * l2_flat.min(l2_late),
+        "the bound {l2_bound} would not catch a wrong wave"
+    );
+    assert!(r.l2 < l2_bound, "L2 = {} above {l2_bound}", r.l2);
+}
+
+#[test]
+fn solitary_wave_h_over_d_0_4() {
+    check(0.4, 3.0, 0.02);
+}
+
+#[test]
+fn solitary_wave_h_over_d_0_1() {
+    check(0.1, 4.0, 0.01);
+}
