@@ -50,5 +50,44 @@ fn neighbours(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, neighbours);
+/// One symplectic step (two rate evaluations, the updates and the exclusion check) of
+/// DualSPHysics's dam break (CaseDambreakVal2D geometry) at about 2 x 10^4 and 10^5
+/// particles, and of its 3D extrusion: the solver's cost per particle-step.
+fn steps(c: &mut Criterion) {
+    use sphwave_examples::dam_break::DamBreakCase;
+    let mut group = c.benchmark_group("step");
+    group.sample_size(10);
+    for dp in [0.01, 0.0045] {
+        let case = DamBreakCase {
+            dp,
+            ..DamBreakCase::default()
+        };
+        let mut sim = case.build().unwrap();
+        // Start from a flowing state rather than from rest.
+        for _ in 0..20 {
+            sim.step().unwrap();
+        }
+        let n = sim.state().len();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(BenchmarkId::new("dam-break-2d", n), |b| {
+            b.iter(|| black_box(sim.step().unwrap()))
+        });
+    }
+    let case = DamBreakCase {
+        dp: 0.02,
+        ..DamBreakCase::default()
+    };
+    let mut sim = case.build_in::<3>(0.4).unwrap();
+    for _ in 0..20 {
+        sim.step().unwrap();
+    }
+    let n = sim.state().len();
+    group.throughput(Throughput::Elements(n as u64));
+    group.bench_function(BenchmarkId::new("dam-break-3d", n), |b| {
+        b.iter(|| black_box(sim.step().unwrap()))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, neighbours, steps);
 criterion_main!(benches);

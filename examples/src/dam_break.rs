@@ -7,7 +7,7 @@
 //! diffusion delta = 0.1, coefsound 20, CFL 0.2, symplectic, 0.5 s simulated.
 
 use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
-use sphwave::core::{BodyId, Real, Result, Vector2};
+use sphwave::core::{BodyId, Real, Result, Vector};
 use sphwave::fluid::{EquationOfState, Fourtakas2019, MonaghanArtificial, Tait};
 use sphwave::integrators::Symplectic;
 use sphwave::kernels::WendlandC2;
@@ -15,8 +15,8 @@ use sphwave::{Parameters, Simulation, SimulationBuilder, SmoothingLength, SoundS
 
 /// The dam-break simulation type: Wendland C2, Tait, artificial viscosity, Fourtakas
 /// diffusion, symplectic.
-pub type DamBreak =
-    Simulation<2, WendlandC2<2>, Tait, MonaghanArtificial, Fourtakas2019, Symplectic>;
+pub type DamBreak<const D: usize = 2> =
+    Simulation<D, WendlandC2<D>, Tait, MonaghanArtificial, Fourtakas2019, Symplectic>;
 
 /// The case's geometry and resolution.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,24 +63,30 @@ impl DamBreakCase {
         p
     }
 
-    /// Builds the simulation.
+    /// Builds the 2D simulation.
     pub fn build(&self) -> Result<DamBreak> {
+        self.build_in::<2>(0.0)
+    }
+
+    /// Builds the case in `D` dimensions; in 3D the column and the tank are `span` metres
+    /// wide along y (with walls on both sides).
+    pub fn build_in<const D: usize>(&self, span: Real) -> Result<DamBreak<D>> {
         let parameters = self.parameters();
         let lattice = Lattice::new(self.dp)?;
         let c0 = parameters.reference_sound_speed(self.column_height)?;
         let eos = Tait::new(parameters.rho0, c0)?;
         let g = parameters.gravity;
         let mut particles = lattice.fluid_block(
-            Vector2::zeros(),
-            Vector2::new(self.column_width, self.column_height),
+            corner::<D>(0.0, 0.0, 0.0),
+            corner::<D>(self.column_width, span, self.column_height),
             self.column_height,
             g,
             &eos,
             BodyId(0),
         )?;
         let mut walls = lattice.tank_walls(
-            Vector2::zeros(),
-            Vector2::new(self.tank_length, self.tank_height),
+            corner::<D>(0.0, 0.0, 0.0),
+            corner::<D>(self.tank_length, span, self.tank_height),
             self.wall_layers,
             TankFaces::open_top(),
             eos.reference_density(),
@@ -92,9 +98,24 @@ impl DamBreakCase {
         SimulationBuilder::new(
             particles,
             parameters,
-            Vector2::new(-margin, -margin),
-            Vector2::new(self.tank_length + margin, self.tank_height + 1.0),
+            corner::<D>(-margin, -margin, -margin),
+            corner::<D>(
+                self.tank_length + margin,
+                span + margin,
+                self.tank_height + 1.0,
+            ),
         )
         .build()
     }
+}
+
+/// The point (x, z) in 2D, (x, y, z) in 3D.
+fn corner<const D: usize>(x: Real, y: Real, z: Real) -> Vector<D> {
+    let mut v = Vector::<D>::zeros();
+    v[0] = x;
+    if D == 3 {
+        v[1] = y;
+    }
+    v[D - 1] = z;
+    v
 }

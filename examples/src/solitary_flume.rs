@@ -41,7 +41,8 @@ pub struct FlumeCase {
     pub depth: Real,
     /// Wave height over depth, H/d: 0.1 or 0.4 in the paper.
     pub ratio: Real,
-    /// Particle spacing over depth, dp/d0 (the paper's: 0.014).
+    /// Particle spacing over depth, dp/d0 (the paper's: 0.014); rounded so that d0/dp is
+    /// a whole number (see [`FlumeCase::dp`]).
     pub dp_ratio: Real,
     /// Flume length (m).
     pub length: Real,
@@ -97,6 +98,9 @@ pub struct FlumeResult {
     pub crest_time: Real,
     /// When the theoretical crest passes (s).
     pub theory_crest_time: Real,
+    /// The measured celerity (m/s): 1 m over the time between the crests (half-height
+    /// centres) at gauge_x - 1 m and gauge_x.
+    pub celerity: Real,
     /// The number of particles.
     pub particles: usize,
     /// Steps taken.
@@ -111,9 +115,17 @@ impl FlumeCase {
         self.ratio * self.depth
     }
 
-    /// The particle spacing dp (m).
+    /// The number of particle layers in the still depth: 1 / dp_ratio, rounded.
+    pub fn layers_in_depth(&self) -> usize {
+        (1.0 / self.dp_ratio).round().max(1.0) as usize
+    }
+
+    /// The particle spacing dp (m): d0 over a whole number of layers, so that the lattice
+    /// fills the still depth exactly. Otherwise the still level would differ from d0 by up
+    /// to dp, an error that the L2 of eq. 19 reads as a wave (at dp/d0 = 0.07 the level
+    /// would be 0.1401 m, not 0.143 m, and L2 would be 0.02 with a perfect wave).
     pub fn dp(&self) -> Real {
-        self.dp_ratio * self.depth
+        self.depth / self.layers_in_depth() as Real
     }
 
     /// The paddle law.
@@ -198,34 +210,36 @@ impl FlumeCase {
         law_elevation(law, 0.0, origin, self.gauge_x, t)
     }
 
-    /// Runs the case, streaming the gauge to `out/gauge_Hd<ratio>.csv`.
+    /// Runs the case, streaming the gauges (at `gauge_x` and 1 m upstream, for the
+    /// celerity) to `out/gauge_Hd<ratio>.csv`.
     pub fn run(&self, out: &Path) -> Result<FlumeResult> {
         let start = std::time::Instant::now();
         let mut sim = self.build()?;
         let kernel = *sim.forces().kernel();
         let dp = self.dp();
         let tag = format!("Hd{:.2}", self.ratio);
-        let gauge = FreeSurfaceGauge::new(
-            Vector2::new(self.gauge_x, 0.0),
-            0.0,
-            self.wall_height,
-            dp / 4.0,
-        );
+        // The gauge of the paper at gauge_x, and one 1 m upstream for the celerity.
+        let upstream = self.gauge_x - 1.0;
+        let gauges = [self.gauge_x, upstream]
+            .map(|x| FreeSurfaceGauge::new(Vector2::new(x, 0.0), 0.0, self.wall_height, dp / 4.0));
         let mut recorder = GaugeRecorder::create(
             out.join(format!("gauge_{tag}.csv")),
-            &["x2m"],
-            vec![gauge],
+            &[&format!("x{}m", self.gauge_x), &format!("x{upstream}m")],
+            gauges.to_vec(),
             kernel,
             self.sample_interval,
         )?;
         recorder.sample(0.0, &sim.state().particles)?;
         sim.run_until(self.t_end, &mut recorder)?;
         let law = self.law()?;
-        let measured: Vec<(Real, Real)> = recorder
-            .samples()
-            .iter()
-            .filter_map(|(t, v)| v[0].map(|z| (*t, z - self.depth)))
-            .collect();
+        let series = |column: usize| -> Vec<(Real, Real)> {
+            recorder
+                .samples()
+                .iter()
+                .filter_map(|(t, v)| v[column].map(|z| (*t, z - self.depth)))
+                .collect()
+        };
+        let measured = series(0);
         let theory: Vec<(Real, Real)> = measured
             .iter()
             .map(|&(t, _)| (t, self.theory(&law, t)))
@@ -233,6 +247,7 @@ impl FlumeCase {
         let l2 = l2_error(self.depth, &measured, &theory);
         let (_, crest) = crest_of(&measured);
         let crest_time = half_height_centre(&measured);
+        let celerity = 1.0 / (crest_time - half_height_centre(&series(1)));
         let origin = -law.position(-0.5 * law.duration());
         Ok(FlumeResult {
             case: *self,
@@ -240,6 +255,7 @@ impl FlumeCase {
             crest,
             crest_time,
             theory_crest_time: crest_time_of(&law, origin, self.gauge_x),
+            celerity,
             particles: sim.state().len(),
             steps: sim.state().step,
             wall_time: start.elapsed().as_secs_f64(),
@@ -346,7 +362,10 @@ impl FlumeResult {
             &out.join(format!("case_a_{tag}.png")),
             &format!(
                 "Solitary wave H/d = {:.2} at x = {} m, dp/d = {:.3}: L2 = {:.4}",
-                self.case.ratio, self.case.gauge_x, self.case.dp_ratio, self.l2
+                self.case.ratio,
+                self.case.gauge_x,
+                1.0 / self.case.layers_in_depth() as Real,
+                self.l2
             ),
             "t (s)",
             "eta / d",

@@ -8,7 +8,8 @@ use sphwave_core::{Real, Vector};
 const CHUNK: usize = 1024;
 
 /// The neighbours of every particle within `radius + skin` of it at the last build, in
-/// compressed rows (CSR), in the grid's fixed visiting order.
+/// the grid's fixed visiting order, stored as rows of a fixed stride (the longest row),
+/// so that rebuilding allocates nothing once the storage has grown to size.
 ///
 /// While no particle has moved more than `skin / 2` since the build (the rule that
 /// [`CellGrid::is_valid_for`] checks), two particles now closer than `radius` were closer
@@ -18,7 +19,7 @@ const CHUNK: usize = 1024;
 /// candidates (in 2D, pi (2.2 h)^2 against 9 (2.2 h)^2).
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourList {
-    offsets: Vec<usize>,
+    stride: usize,
     indices: Vec<u32>,
     counts: Vec<u32>,
     radius: Real,
@@ -32,8 +33,7 @@ impl NeighbourList {
 
     /// Rebuilds the lists from `grid` (just built) for neighbours closer than
     /// `grid.radius() + grid.skin()` at the grid's build positions. Two parallel passes
-    /// (count, then fill), so the result does not depend on the thread count; allocates
-    /// only when the lists grow.
+    /// (count, then fill), so the result does not depend on the thread count.
     pub fn rebuild<const D: usize>(&mut self, grid: &CellGrid<D>) {
         let n = grid.len();
         let cutoff = grid.radius() + grid.skin();
@@ -59,24 +59,12 @@ impl NeighbourList {
                 within(k, &mut |_| c += 1);
                 *count = c;
             });
-        self.offsets.resize(n + 1, 0);
-        self.offsets[0] = 0;
-        for k in 0..n {
-            self.offsets[k + 1] = self.offsets[k] + self.counts[k] as usize;
-        }
-        self.indices.resize(self.offsets[n], 0);
-        let offsets = &self.offsets;
-        // Split the flat index array into one slice per particle, then fill in parallel.
-        let mut rows: Vec<&mut [u32]> = Vec::with_capacity(n);
-        let mut rest: &mut [u32] = &mut self.indices;
-        for k in 0..n {
-            let (row, tail) = rest.split_at_mut(offsets[k + 1] - offsets[k]);
-            rows.push(row);
-            rest = tail;
-        }
-        rows.par_iter_mut()
+        self.stride = self.counts.par_iter().copied().max().unwrap_or(0).max(1) as usize;
+        self.indices.resize(n * self.stride, 0);
+        self.indices
+            .par_chunks_mut(self.stride)
             .enumerate()
-            .with_min_len(CHUNK)
+            .with_min_len(CHUNK / 8)
             .for_each(|(k, row)| {
                 let mut m = 0;
                 within(k, &mut |j| {
@@ -100,12 +88,18 @@ impl NeighbourList {
     /// The stored candidates of particle `k` (within radius + skin at the build).
     #[inline]
     pub fn candidates(&self, k: usize) -> &[u32] {
-        &self.indices[self.offsets[k]..self.offsets[k + 1]]
+        let start = k * self.stride;
+        &self.indices[start..start + self.counts[k] as usize]
     }
 
     /// The total number of stored pairs.
     pub fn pairs(&self) -> usize {
-        self.indices.len()
+        self.counts.iter().map(|&c| c as usize).sum()
+    }
+
+    /// The longest row: the most neighbours within radius + skin of any particle.
+    pub fn stride(&self) -> usize {
+        self.stride
     }
 
     /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of particle `k`

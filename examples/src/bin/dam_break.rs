@@ -1,9 +1,11 @@
-//! The DualSPHysics dam-break benchmark: runs CaseDambreakVal2D and prints the particle
-//! count, steps, wall time and particle-steps per second.
+//! The DualSPHysics dam-break benchmark: runs CaseDambreakVal2D (or its 3D extrusion) and
+//! prints the particle count, steps, wall time, particle-steps per second and peak memory.
 
 use anyhow::{Context, Result};
 use clap::Parser;
 use sphwave::core::ParticleKind;
+use sphwave::kernels::Kernel;
+use sphwave::{Simulation, fluid, integrators};
 use sphwave_examples::dam_break::DamBreakCase;
 use std::time::Instant;
 
@@ -17,9 +19,18 @@ struct Args {
     /// Simulated time (s).
     #[arg(long, default_value_t = 0.5, help_heading = "Case")]
     t_end: f64,
+    /// Stop after this many steps instead (for scaling runs).
+    #[arg(long, help_heading = "Case")]
+    steps: Option<u64>,
     /// Wall thickness in particle layers.
     #[arg(long, default_value_t = 1, help_heading = "Case")]
     layers: usize,
+    /// Dimension: 2, or 3 for the case extruded along y.
+    #[arg(long, default_value_t = 2, help_heading = "Case")]
+    dim: usize,
+    /// The 3D case's width along y (m).
+    #[arg(long, default_value_t = 0.2, help_heading = "Case")]
+    span: f64,
     /// Number of threads (0: all cores).
     #[arg(long, default_value_t = 0, help_heading = "Run")]
     threads: usize,
@@ -31,23 +42,49 @@ fn main() -> Result<()> {
         .num_threads(args.threads)
         .build()
         .context("creating the thread pool")?;
-    pool.install(|| run(&args))
+    pool.install(|| {
+        let case = DamBreakCase {
+            dp: args.dp,
+            wall_layers: args.layers,
+            ..DamBreakCase::default()
+        };
+        match args.dim {
+            2 => run(&args, case.build().context("building the dam-break case")?),
+            3 => run(
+                &args,
+                case.build_in::<3>(args.span)
+                    .context("building the 3D dam-break case")?,
+            ),
+            d => anyhow::bail!("--dim must be 2 or 3, not {d}"),
+        }
+    })
 }
 
-fn run(args: &Args) -> Result<()> {
-    let case = DamBreakCase {
-        dp: args.dp,
-        wall_layers: args.layers,
-        ..DamBreakCase::default()
-    };
-    let mut sim = case.build().context("building the dam-break case")?;
+/// The peak resident memory of this process (VmHWM), in bytes, where Linux tells it.
+fn peak_memory() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+type Case<const D: usize, K> = Simulation<
+    D,
+    K,
+    fluid::Tait,
+    fluid::MonaghanArtificial,
+    fluid::Fourtakas2019,
+    integrators::Symplectic,
+>;
+
+fn run<const D: usize, K: Kernel<D>>(args: &Args, mut sim: Case<D, K>) -> Result<()> {
     let p = &sim.state().particles;
     let (n, fluid) = (p.len(), p.count_kind(ParticleKind::Fluid));
     let d = sim.derived();
     println!(
-        "dam-break: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {} threads",
+        "dam-break {D}D: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {} threads",
         n - fluid,
-        case.dp,
+        args.dp,
         d.h,
         d.c0,
         rayon::current_num_threads()
@@ -55,7 +92,11 @@ fn run(args: &Args) -> Result<()> {
     let start = Instant::now();
     let mut particle_steps: u64 = 0;
     let mut next_report = 0.1;
-    while sim.time() < args.t_end {
+    let done = |sim: &Case<D, K>| match args.steps {
+        Some(s) => sim.state().step >= s,
+        None => sim.time() >= args.t_end,
+    };
+    while !done(&sim) {
         let report = sim.step().context("stepping the dam break")?;
         particle_steps += sim.state().len() as u64;
         if report.time >= next_report {
@@ -68,12 +109,25 @@ fn run(args: &Args) -> Result<()> {
     }
     let wall = start.elapsed().as_secs_f64();
     let steps = sim.state().step;
+    let rate = particle_steps as f64 / wall;
     println!(
-        "steps: {steps}, wall time: {wall:.2} s, particle-steps/s: {:.3e} ({:.2} x DualSPHysics's 1.49e6), grid rebuilds: {}, excluded: {}",
-        particle_steps as f64 / wall,
-        particle_steps as f64 / wall / 1.49e6,
+        "steps: {steps}, wall time: {wall:.2} s, particle-steps/s: {rate:.3e} ({:.2} x DualSPHysics's 1.49e6), grid rebuilds: {}, excluded: {}",
+        rate / 1.49e6,
         sim.forces().rebuilds(),
         sim.exclusions().total()
     );
+    let pairs = sim.forces().neighbour_list().pairs();
+    match peak_memory() {
+        Some(bytes) => println!(
+            "neighbours per particle (within 2h + skin): {:.1}, peak memory: {:.1} MB, {:.0} bytes per particle",
+            pairs as f64 / n as f64,
+            bytes as f64 / 1e6,
+            bytes as f64 / n as f64
+        ),
+        None => println!(
+            "neighbours per particle (within 2h + skin): {:.1}",
+            pairs as f64 / n as f64
+        ),
+    }
     Ok(())
 }

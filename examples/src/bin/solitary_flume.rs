@@ -3,6 +3,7 @@
 
 use anyhow::{Context, Result};
 use clap::Parser;
+use sphwave::wavemakers::SolitaryLaw;
 use sphwave_examples::solitary_flume::FlumeCase;
 use std::path::PathBuf;
 
@@ -54,9 +55,23 @@ fn main() -> Result<()> {
                 coefh: args.coefh,
                 ..FlumeCase::default()
             };
-            println!("case A: H/d = {ratio}, dp/d = {}, flume {} m, {} s ...", args.dp_ratio, args.length, args.t_end);
+            println!(
+                "case A: H/d = {ratio}, d/dp = {} (dp = {:.5} m), flume {} m, {} s ...",
+                case.layers_in_depth(),
+                case.dp(),
+                args.length,
+                args.t_end
+            );
             let result = case.run(&args.out).with_context(|| format!("running H/d = {ratio}"))?;
             result.write(&args.out).context("writing the results")?;
+            let grimshaw = sphwave::wavemakers::theory::Grimshaw1971::new(case.height(), case.depth, 9.81);
+            println!(
+                "  celerity {:.4} m/s (first-order theory {:.4} m/s, {:+.2} %; Grimshaw 1971 {:.4} m/s)",
+                result.celerity,
+                case.law()?.celerity(),
+                100.0 * (result.celerity / case.law()?.celerity() - 1.0),
+                grimshaw.c
+            );
             println!(
                 "  {} particles, {} steps, {:.1} s: L2 = {:.4}, crest {:.4} m (H = {:.4} m, {:+.1} %), crest (half-height centre) at {:.3} s (theory {:.3} s, {:+.2} %)",
                 result.particles,
