@@ -1,6 +1,9 @@
 //! Placing particles on the dp lattice.
 
-use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
+use sphwave_core::{
+    BodyId, Error, ParticleKind, Particles, Real, Result, Vector, require_non_negative,
+    require_positive,
+};
 use sphwave_fluid::EquationOfState;
 
 /// The faces of a tank that carry walls, per axis (x, then y in 3D, then z last).
@@ -56,13 +59,7 @@ impl Lattice {
 
     /// The lattice of spacing `dp` whose cells start at `origin` on every axis.
     pub fn with_origin(dp: Real, origin: Real) -> Result<Self> {
-        if !(dp.is_finite() && dp > 0.0) {
-            return Err(Error::InvalidParameter {
-                name: "dp",
-                value: dp,
-                reason: "the particle spacing must be positive and finite",
-            });
-        }
+        require_positive("dp", dp)?;
         if !origin.is_finite() {
             return Err(Error::InvalidParameter {
                 name: "origin",
@@ -218,13 +215,7 @@ pub fn set_hydrostatic_density<const D: usize, E: EquationOfState>(
     g: Real,
     level: Real,
 ) -> Result<()> {
-    if !(g.is_finite() && g >= 0.0) {
-        return Err(Error::InvalidParameter {
-            name: "g",
-            value: g,
-            reason: "gravity must be zero or positive and finite",
-        });
-    }
+    require_non_negative("g", g)?;
     let rho0 = eos.reference_density();
     for i in 0..particles.len() {
         let z = particles.position[i][D - 1];

@@ -19,11 +19,13 @@
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod checks;
 mod dimensions;
 mod errors;
 mod particles;
 mod permutations;
 
+pub use checks::{require_non_negative, require_positive};
 pub use dimensions::{Real, Vector, Vector2, Vector3, assert_supported_dimension};
 pub use errors::{Error, Result};
 pub use particles::{BodyId, ParticleKind, Particles, retain_by_mask};

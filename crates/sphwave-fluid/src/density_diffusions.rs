@@ -4,7 +4,7 @@
 //! (its other variants switch the term off near walls); the loop driver enforces that.
 
 use crate::{EquationOfState, PairState, Tait};
-use sphwave_core::{Error, Real, Result};
+use sphwave_core::{Real, Result, require_non_negative, require_positive};
 
 /// A density diffusion pair term: its contribution to drho_i/dt from neighbour j.
 pub trait DensityDiffusion: Copy + Send + Sync + std::fmt::Debug {
@@ -21,30 +21,6 @@ impl DensityDiffusion for NoDiffusion {
     #[inline]
     fn density_rate<const D: usize>(&self, _pair: &PairState<D>, _dz: Real) -> Real {
         0.0
-    }
-}
-
-fn check_delta(delta: Real) -> Result<Real> {
-    if delta.is_finite() && delta >= 0.0 {
-        Ok(delta)
-    } else {
-        Err(Error::InvalidParameter {
-            name: "delta",
-            value: delta,
-            reason: "the diffusion coefficient must be zero or positive and finite",
-        })
-    }
-}
-
-fn check_positive(name: &'static str, value: Real) -> Result<Real> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value,
-            reason: "must be positive and finite",
-        })
     }
 }
 
@@ -67,9 +43,9 @@ impl MolteniColagrossi2009 {
     /// The term with coefficient `delta` (0.1 in the paper), smoothing length `h` and
     /// sound speed `c0`.
     pub fn new(delta: Real, h: Real, c0: Real) -> Result<Self> {
-        let delta = check_delta(delta)?;
-        let h = check_positive("h", h)?;
-        let c0 = check_positive("c0", c0)?;
+        let delta = require_non_negative("delta", delta)?;
+        let h = require_positive("h", h)?;
+        let c0 = require_positive("c0", c0)?;
         Ok(Self {
             coefficient: 2.0 * delta * h * c0,
         })
@@ -118,15 +94,9 @@ impl Fourtakas2019 {
     /// `h`, gravity `g` (> 0, m/s^2) and the Tait equation of the fluid (which gives c0,
     /// rho0, B and gamma).
     pub fn new(delta: Real, h: Real, g: Real, eos: &Tait) -> Result<Self> {
-        let delta = check_delta(delta)?;
-        let h = check_positive("h", h)?;
-        if !(g.is_finite() && g >= 0.0) {
-            return Err(Error::InvalidParameter {
-                name: "g",
-                value: g,
-                reason: "gravity must be zero or positive and finite",
-            });
-        }
+        let delta = require_non_negative("delta", delta)?;
+        let h = require_positive("h", h)?;
+        require_non_negative("g", g)?;
         let rho0 = eos.reference_density();
         let inv_gamma = 1.0 / eos.gamma();
         let mut series = [0.0; 6];

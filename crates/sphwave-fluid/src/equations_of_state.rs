@@ -1,6 +1,6 @@
 //! Equations of state: pressure as a function of density.
 
-use sphwave_core::{Error, Real, Result};
+use sphwave_core::{Error, Real, Result, require_positive};
 
 /// A barotropic equation of state P(rho) of a weakly compressible fluid.
 pub trait EquationOfState: Copy + Send + Sync + std::fmt::Debug {
@@ -32,18 +32,6 @@ pub trait EquationOfState: Copy + Send + Sync + std::fmt::Debug {
     }
 }
 
-fn positive(name: &'static str, value: Real) -> Result<Real> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value,
-            reason: "must be positive and finite",
-        })
-    }
-}
-
 /// The Tait (Cole 1948; Batchelor 1967) equation of state used by the paper.
 ///
 /// Lin et al. (2022), eq. 9 (after Monaghan 1994): P = B [(rho/rho0)^gamma - 1] with
@@ -70,8 +58,8 @@ impl Tait {
 
     /// A Tait equation with polytropic exponent `gamma` (>= 1).
     pub fn with_gamma(rho0: Real, c0: Real, gamma: Real) -> Result<Self> {
-        let rho0 = positive("rho0", rho0)?;
-        let c0 = positive("c0", c0)?;
+        let rho0 = require_positive("rho0", rho0)?;
+        let c0 = require_positive("c0", c0)?;
         if !(gamma.is_finite() && gamma >= 1.0) {
             return Err(Error::InvalidParameter {
                 name: "gamma",
@@ -154,8 +142,8 @@ impl LinearEos {
     /// The linear equation for reference density `rho0` and sound speed `c0`.
     pub fn new(rho0: Real, c0: Real) -> Result<Self> {
         Ok(Self {
-            rho0: positive("rho0", rho0)?,
-            c0: positive("c0", c0)?,
+            rho0: require_positive("rho0", rho0)?,
+            c0: require_positive("c0", c0)?,
         })
     }
 }

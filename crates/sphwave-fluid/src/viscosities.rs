@@ -1,28 +1,12 @@
 //! Viscosity models: the viscous part of the momentum equation for one pair.
 
 use crate::PairState;
-use sphwave_core::{Error, Real, Result, Vector};
+use sphwave_core::{Real, Result, Vector, require_non_negative, require_positive};
 
 /// A viscous pair term: the acceleration of particle i due to neighbour j.
 pub trait Viscosity: Copy + Send + Sync + std::fmt::Debug {
     /// The viscous acceleration of i due to j.
     fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D>;
-}
-
-fn check(name: &'static str, value: Real, allow_zero: bool) -> Result<Real> {
-    if value.is_finite() && (value > 0.0 || (allow_zero && value == 0.0)) {
-        Ok(value)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value,
-            reason: if allow_zero {
-                "must be zero or positive and finite"
-            } else {
-                "must be positive and finite"
-            },
-        })
-    }
 }
 
 /// Monaghan's artificial viscosity.
@@ -55,10 +39,10 @@ impl MonaghanArtificial {
     /// Artificial viscosity with coefficient `alpha`, sound speed `c0` and smoothing
     /// length `h`.
     pub fn new(alpha: Real, c0: Real, h: Real) -> Result<Self> {
-        let h = check("h", h, false)?;
+        let h = require_positive("h", h)?;
         Ok(Self {
-            alpha: check("alpha", alpha, true)?,
-            c0: check("c0", c0, false)?,
+            alpha: require_non_negative("alpha", alpha)?,
+            c0: require_positive("c0", c0)?,
             h,
         })
     }
@@ -93,9 +77,9 @@ pub struct Laminar {
 impl Laminar {
     /// Laminar viscosity with kinematic viscosity `nu` (m^2/s) and smoothing length `h`.
     pub fn new(nu: Real, h: Real) -> Result<Self> {
-        check("h", h, false)?;
+        require_positive("h", h)?;
         Ok(Self {
-            nu: check("nu", nu, true)?,
+            nu: require_non_negative("nu", nu)?,
         })
     }
 }

@@ -1,7 +1,7 @@
 //! The variable time step.
 
 use crate::Rates;
-use sphwave_core::{Error, Real, Result};
+use sphwave_core::{Error, Real, Result, require_positive};
 
 /// The variable time step of Monaghan & Kos (1999), J. Waterw. Port Coast. Ocean Eng.
 /// 125(3), eq. 18-19, as in DualSPHysics:
@@ -37,15 +37,8 @@ pub struct TimeStepControl {
 impl TimeStepControl {
     /// CFL 0.2 and dt_min = 0.05 h / c0, for smoothing length `h` and sound speed `c0`.
     pub fn new(h: Real, c0: Real) -> Result<Self> {
-        for (name, value) in [("h", h), ("c0", c0)] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(Error::InvalidParameter {
-                    name,
-                    value,
-                    reason: "must be positive and finite",
-                });
-            }
-        }
+        require_positive("h", h)?;
+        require_positive("c0", c0)?;
         Ok(Self {
             cfl: 0.2,
             h,

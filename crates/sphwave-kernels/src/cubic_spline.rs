@@ -1,7 +1,7 @@
 //! The cubic B-spline kernel.
 
-use crate::{Kernel, check_smoothing_length};
-use sphwave_core::{Real, Result, assert_supported_dimension};
+use crate::Kernel;
+use sphwave_core::{Real, Result, assert_supported_dimension, require_positive};
 use std::f64::consts::PI;
 
 /// The cubic B-spline kernel of Monaghan & Lattanzio (1985), in the form of
@@ -33,7 +33,7 @@ impl<const D: usize> CubicSpline<D> {
     /// The kernel for smoothing length `h`; an error if `h` is not positive and finite.
     pub fn new(h: Real) -> Result<Self> {
         assert_supported_dimension::<D>();
-        let h = check_smoothing_length(h)?;
+        let h = require_positive("h", h)?;
         let alpha = match D {
             2 => 10.0 / (7.0 * PI * h * h),
             _ => 1.0 / (PI * h * h * h),

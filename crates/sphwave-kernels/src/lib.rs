@@ -23,7 +23,7 @@ mod wendland_c2;
 pub use cubic_spline::CubicSpline;
 pub use wendland_c2::WendlandC2;
 
-use sphwave_core::{Error, Real, Result, Vector};
+use sphwave_core::{Real, Vector};
 
 /// A radial SPH smoothing kernel in `D` dimensions with support radius 2h.
 ///
@@ -57,18 +57,5 @@ pub trait Kernel<const D: usize>: Copy + Send + Sync + std::fmt::Debug {
     #[inline]
     fn gradient(&self, r: &Vector<D>) -> Vector<D> {
         r * self.gradient_factor(r.norm())
-    }
-}
-
-/// Checks a smoothing length: positive and finite.
-pub(crate) fn check_smoothing_length(h: Real) -> Result<Real> {
-    if h.is_finite() && h > 0.0 {
-        Ok(h)
-    } else {
-        Err(Error::InvalidParameter {
-            name: "h",
-            value: h,
-            reason: "the smoothing length must be positive and finite",
-        })
     }
 }

@@ -1,7 +1,7 @@
 //! The Wendland C2 kernel.
 
-use crate::{Kernel, check_smoothing_length};
-use sphwave_core::{Real, Result, assert_supported_dimension};
+use crate::Kernel;
+use sphwave_core::{Real, Result, assert_supported_dimension, require_positive};
 use std::f64::consts::PI;
 
 /// The Wendland (1995) C2 kernel, the paper's "quintic" kernel.
@@ -32,7 +32,7 @@ impl<const D: usize> WendlandC2<D> {
     /// The kernel for smoothing length `h`; an error if `h` is not positive and finite.
     pub fn new(h: Real) -> Result<Self> {
         assert_supported_dimension::<D>();
-        let h = check_smoothing_length(h)?;
+        let h = require_positive("h", h)?;
         let alpha = match D {
             2 => 7.0 / (4.0 * PI * h * h),
             _ => 21.0 / (16.0 * PI * h * h * h),

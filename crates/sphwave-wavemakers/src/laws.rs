@@ -1,6 +1,6 @@
 //! Solitary-wave paddle laws.
 
-use sphwave_core::{Error, Real, Result};
+use sphwave_core::{Error, Real, Result, require_positive};
 
 /// The truncation of every law's stroke: the wave is generated where
 /// eta > 0.002 H, i.e. over |k (x - c t)| < 3.8 (sech^2(3.8) = 0.002).
@@ -28,13 +28,7 @@ pub trait SolitaryLaw: Copy + Send + Sync + std::fmt::Debug {
 
 fn check(h: Real, d: Real, g: Real) -> Result<()> {
     for (name, value) in [("H", h), ("d", d), ("g", g)] {
-        if !(value.is_finite() && value > 0.0) {
-            return Err(Error::InvalidParameter {
-                name,
-                value,
-                reason: "must be positive and finite",
-            });
-        }
+        require_positive(name, value)?;
     }
     if h / d > 0.78 {
         return Err(Error::InvalidParameter {
@@ -100,37 +94,37 @@ impl Rayleigh {
     }
 }
 
+/// The accessors shared by the three laws, which store their parameters in fields of
+/// the same names.
+macro_rules! stored_parameters {
+    () => {
+        fn height(&self) -> Real {
+            self.h
+        }
+        fn depth(&self) -> Real {
+            self.d
+        }
+        fn wavenumber(&self) -> Real {
+            self.k
+        }
+        fn celerity(&self) -> Real {
+            self.c
+        }
+        fn stroke(&self) -> Real {
+            self.stroke
+        }
+        fn duration(&self) -> Real {
+            self.duration
+        }
+    };
+}
+
 fn check_cd(cd: Real) -> Result<()> {
-    if cd.is_finite() && cd > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::InvalidParameter {
-            name: "duration coefficient",
-            value: cd,
-            reason: "must be positive and finite",
-        })
-    }
+    require_positive("duration coefficient", cd).map(|_| ())
 }
 
 impl SolitaryLaw for Rayleigh {
-    fn height(&self) -> Real {
-        self.h
-    }
-    fn depth(&self) -> Real {
-        self.d
-    }
-    fn wavenumber(&self) -> Real {
-        self.k
-    }
-    fn celerity(&self) -> Real {
-        self.c
-    }
-    fn stroke(&self) -> Real {
-        self.stroke
-    }
-    fn duration(&self) -> Real {
-        self.duration
-    }
+    stored_parameters!();
     fn position(&self, tau: Real) -> Real {
         let th = (self.k * self.c * tau).tanh();
         let sech2 = 1.0 - th * th;
@@ -218,24 +212,7 @@ impl Goring1978 {
 }
 
 impl SolitaryLaw for Goring1978 {
-    fn height(&self) -> Real {
-        self.h
-    }
-    fn depth(&self) -> Real {
-        self.d
-    }
-    fn wavenumber(&self) -> Real {
-        self.k
-    }
-    fn celerity(&self) -> Real {
-        self.c
-    }
-    fn stroke(&self) -> Real {
-        self.stroke
-    }
-    fn duration(&self) -> Real {
-        self.duration
-    }
+    stored_parameters!();
     fn position(&self, tau: Real) -> Real {
         0.5 * self.stroke + self.xi(tau)
     }
@@ -289,24 +266,7 @@ impl KdV {
 }
 
 impl SolitaryLaw for KdV {
-    fn height(&self) -> Real {
-        self.h
-    }
-    fn depth(&self) -> Real {
-        self.d
-    }
-    fn wavenumber(&self) -> Real {
-        self.k
-    }
-    fn celerity(&self) -> Real {
-        self.c
-    }
-    fn stroke(&self) -> Real {
-        self.stroke
-    }
-    fn duration(&self) -> Real {
-        self.duration
-    }
+    stored_parameters!();
     fn position(&self, tau: Real) -> Real {
         0.5 * self.stroke * (1.0 + (self.k * self.c * tau).tanh())
     }

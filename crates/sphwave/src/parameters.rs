@@ -1,6 +1,6 @@
 //! The physical and numerical parameters of a run.
 
-use sphwave_core::{Error, Real, Result};
+use sphwave_core::{Error, Real, Result, require_non_negative, require_positive};
 
 /// How the smoothing length h follows from the particle spacing dp.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,26 +88,26 @@ impl Parameters {
             SmoothingLength::Hdp(x) => x * self.dp,
             SmoothingLength::Given(h) => h,
         };
-        positive("h", h)
+        require_positive("h", h)
     }
 
     /// The reference sound speed, given the fluid's own still-water depth.
     pub fn reference_sound_speed(&self, fluid_depth: Real) -> Result<Real> {
         let c0 = match self.sound_speed {
             SoundSpeed::Coefsound { coefsound, depth } => {
-                let d = positive("depth", depth.unwrap_or(fluid_depth))?;
-                positive("coefsound", coefsound)? * (self.gravity * d).sqrt()
+                let d = require_positive("depth", depth.unwrap_or(fluid_depth))?;
+                require_positive("coefsound", coefsound)? * (self.gravity * d).sqrt()
             }
             SoundSpeed::Given(c0) => c0,
         };
-        positive("c0", c0)
+        require_positive("c0", c0)
     }
 
     /// Checks every field.
     pub fn validate(&self) -> Result<()> {
-        positive("dp", self.dp)?;
-        positive("rho0", self.rho0)?;
-        non_negative("gravity", self.gravity)?;
+        require_positive("dp", self.dp)?;
+        require_positive("rho0", self.rho0)?;
+        require_non_negative("gravity", self.gravity)?;
         if !(self.cfl.is_finite() && self.cfl > 0.0 && self.cfl <= 1.0) {
             return Err(Error::InvalidParameter {
                 name: "cfl",
@@ -115,10 +115,10 @@ impl Parameters {
                 reason: "the Courant number must be in (0, 1]",
             });
         }
-        non_negative("alpha", self.alpha)?;
-        non_negative("nu", self.nu)?;
-        non_negative("delta", self.delta)?;
-        non_negative("skin_fraction", self.skin_fraction)?;
+        require_non_negative("alpha", self.alpha)?;
+        require_non_negative("nu", self.nu)?;
+        require_non_negative("delta", self.delta)?;
+        require_non_negative("skin_fraction", self.skin_fraction)?;
         let (lo, hi) = self.density_limits;
         if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo < self.rho0 && hi > self.rho0) {
             return Err(Error::InvalidParameter {
@@ -128,30 +128,6 @@ impl Parameters {
             });
         }
         Ok(())
-    }
-}
-
-fn positive(name: &'static str, value: Real) -> Result<Real> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value,
-            reason: "must be positive and finite",
-        })
-    }
-}
-
-fn non_negative(name: &'static str, value: Real) -> Result<Real> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::InvalidParameter {
-            name,
-            value,
-            reason: "must be zero or positive and finite",
-        })
     }
 }
 
