@@ -89,5 +89,11 @@ fn steps(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, neighbours, steps);
+criterion_group! {
+    name = benches;
+    // Criterion's own HTML plots would need system fonts (the workspace's plotters is
+    // built for embedded fonts); the medians are what docs/performance.md quotes.
+    config = Criterion::default().without_plots();
+    targets = neighbours, steps
+}
 criterion_main!(benches);

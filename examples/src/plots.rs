@@ -25,7 +25,7 @@ pub struct Curve<'a> {
     pub label: &'a str,
     /// The points (x, y).
     pub points: &'a [(Real, Real)],
-    /// Drawn as markers instead of a line.
+    /// Markers on the points as well as the line.
     pub markers: bool,
 }
 
@@ -65,6 +65,11 @@ pub fn line_chart(
         return Err(plot_error(path, "no finite data"));
     }
     let pad = 0.05 * (y1 - y0).max(1e-9);
+    let xpad = if curves.iter().any(|c| c.markers) {
+        0.05 * (x1 - x0).max(1e-9)
+    } else {
+        0.0
+    };
     let tmp = path.with_extension("tmp.png");
     {
         let root = BitMapBackend::new(&tmp, (1000, 600)).into_drawing_area();
@@ -74,7 +79,10 @@ pub fn line_chart(
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)
-            .build_cartesian_2d(x0..x1.max(x0 + 1e-9), (y0 - pad)..(y1 + pad))
+            .build_cartesian_2d(
+                (x0 - xpad)..(x1 + xpad).max(x0 + 1e-9),
+                (y0 - pad)..(y1 + pad),
+            )
             .map_err(|e| plot_error(path, e))?;
         chart
             .configure_mesh()
@@ -91,15 +99,15 @@ pub fn line_chart(
                 .iter()
                 .copied()
                 .filter(|p| p.0.is_finite() && p.1.is_finite());
-            let series = if curve.markers {
-                chart.draw_series(pts.map(|p| Circle::new(p, 3, style)))
-            } else {
-                chart.draw_series(std::iter::once(PathElement::new(
-                    pts.collect::<Vec<_>>(),
-                    style,
-                )))
+            let pts: Vec<(Real, Real)> = pts.collect();
+            if curve.markers {
+                chart
+                    .draw_series(pts.iter().map(|&p| Circle::new(p, 5, style.filled())))
+                    .map_err(|e| plot_error(path, e))?;
             }
-            .map_err(|e| plot_error(path, e))?;
+            let series = chart
+                .draw_series(std::iter::once(PathElement::new(pts, style)))
+                .map_err(|e| plot_error(path, e))?;
             series.label(curve.label).legend(move |(x, y)| {
                 PathElement::new(
                     vec![(x, y), (x + 20, y)],

@@ -34,6 +34,10 @@ struct Args {
     /// Number of threads (0: all cores).
     #[arg(long, default_value_t = 0, help_heading = "Run")]
     threads: usize,
+    /// Append a line `dim,threads,particles,steps,wall_s,particle_steps_per_s,bytes_per_particle`
+    /// to this CSV file (for scaling studies).
+    #[arg(long, help_heading = "Run")]
+    record: Option<std::path::PathBuf>,
 }
 
 fn main() -> Result<()> {
@@ -117,6 +121,28 @@ fn run<const D: usize, K: Kernel<D>>(args: &Args, mut sim: Case<D, K>) -> Result
         sim.exclusions().total()
     );
     let pairs = sim.forces().neighbour_list().pairs();
+    if let Some(path) = &args.record {
+        use std::io::Write;
+        let new = !path.exists();
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .with_context(|| format!("opening {}", path.display()))?;
+        if new {
+            writeln!(
+                f,
+                "dim,threads,particles,steps,wall_s,particle_steps_per_s,bytes_per_particle"
+            )?;
+        }
+        let bytes = peak_memory().map_or(0.0, |b| b as f64 / n as f64);
+        writeln!(
+            f,
+            "{D},{},{n},{steps},{wall:.3},{rate:.0},{bytes:.0}",
+            rayon::current_num_threads()
+        )
+        .with_context(|| format!("writing {}", path.display()))?;
+    }
     match peak_memory() {
         Some(bytes) => println!(
             "neighbours per particle (within 2h + skin): {:.1}, peak memory: {:.1} MB, {:.0} bytes per particle",
