@@ -33,6 +33,8 @@ pub struct DamBreakCase {
     pub tank_height: Real,
     /// Wall thickness in particle layers.
     pub wall_layers: usize,
+    /// The neighbour-grid skin as a fraction of 2h.
+    pub skin_fraction: Real,
 }
 
 impl Default for DamBreakCase {
@@ -44,6 +46,7 @@ impl Default for DamBreakCase {
             tank_length: 4.0,
             tank_height: 3.0,
             wall_layers: 1,
+            skin_fraction: 0.1,
         }
     }
 }
@@ -60,6 +63,7 @@ impl DamBreakCase {
         p.alpha = 0.02;
         p.delta = 0.1;
         p.cfl = 0.2;
+        p.skin_fraction = self.skin_fraction;
         p
     }
 

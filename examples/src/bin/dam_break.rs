@@ -28,6 +28,10 @@ struct Args {
     /// Dimension: 2, or 3 for the case extruded along y.
     #[arg(long, default_value_t = 2, help_heading = "Case")]
     dim: usize,
+    /// The neighbour-grid skin as a fraction of 2h (rebuilds happen when a particle has
+    /// moved half of it).
+    #[arg(long, default_value_t = 0.1, help_heading = "Run")]
+    skin: f64,
     /// The 3D case's width along y (m).
     #[arg(long, default_value_t = 0.2, help_heading = "Case")]
     span: f64,
@@ -50,6 +54,7 @@ fn main() -> Result<()> {
         let case = DamBreakCase {
             dp: args.dp,
             wall_layers: args.layers,
+            skin_fraction: args.skin,
             ..DamBreakCase::default()
         };
         match args.dim {
