@@ -35,6 +35,16 @@ impl NeighbourList {
     /// `grid.radius() + grid.skin()` at the grid's build positions. Two parallel passes
     /// (count, then fill), so the result does not depend on the thread count.
     pub fn rebuild<const D: usize>(&mut self, grid: &CellGrid<D>) {
+        self.rebuild_with(grid, |_, _| true);
+    }
+
+    /// As [`NeighbourList::rebuild`], keeping only the pairs (k, j) of sorted indices for
+    /// which `keep(k, j)` holds: a solver that never lets two wall particles interact
+    /// leaves those pairs out of the lists instead of skipping them at every visit.
+    pub fn rebuild_with<const D: usize, P>(&mut self, grid: &CellGrid<D>, keep: P)
+    where
+        P: Fn(usize, usize) -> bool + Sync,
+    {
         let n = grid.len();
         let cutoff = grid.radius() + grid.skin();
         let c2 = cutoff * cutoff;
@@ -43,7 +53,7 @@ impl NeighbourList {
             let xk = x[k];
             for range in grid.candidate_ranges(grid.cell_of(k)).as_slice() {
                 for j in range.clone() {
-                    if j != k && (xk - x[j]).norm_squared() < c2 {
+                    if j != k && (xk - x[j]).norm_squared() < c2 && keep(k, j) {
                         f(j);
                     }
                 }

@@ -238,3 +238,34 @@ proptest! {
         prop_assert_eq!(lists, brute_force::neighbour_lists(&moved, radius));
     }
 }
+
+#[test]
+fn filtered_lists_keep_only_the_chosen_pairs() {
+    let points: Vec<Vector2> = (0..400)
+        .map(|k| Vector2::new((k % 20) as Real * 0.1, (k / 20) as Real * 0.1))
+        .collect();
+    let mut grid = CellGrid::<2>::with_skin(
+        Vector2::from_element(-1.0),
+        Vector2::from_element(3.0),
+        0.25,
+        0.05,
+    )
+    .unwrap();
+    grid.build(&points, None).unwrap();
+    let (mut all, mut even) = (
+        sphwave_neighbours::NeighbourList::new(),
+        sphwave_neighbours::NeighbourList::new(),
+    );
+    all.rebuild(&grid);
+    even.rebuild_with(&grid, |k, j| (k + j).is_multiple_of(2));
+    for k in 0..points.len() {
+        let want: Vec<u32> = all
+            .candidates(k)
+            .iter()
+            .copied()
+            .filter(|&j| (k + j as usize).is_multiple_of(2))
+            .collect();
+        assert_eq!(even.candidates(k), &want[..]);
+    }
+    assert!(even.pairs() < all.pairs());
+}

@@ -117,7 +117,12 @@ where
             self.grid
                 .build(&state.particles.position, Some(&state.particles.id))?;
             state.permute(self.grid.order());
-            self.list.rebuild(&self.grid);
+            // Wall-wall pairs never interact (DBC walls see only fluid), so they stay out
+            // of the lists; the pair loop's own check then never fires.
+            let kind = &state.particles.kind;
+            self.list.rebuild_with(&self.grid, |k, j| {
+                kind[k] == ParticleKind::Fluid || kind[j] == ParticleKind::Fluid
+            });
             self.rebuilds += 1;
         }
         Ok(())
