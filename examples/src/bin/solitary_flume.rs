@@ -23,6 +23,9 @@ struct Args {
     /// Simulated time (s).
     #[arg(long, default_value_t = 4.0, help_heading = "Case")]
     t_end: f64,
+    /// Gauge position (m); a second gauge stands 1 m upstream of it.
+    #[arg(long, default_value_t = 2.0, help_heading = "Case")]
+    gauge_x: f64,
     /// DualSPHysics's coefsound.
     #[arg(long, default_value_t = 20.0, help_heading = "Physics")]
     coefsound: f64,
@@ -51,6 +54,7 @@ fn main() -> Result<()> {
                 dp_ratio: args.dp_ratio,
                 length: args.length,
                 t_end: args.t_end,
+                gauge_x: args.gauge_x,
                 coefsound: args.coefsound,
                 coefh: args.coefh,
                 ..FlumeCase::default()
