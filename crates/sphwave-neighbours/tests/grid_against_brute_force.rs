@@ -164,6 +164,20 @@ fn bad_grids_are_refused() {
     ));
 }
 
+/// The grid's sorted positions, each moved in the direction of `moves[k]` by less than
+/// half the skin (0.499 skin times the move's length, capped at one).
+fn moved_within_half_skin(grid: &CellGrid<2>, moves: &[[Real; 2]], skin: Real) -> Vec<Vector2> {
+    grid.sorted_positions()
+        .iter()
+        .zip(moves)
+        .map(|(x, m)| {
+            let d = Vector2::new(m[0], m[1]);
+            let n = d.norm().max(1e-300);
+            x + d / n * (0.499 * skin * n.min(1.0))
+        })
+        .collect()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
@@ -176,11 +190,7 @@ proptest! {
         let skin = skin_rel * radius;
         let mut grid = CellGrid::<2>::with_skin(Vector2::from_element(-1.0), Vector2::from_element(4.0), radius, skin).unwrap();
         grid.build(&points, None).unwrap();
-        let moved: Vec<Vector2> = grid.sorted_positions().iter().zip(&moves).map(|(x, m)| {
-            let d = Vector2::new(m[0], m[1]);
-            let n = d.norm().max(1e-300);
-            x + d / n * (0.499 * skin * n.min(1.0))
-        }).collect();
+        let moved = moved_within_half_skin(&grid, &moves, skin);
         prop_assert!(grid.is_valid_for(&moved));
         let mut lists: Vec<Vec<usize>> = vec![Vec::new(); moved.len()];
         for (k, list) in lists.iter_mut().enumerate() {
@@ -219,11 +229,7 @@ proptest! {
         grid.build(&points, None).unwrap();
         let mut list = sphwave_neighbours::NeighbourList::new();
         list.rebuild(&grid);
-        let moved: Vec<Vector2> = grid.sorted_positions().iter().zip(&moves).map(|(x, m)| {
-            let d = Vector2::new(m[0], m[1]);
-            let n = d.norm().max(1e-300);
-            x + d / n * (0.499 * skin * n.min(1.0))
-        }).collect();
+        let moved = moved_within_half_skin(&grid, &moves, skin);
         for k in 0..moved.len() {
             let (mut a, mut b) = (Vec::new(), Vec::new());
             list.for_each_neighbour_at(k, &moved, |j, _, _| a.push(j));
