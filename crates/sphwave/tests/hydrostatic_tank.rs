@@ -51,11 +51,7 @@ fn settle<Df: DensityDiffusion + FromParameters<Tait>>() -> Outcome {
         1.0,
         &mut |report: &sphwave::StepReport, state: &sphwave_integrators::State<2>| {
             if report.time > 0.5 {
-                for i in 0..state.len() {
-                    if state.particles.kind[i] == ParticleKind::Fluid {
-                        max_speed = max_speed.max(state.particles.velocity[i].norm());
-                    }
-                }
+                max_speed = max_speed.max(max_fluid_speed(&state.particles));
             }
             Ok(())
         },

@@ -12,13 +12,7 @@ fn small_3d_tank_stays_still() {
     let (particles, parameters, lo, hi) = common::still_tank::<3>(depth, 0.2, dp, 2, 20.0);
     let n_fluid = particles.count_kind(ParticleKind::Fluid);
     assert_eq!(n_fluid, 1000);
-    let top0 = particles
-        .position
-        .iter()
-        .zip(&particles.kind)
-        .filter(|(_, k)| **k == ParticleKind::Fluid)
-        .map(|(x, _)| x.z)
-        .fold(0.0, Real::max);
+    let top0 = common::top_fluid_height(&particles);
     let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
         .build()
         .unwrap();
@@ -27,11 +21,7 @@ fn small_3d_tank_stays_still() {
         0.3,
         &mut |r: &sphwave::StepReport, s: &sphwave_integrators::State<3>| {
             if r.time > 0.15 {
-                for i in 0..s.len() {
-                    if s.particles.kind[i] == ParticleKind::Fluid {
-                        max_speed = max_speed.max(s.particles.velocity[i].norm());
-                    }
-                }
+                max_speed = max_speed.max(common::max_fluid_speed(&s.particles));
             }
             Ok(())
         },
@@ -44,13 +34,7 @@ fn small_3d_tank_stays_still() {
         max_speed < bound,
         "3D tank: max speed {max_speed} m/s, bound {bound}"
     );
-    let top = p
-        .position
-        .iter()
-        .zip(&p.kind)
-        .filter(|(_, k)| **k == ParticleKind::Fluid)
-        .map(|(x, _)| x.z)
-        .fold(0.0, Real::max);
+    let top = common::top_fluid_height(p);
     assert!(
         (top - top0).abs() < 0.5 * dp,
         "3D tank: the surface moved {} dp",

@@ -3,7 +3,6 @@
 mod common;
 
 use sphwave::SimulationBuilder;
-use sphwave_core::{ParticleKind, Real};
 use sphwave_integrators::Verlet;
 
 #[test]
@@ -17,10 +16,7 @@ fn still_tank_with_verlet() {
         .unwrap();
     sim.run_to(0.3).unwrap();
     let p = &sim.state().particles;
-    let fastest = (0..p.len())
-        .filter(|&i| p.kind[i] == ParticleKind::Fluid)
-        .map(|i| p.velocity[i].norm())
-        .fold(0.0, Real::max);
+    let fastest = common::max_fluid_speed(p);
     assert!(
         fastest < 0.02 * (9.81 * depth).sqrt(),
         "Verlet tank: {fastest} m/s"

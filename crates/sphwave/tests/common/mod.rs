@@ -110,3 +110,19 @@ pub fn dam_break(
         Vector::<2>::new(length + 0.1, 3.0 * height),
     )
 }
+
+/// The largest fluid-particle speed (m/s).
+pub fn max_fluid_speed<const D: usize>(p: &Particles<D>) -> Real {
+    (0..p.len())
+        .filter(|&i| p.kind[i] == sphwave_core::ParticleKind::Fluid)
+        .map(|i| p.velocity[i].norm())
+        .fold(0.0, Real::max)
+}
+
+/// The height of the highest fluid particle (m).
+pub fn top_fluid_height<const D: usize>(p: &Particles<D>) -> Real {
+    (0..p.len())
+        .filter(|&i| p.kind[i] == sphwave_core::ParticleKind::Fluid)
+        .map(|i| p.position[i][D - 1])
+        .fold(Real::NEG_INFINITY, Real::max)
+}
