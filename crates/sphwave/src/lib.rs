@@ -13,21 +13,29 @@
 //! Each is re-exported under its short name ([`core`], [`kernels`], ...).
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod fields;
+mod files;
 mod forces;
 mod gauges;
+mod loads;
 mod models;
 mod observers;
 mod parameters;
 mod series;
 mod simulation;
+mod vtk;
 
+pub use fields::{cross_2d, speeds, vorticity_2d, vorticity_term};
+pub use files::{temporary_path, write_atomic};
 pub use forces::WcsphForces;
 pub use gauges::{FreeSurfaceGauge, GaugeRecorder};
+pub use loads::{LoadProbe, LoadRecorder, body_force, load_coefficients, series_range};
 pub use models::{EosFromParameters, FromParameters};
 pub use observers::{NoObserver, Observer, StepReport};
 pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};
 pub use series::{CsvSeries, SeriesRow, read_csv_series};
 pub use simulation::{ExclusionCounts, Simulation, SimulationBuilder};
+pub use vtk::{ScalarField, VtkFrames, vtu_bytes};
 
 pub use sphwave_boundaries as boundaries;
 pub use sphwave_core as core;

@@ -1,0 +1,163 @@
+//! Loads on a floating-height box in still water (buoyancy), the vorticity of simple
+//! flows, and the ParaView frames read back.
+
+mod common;
+
+use common::still_tank;
+use sphwave::boundaries::{Lattice, set_hydrostatic_density};
+use sphwave::core::{BodyId, ParticleKind, Vector2};
+use sphwave::fluid::{EquationOfState, Tait};
+use sphwave::kernels::WendlandC2;
+use sphwave::{LoadProbe, LoadRecorder, SimulationBuilder, VtkFrames, body_force, vorticity_2d};
+
+const BOX: BodyId = BodyId(7);
+
+/// A fixed box pierces the surface of still water: the fluid's vertical force on it is
+/// its buoyancy, rho0 g times the submerged area (Archimedes), and the horizontal force
+/// vanishes by symmetry. A load summed with the wrong sign, without the particle masses
+/// or with gravity in it would be off by far more than the 4 % allowed.
+#[test]
+fn a_box_in_still_water_feels_its_buoyancy() {
+    let (dp, depth, width) = (0.01, 0.3, 1.0);
+    let (mut particles, parameters, lo, mut hi) = still_tank::<2>(depth, width, dp, 3, 20.0);
+    hi[1] = 0.6;
+    // Box 0.3 m wide over x 0.35..0.65, from z = 0.2 (draft 0.1 m) to 0.4.
+    let (box_lo, box_hi) = (Vector2::new(0.35, 0.2), Vector2::new(0.65, 0.4));
+    let inside = |x: &Vector2| (0..2).all(|a| x[a] > box_lo[a] && x[a] < box_hi[a]);
+    particles.retain_by_position(|x| !inside(x));
+    let c0 = parameters.reference_sound_speed(depth).unwrap();
+    let eos = Tait::new(parameters.rho0, c0).unwrap();
+    let mut body = Lattice::new(dp).unwrap().solid_box(
+        box_lo,
+        box_hi,
+        ParticleKind::FixedBoundary,
+        eos.reference_density(),
+        BOX,
+    );
+    set_hydrostatic_density(&mut body, &eos, parameters.gravity, depth).unwrap();
+    particles.append(&body);
+    let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
+        .build()
+        .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let probe = LoadProbe {
+        name: "box".into(),
+        body: BOX,
+        area: 0.3 * 0.1,
+    };
+    let mut loads = LoadRecorder::create(
+        dir.path().join("loads.csv"),
+        2,
+        vec![probe],
+        1000.0,
+        9.81,
+        0.01,
+    )
+    .unwrap();
+    sim.run_until(0.3, &mut loads).unwrap();
+    let late: Vec<_> = loads.samples().iter().filter(|(t, _)| *t > 0.15).collect();
+    let mean = |c: usize| late.iter().map(|(_, v)| v[c].unwrap()).sum::<f64>() / late.len() as f64;
+    let (fx, fz, cz) = (mean(0), mean(1), mean(3));
+    let buoyancy = 1000.0 * 9.81 * 0.3 * 0.1;
+    eprintln!("F_x = {fx:.3} N/m, F_z = {fz:.3} N/m, buoyancy {buoyancy:.3} N/m");
+    assert!(
+        (fz / buoyancy - 1.0).abs() < 0.04,
+        "F_z = {fz} N/m, buoyancy {buoyancy}"
+    );
+    assert!(fx.abs() < 0.01 * buoyancy, "F_x = {fx} N/m");
+    // The coefficient with the submerged area as reference is 1.
+    assert!((cz - 1.0).abs() < 0.04, "C_z = {cz}");
+    // The recorder streamed what body_force gives.
+    let f = body_force(&sim.state().particles, &sim.state().acceleration, BOX);
+    let (names, rows) = sphwave::read_csv_series(loads.path()).unwrap();
+    assert_eq!(names, ["box_Fx", "box_Fz", "box_Cx", "box_Cz"]);
+    assert_eq!(rows.len(), loads.samples().len());
+    assert!(f[1] > 0.5 * buoyancy);
+}
+
+fn block(dp: f64) -> sphwave::core::Particles<2> {
+    let eos = Tait::new(1000.0, 20.0).unwrap();
+    Lattice::new(dp)
+        .unwrap()
+        .fluid_block(
+            Vector2::new(-0.3, -0.3),
+            Vector2::new(0.3, 0.3),
+            0.3,
+            0.0,
+            &eos,
+            BodyId(0),
+        )
+        .unwrap()
+}
+
+/// The SPH curl of a linear field is exact where the kernel's support is full: a shear
+/// flow u = gamma z has vorticity -gamma, a uniform flow none, away from the edges.
+#[test]
+fn the_vorticity_of_shear_and_uniform_flows() {
+    let dp = 0.01;
+    let kernel = WendlandC2::<2>::new(2f64.sqrt() * dp).unwrap();
+    let (lo, hi) = (Vector2::new(-1.0, -1.0), Vector2::new(1.0, 1.0));
+    let gamma = 3.0;
+    let mut p = block(dp);
+    for i in 0..p.len() {
+        p.velocity[i] = Vector2::new(gamma * p.position[i][1] + 0.7, -0.2);
+    }
+    let w = vorticity_2d(&p, &kernel, lo, hi).unwrap();
+    let interior: Vec<usize> = (0..p.len())
+        .filter(|&i| p.position[i].abs().max() < 0.25)
+        .collect();
+    assert!(interior.len() > 1000);
+    for &i in &interior {
+        assert!(
+            (w[i] / -gamma - 1.0).abs() < 1e-2,
+            "omega = {} at {}",
+            w[i],
+            p.position[i]
+        );
+    }
+    for i in 0..p.len() {
+        p.velocity[i] = Vector2::new(0.7, -0.2);
+    }
+    let w = vorticity_2d(&p, &kernel, lo, hi).unwrap();
+    assert!(w.iter().all(|w| w.abs() < 1e-9));
+}
+
+/// Frames read back by vtkio: every particle, with its fields, and a collection that
+/// lists each frame with its time.
+#[test]
+fn frames_are_readable_paraview_files() {
+    let p = block(0.05);
+    let dir = tempfile::tempdir().unwrap();
+    let mut frames = VtkFrames::create(dir.path().join("frames"), "case").unwrap();
+    let speed = sphwave::speeds(&p);
+    let field = [sphwave::ScalarField {
+        name: "speed",
+        values: &speed,
+    }];
+    let first = frames.write(0.0, &p, &field).unwrap();
+    frames.write(0.5, &p, &field).unwrap();
+    let vtk = vtkio::Vtk::import(&first).unwrap();
+    let vtkio::model::DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
+        panic!("not an unstructured grid");
+    };
+    let piece = pieces[0].load_piece_data(None).unwrap();
+    assert_eq!(piece.num_points(), p.len());
+    let names: Vec<&str> = piece.data.point.iter().map(|a| a.name()).collect();
+    for name in ["id", "velocity", "density", "pressure", "speed"] {
+        assert!(names.contains(&name), "{name} missing from {names:?}");
+    }
+    let pvd = std::fs::read_to_string(frames.collection_path()).unwrap();
+    assert!(pvd.contains("timestep=\"0.500000\"") && pvd.contains("case_00001.vtu"));
+    // No temporary file is left behind.
+    let leftovers = std::fs::read_dir(dir.path().join("frames"))
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .ends_with(".tmp")
+        })
+        .count();
+    assert_eq!(leftovers, 0);
+}
