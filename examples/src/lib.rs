@@ -3,4 +3,5 @@
 
 pub mod dam_break;
 pub mod plots;
+pub mod solitary_box;
 pub mod solitary_flume;

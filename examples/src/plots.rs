@@ -126,3 +126,129 @@ pub fn line_chart(
     }
     std::fs::rename(&tmp, path).map_err(|e| Error::io(path, &e))
 }
+
+/// A colour map from blue (low) through white to red (high), for a value scaled to
+/// [0, 1] (clamped).
+fn diverging(s: Real) -> RGBColor {
+    let s = s.clamp(0.0, 1.0);
+    let (lo, mid, hi) = (
+        (59.0, 76.0, 192.0),
+        (221.0, 221.0, 221.0),
+        (180.0, 4.0, 38.0),
+    );
+    let mix = |a: (Real, Real, Real), b: (Real, Real, Real), t: Real| {
+        RGBColor(
+            (a.0 + (b.0 - a.0) * t) as u8,
+            (a.1 + (b.1 - a.1) * t) as u8,
+            (a.2 + (b.2 - a.2) * t) as u8,
+        )
+    };
+    if s < 0.5 {
+        mix(lo, mid, 2.0 * s)
+    } else {
+        mix(mid, hi, 2.0 * s - 1.0)
+    }
+}
+
+/// One picture of particles: positions (x, z), the value that colours each, and the
+/// grey boundary particles.
+#[derive(Debug, Clone, Copy)]
+pub struct ParticlePicture<'a> {
+    /// The title.
+    pub title: &'a str,
+    /// The fluid particles' positions.
+    pub fluid: &'a [(Real, Real)],
+    /// The fluid particles' values.
+    pub values: &'a [Real],
+    /// The boundary particles' positions.
+    pub boundary: &'a [(Real, Real)],
+    /// The colour scale's ends (low, high).
+    pub range: (Real, Real),
+    /// The window (x0, x1, z0, z1).
+    pub window: (Real, Real, Real, Real),
+    /// The colour bar's label.
+    pub label: &'a str,
+}
+
+/// Draws particles coloured by a value (blue low, red high) as a PNG, with a colour
+/// bar; written to a temporary file first, then renamed.
+pub fn particle_picture(path: &Path, picture: &ParticlePicture<'_>) -> Result<()> {
+    register_font();
+    let (x0, x1, z0, z1) = picture.window;
+    let (lo, hi) = picture.range;
+    let span = (hi - lo).max(1e-12);
+    let width = 1200u32;
+    let height =
+        ((width as Real - 160.0) * (z1 - z0) / (x1 - x0) + 120.0).clamp(200.0, 900.0) as u32;
+    let tmp = path.with_extension("tmp.png");
+    {
+        let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| plot_error(path, e))?;
+        let (main, bar) = root.split_horizontally(width - 110);
+        let mut chart = ChartBuilder::on(&main)
+            .caption(picture.title, ("sans-serif", 22))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
+            .build_cartesian_2d(x0..x1, z0..z1)
+            .map_err(|e| plot_error(path, e))?;
+        chart
+            .configure_mesh()
+            .x_desc("x (m)")
+            .y_desc("z (m)")
+            .label_style(("sans-serif", 14))
+            .disable_mesh()
+            .draw()
+            .map_err(|e| plot_error(path, e))?;
+        let inside = |&(x, z): &(Real, Real)| x >= x0 && x <= x1 && z >= z0 && z <= z1;
+        chart
+            .draw_series(
+                picture
+                    .boundary
+                    .iter()
+                    .filter(|p| inside(p))
+                    .map(|&p| Circle::new(p, 2, RGBColor(110, 110, 110).filled())),
+            )
+            .map_err(|e| plot_error(path, e))?;
+        chart
+            .draw_series(
+                picture
+                    .fluid
+                    .iter()
+                    .zip(picture.values)
+                    .filter(|(p, _)| inside(p))
+                    .map(|(&p, &v)| Circle::new(p, 2, diverging((v - lo) / span).filled())),
+            )
+            .map_err(|e| plot_error(path, e))?;
+        // The colour bar.
+        let mut scale = ChartBuilder::on(&bar)
+            .margin_top(40)
+            .margin_bottom(40)
+            .margin_right(50)
+            .y_label_area_size(0)
+            .right_y_label_area_size(45)
+            .caption(picture.label, ("sans-serif", 14))
+            .build_cartesian_2d(0.0..1.0, lo..hi)
+            .map_err(|e| plot_error(path, e))?;
+        scale
+            .configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(|e| plot_error(path, e))?;
+        let n = 100;
+        scale
+            .draw_series((0..n).map(|k| {
+                let a = lo + span * k as Real / n as Real;
+                let b = lo + span * (k + 1) as Real / n as Real;
+                Rectangle::new(
+                    [(0.0, a), (1.0, b)],
+                    diverging(k as Real / n as Real).filled(),
+                )
+            }))
+            .map_err(|e| plot_error(path, e))?;
+        root.present().map_err(|e| plot_error(path, e))?;
+    }
+    std::fs::rename(&tmp, path).map_err(|e| Error::io(path, &e))
+}

@@ -1,0 +1,128 @@
+//! `sphwave`: check and run TOML scenario files.
+//!
+//! ```text
+//! sphwave check examples/solitary_box.toml
+//! sphwave run examples/solitary_box.toml --out out/box
+//! ```
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use sphwave_cli::runs::{NoHook, ProgressBar, REFERENCE_SPEED};
+use sphwave_cli::{Scenario, check, run};
+use std::path::{Path, PathBuf};
+
+/// Weakly compressible delta-SPH for free-surface flows: scenario files.
+#[derive(Debug, Parser)]
+#[command(version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Validate a scenario and print its size and cost, without running it.
+    Check {
+        /// The scenario file (TOML).
+        case: PathBuf,
+    },
+    /// Run a scenario: gauge and load series (CSV) and ParaView frames.
+    Run {
+        /// The scenario file (TOML).
+        case: PathBuf,
+        /// The output folder (default: out/<name>).
+        #[arg(long, help_heading = "Output")]
+        out: Option<PathBuf>,
+        /// Write into an output folder that already holds a run.
+        #[arg(long, help_heading = "Output")]
+        force: bool,
+        /// The number of threads (0: all cores).
+        #[arg(long, default_value_t = 0, help_heading = "Run")]
+        threads: usize,
+    },
+}
+
+fn load(path: &Path) -> Result<(Scenario, sphwave_cli::Case)> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let name = path.display().to_string();
+    let scenario = Scenario::parse(&text, &name)?;
+    let case = scenario.build(&name, &text)?;
+    Ok((scenario, case))
+}
+
+fn main() -> Result<()> {
+    match Cli::parse().command {
+        Command::Check { case } => {
+            let (_, case) = load(&case)?;
+            let r = check(&case)?;
+            println!("{}: valid", case.name);
+            println!(
+                "  particles: {} ({} fluid, {} fixed boundary, {} moving boundary)",
+                r.counts.total(),
+                r.counts.fluid,
+                r.counts.fixed,
+                r.counts.moving
+            );
+            println!(
+                "  dp = {} m, h = {:.5} m, c0 = {:.3} m/s",
+                case.parameters.dp, r.h, r.c0
+            );
+            println!("  first dt = {:.3e} s", r.first_dt);
+            println!(
+                "  cost: about {:.3e} steps to t = {} s, {:.3e} particle-steps (about {:.1} min at {:.0e} particle-steps/s)",
+                r.steps,
+                case.output.t_end,
+                r.particle_steps,
+                r.particle_steps / REFERENCE_SPEED / 60.0,
+                REFERENCE_SPEED
+            );
+            println!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
+        }
+        Command::Run {
+            case,
+            out,
+            force,
+            threads,
+        } => {
+            let (_, case) = load(&case)?;
+            let out = out.unwrap_or_else(|| PathBuf::from("out").join(&case.name));
+            prepare_output(&out, force)?;
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()?;
+            let mut bar = ProgressBar::new(case.output.t_end, &case.name);
+            let summary = pool.install(|| run(&case, &out, &mut bar, &mut NoHook));
+            bar.finish();
+            let summary = summary.with_context(|| format!("running {}", case.name))?;
+            println!(
+                "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s), {} excluded; outputs in {}",
+                case.name,
+                summary.counts.total(),
+                summary.steps,
+                summary.wall_time,
+                summary.speed,
+                summary.excluded,
+                out.display()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Creates the output folder; refuses one that holds a run unless `force`.
+fn prepare_output(out: &Path, force: bool) -> Result<()> {
+    if out.exists() {
+        let used = std::fs::read_dir(out)
+            .with_context(|| format!("reading {}", out.display()))?
+            .next()
+            .is_some();
+        if used && !force {
+            bail!(
+                "the output folder {} already holds files; pass --force to write over them",
+                out.display()
+            );
+        }
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))
+}

@@ -1,0 +1,180 @@
+//! A case: everything a run needs, whether assembled in Rust or read from a scenario
+//! file, in one plain value that can be compared, checked and run.
+
+use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
+use sphwave::wavemakers::WaveLaw;
+use sphwave::{LoadProbe, Parameters};
+
+/// The kernel (`sphwave::kernels`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum KernelChoice {
+    /// Wendland C2 (Lin et al. 2022, eq. 6).
+    #[default]
+    WendlandC2,
+    /// The cubic spline (Monaghan 1992).
+    CubicSpline,
+}
+
+/// The viscosity model (`sphwave::fluid`); its coefficient is `Parameters::alpha` or
+/// `Parameters::nu`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ViscosityChoice {
+    /// Monaghan's artificial viscosity (eq. 7-8).
+    #[default]
+    Artificial,
+    /// Laminar viscosity (Lo & Shao 2002).
+    Laminar,
+}
+
+/// The density diffusion (`sphwave::fluid`); its coefficient is `Parameters::delta`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DiffusionChoice {
+    /// None.
+    None,
+    /// Molteni & Colagrossi (2009), the paper's (eq. 5).
+    #[default]
+    MolteniColagrossi,
+    /// Fourtakas et al. (2019), DualSPHysics's default.
+    Fourtakas,
+}
+
+/// The time integrator (`sphwave::integrators`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IntegratorChoice {
+    /// The symplectic scheme (the paper's).
+    #[default]
+    Symplectic,
+    /// Verlet with an Euler step every 40 steps.
+    Verlet,
+}
+
+/// The models of a run, chosen at run time and dispatched to monomorphised code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Physics {
+    /// The kernel.
+    pub kernel: KernelChoice,
+    /// The viscosity.
+    pub viscosity: ViscosityChoice,
+    /// The density diffusion.
+    pub diffusion: DiffusionChoice,
+    /// The integrator.
+    pub integrator: IntegratorChoice,
+}
+
+/// A piston wave maker driving the moving boundary particles of `body`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PistonSpec {
+    /// The paddle's body.
+    pub body: BodyId,
+    /// The solitary-wave law.
+    pub law: WaveLaw,
+    /// When the stroke starts (s).
+    pub start: Real,
+    /// The paddle face's x at rest (m).
+    pub x: Real,
+}
+
+/// A free-surface gauge (see `sphwave::FreeSurfaceGauge`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GaugeSpec {
+    /// Its name (its CSV column).
+    pub name: String,
+    /// Its x (m).
+    pub x: Real,
+    /// The lowest z sampled (m).
+    pub z_min: Real,
+    /// The highest z sampled (m).
+    pub z_max: Real,
+}
+
+/// What a run writes, and when it ends.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputSpec {
+    /// The simulated time at which the run ends (s).
+    pub t_end: Real,
+    /// The interval between gauge and load samples (s; 0: every step).
+    pub sample_interval: Real,
+    /// The interval between ParaView frames (s; 0: none but `frame_times`).
+    pub frame_interval: Real,
+    /// Extra frame times (s), such as the paper's picture instants.
+    pub frame_times: Vec<Real>,
+    /// Load ranges (Delta C) are taken over t >= this (s): the wave's passage, after
+    /// the settling time.
+    pub ranges_from: Real,
+}
+
+/// A runnable 2D case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// Its name (the prefix of the output files).
+    pub name: String,
+    /// The particles, fluid and boundary.
+    pub particles: Particles<2>,
+    /// The parameters.
+    pub parameters: Parameters,
+    /// The domain: a fluid particle that leaves it is excluded.
+    pub domain: (Vector2, Vector2),
+    /// The models.
+    pub physics: Physics,
+    /// The wave makers.
+    pub pistons: Vec<PistonSpec>,
+    /// The free-surface gauges.
+    pub gauges: Vec<GaugeSpec>,
+    /// The load probes.
+    pub probes: Vec<LoadProbe>,
+    /// The outputs.
+    pub output: OutputSpec,
+}
+
+/// The particle counts of a case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ParticleCounts {
+    /// Fluid particles.
+    pub fluid: usize,
+    /// Fixed boundary particles.
+    pub fixed: usize,
+    /// Moving boundary particles.
+    pub moving: usize,
+}
+
+impl ParticleCounts {
+    /// All particles.
+    pub fn total(&self) -> usize {
+        self.fluid + self.fixed + self.moving
+    }
+}
+
+impl Case {
+    /// Counts the particles by kind.
+    pub fn counts(&self) -> ParticleCounts {
+        let mut c = ParticleCounts::default();
+        for k in &self.particles.kind {
+            match k {
+                ParticleKind::Fluid => c.fluid += 1,
+                ParticleKind::FixedBoundary => c.fixed += 1,
+                ParticleKind::MovingBoundary => c.moving += 1,
+            }
+        }
+        c
+    }
+
+    /// The still-water depth that c0 is based on: the highest fluid particle's z plus
+    /// dp/2, over the lowest minus dp/2 (the fluid's own depth).
+    pub fn fluid_depth(&self) -> Real {
+        let z = self
+            .particles
+            .position
+            .iter()
+            .zip(&self.particles.kind)
+            .filter(|(_, k)| **k == ParticleKind::Fluid)
+            .map(|(x, _)| x[1]);
+        let (lo, hi) = z.fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), z| {
+            (lo.min(z), hi.max(z))
+        });
+        hi - lo + self.parameters.dp
+    }
+}

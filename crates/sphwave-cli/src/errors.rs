@@ -1,0 +1,34 @@
+//! The errors of scenario files and runs.
+
+/// An error of the command line's library: a scenario that does not parse or cannot be
+/// built, or a failed run.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The scenario file is not valid TOML, or a field has the wrong type or is missing.
+    #[error("{path}:{line}:{column}: {message}")]
+    Parse {
+        /// The file.
+        path: String,
+        /// The line (1-based).
+        line: usize,
+        /// The column (1-based).
+        column: usize,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+    /// A field has an impossible value.
+    #[error("{path}: `{field}` = {value}: {reason}")]
+    Invalid {
+        /// The file (or `<rust>` for a case assembled in code).
+        path: String,
+        /// The field, as a TOML path (`wave_maker.height`).
+        field: String,
+        /// The value, as written.
+        value: String,
+        /// Why it is refused.
+        reason: String,
+    },
+    /// An error of the solver or of its outputs.
+    #[error(transparent)]
+    Sphwave(#[from] sphwave::core::Error),
+}

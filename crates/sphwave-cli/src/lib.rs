@@ -1,0 +1,15 @@
+//! The sphwave command line's library: TOML scenario files ([`scenarios`]), the
+//! runnable [`Case`] they and Rust code build, and the runner ([`runs`]) that writes
+//! gauge and load series, ParaView frames and a summary, with a progress bar.
+//!
+//! Scenarios are 2D (the x-z plane of a flume).
+
+pub mod cases;
+pub mod errors;
+pub mod runs;
+pub mod scenarios;
+
+pub use cases::{Case, GaugeSpec, OutputSpec, ParticleCounts, Physics, PistonSpec};
+pub use errors::CliError;
+pub use runs::{CheckReport, Progress, RunSummary, check, run};
+pub use scenarios::Scenario;

@@ -1,0 +1,842 @@
+//! The TOML scenario format: a flume or tank in the x-z plane, with fluid blocks, tank
+//! walls, fixed rectangular bodies, a piston wave maker, gauges, load probes, the
+//! physics and the outputs. [`Scenario::parse`] reads a file (a malformed one gets an
+//! error with its line and column, from toml's spans); [`Scenario::build`] checks every
+//! value before any particle is made, then builds the [`Case`].
+//!
+//! `examples/solitary_box.toml` describes the paper's case B; `docs/scenarios.md`
+//! lists every field.
+
+use crate::cases::{
+    Case, DiffusionChoice, GaugeSpec, IntegratorChoice, KernelChoice, OutputSpec, Physics,
+    PistonSpec, ViscosityChoice,
+};
+use crate::errors::CliError;
+use serde::{Deserialize, Serialize};
+use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
+use sphwave::fluid::{EquationOfState, Tait};
+use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
+use sphwave::{LoadProbe, Parameters, SmoothingLength, SoundSpeed};
+
+/// The fluid's body id.
+pub const FLUID: BodyId = BodyId(0);
+/// The tank walls' body id.
+pub const WALLS: BodyId = BodyId(1);
+/// The wave maker's body id.
+pub const PADDLE: BodyId = BodyId(2);
+/// The first fixed body's id; body k (from 0, in file order) is `BodyId(3 + k)`.
+pub const FIRST_BODY: u32 = 3;
+
+/// The largest solitary wave: H/d of about 0.78 (McCowan 1891; Longuet-Higgins & Fenton
+/// 1974 give 0.83 for the exact highest wave), above which no solitary wave exists.
+pub const MAX_WAVE_RATIO: Real = 0.78;
+
+/// The most particles a scenario may make (a guard against a mistyped dp).
+pub const MAX_PARTICLES: Real = 2.0e8;
+
+/// A whole scenario file.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// The case's name (the prefix of its output files).
+    pub name: String,
+    /// The computational domain.
+    pub domain: Domain,
+    /// The physics.
+    pub physics: PhysicsSection,
+    /// Blocks of still water.
+    #[serde(default)]
+    pub fluid: Vec<FluidBlock>,
+    /// The tank's walls.
+    pub tank: Option<Tank>,
+    /// Fixed rectangular bodies.
+    #[serde(default)]
+    pub body: Vec<Body>,
+    /// A piston wave maker at the left end.
+    pub wave_maker: Option<WaveMaker>,
+    /// Free-surface gauges.
+    #[serde(default)]
+    pub gauge: Vec<Gauge>,
+    /// Load probes on bodies.
+    #[serde(default)]
+    pub load: Vec<Load>,
+    /// Outputs and end time.
+    pub output: Output,
+}
+
+/// `[domain]`: fluid particles that leave it are excluded.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Domain {
+    /// The lower corner (x, z), m.
+    pub min: [Real; 2],
+    /// The upper corner (x, z), m.
+    pub max: [Real; 2],
+}
+
+/// `[physics]`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhysicsSection {
+    /// The particle spacing dp (m).
+    pub dp: Real,
+    /// `"wendland-c2"` (default) or `"cubic-spline"`.
+    #[serde(default)]
+    pub kernel: KernelChoice,
+    /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default 1; ignored if `h` is given).
+    pub coefh: Option<Real>,
+    /// The smoothing length h (m), if given directly.
+    pub h: Option<Real>,
+    /// DualSPHysics's coefsound, c0 = coefsound sqrt(g d) (default 20; ignored if `c0`
+    /// is given).
+    pub coefsound: Option<Real>,
+    /// The depth d of the coefsound rule (m; default: the fluid's own depth).
+    pub sound_depth: Option<Real>,
+    /// The reference sound speed c0 (m/s), if given directly.
+    pub c0: Option<Real>,
+    /// `"artificial"` (default) or `"laminar"`.
+    #[serde(default)]
+    pub viscosity: ViscosityChoice,
+    /// The artificial viscosity's alpha (default 0.01).
+    #[serde(default = "defaults::alpha")]
+    pub alpha: Real,
+    /// The laminar kinematic viscosity nu (m^2/s; default 1e-6).
+    #[serde(default = "defaults::nu")]
+    pub nu: Real,
+    /// `"molteni-colagrossi"` (default), `"fourtakas"` or `"none"`.
+    #[serde(default)]
+    pub diffusion: DiffusionChoice,
+    /// The density diffusion's delta (default 0.1).
+    #[serde(default = "defaults::delta")]
+    pub delta: Real,
+    /// `"symplectic"` (default) or `"verlet"`.
+    #[serde(default)]
+    pub integrator: IntegratorChoice,
+    /// The Courant number (default 0.2).
+    #[serde(default = "defaults::cfl")]
+    pub cfl: Real,
+    /// The reference density rho0 (kg/m^3; default 1000).
+    #[serde(default = "defaults::rho0")]
+    pub rho0: Real,
+    /// The gravity g (m/s^2, downwards; default 9.81).
+    #[serde(default = "defaults::gravity")]
+    pub gravity: Real,
+}
+
+mod defaults {
+    use sphwave::core::Real;
+    pub fn alpha() -> Real {
+        0.01
+    }
+    pub fn nu() -> Real {
+        1e-6
+    }
+    pub fn delta() -> Real {
+        0.1
+    }
+    pub fn cfl() -> Real {
+        0.2
+    }
+    pub fn rho0() -> Real {
+        1000.0
+    }
+    pub fn gravity() -> Real {
+        9.81
+    }
+    pub fn layers() -> usize {
+        2
+    }
+    pub fn one() -> Real {
+        1.0
+    }
+    pub fn sample_interval() -> Real {
+        0.02
+    }
+}
+
+/// `[[fluid]]`: a block of still water on the lattice, with hydrostatic densities.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidBlock {
+    /// The lower corner (m).
+    pub min: [Real; 2],
+    /// The upper corner (m).
+    pub max: [Real; 2],
+    /// The still-water level of the hydrostatic pressure (m; default: the block's top).
+    pub level: Option<Real>,
+}
+
+/// A face of the tank.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Face {
+    /// x = min.
+    Left,
+    /// x = max.
+    Right,
+    /// z = min.
+    Bottom,
+    /// z = max.
+    Top,
+}
+
+/// `[tank]`: walls of boundary particles around the inner box `min .. max`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tank {
+    /// The inner lower corner (m).
+    pub min: [Real; 2],
+    /// The inner upper corner (m).
+    pub max: [Real; 2],
+    /// The walls' thickness in particle layers (default 2).
+    #[serde(default = "defaults::layers")]
+    pub layers: usize,
+    /// The faces without a wall (default: the top). A wave maker closes the left one.
+    #[serde(default = "open_top")]
+    pub open: Vec<Face>,
+}
+
+fn open_top() -> Vec<Face> {
+    vec![Face::Top]
+}
+
+/// `[[body]]`: a fixed rectangular body of boundary particles filling `min .. max`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    /// Its name (for load probes).
+    pub name: String,
+    /// The lower corner (m).
+    pub min: [Real; 2],
+    /// The upper corner (m).
+    pub max: [Real; 2],
+}
+
+/// A solitary-wave law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LawName {
+    /// `sphwave::wavemakers::Rayleigh`, the paper's.
+    Rayleigh,
+    /// `sphwave::wavemakers::Goring1978`.
+    Goring1978,
+    /// `sphwave::wavemakers::KdV`.
+    Kdv,
+}
+
+/// `[wave_maker]`: a piston paddle whose face stands at `x` at rest, `layers` particles
+/// thick behind it, from the tank's bottom to `top`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaveMaker {
+    /// The law.
+    pub law: LawName,
+    /// The wave height H (m).
+    pub height: Real,
+    /// The still depth d (m).
+    pub depth: Real,
+    /// When the stroke starts (s): the settling time.
+    pub start: Real,
+    /// The paddle face's x at rest (m).
+    pub x: Real,
+    /// The paddle's thickness in particle layers (default 2).
+    #[serde(default = "defaults::layers")]
+    pub layers: usize,
+    /// The paddle's top z (m; default: the tank's top).
+    pub top: Option<Real>,
+    /// The duration coefficient C_d of the stroke (default 1).
+    #[serde(default = "defaults::one")]
+    pub duration_coefficient: Real,
+}
+
+/// `[[gauge]]`: a free-surface gauge on the vertical line at `x`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Gauge {
+    /// Its name (its CSV column).
+    pub name: String,
+    /// Its x (m).
+    pub x: Real,
+    /// The lowest z sampled (m; default: the domain's bottom).
+    pub z_min: Option<Real>,
+    /// The highest z sampled (m; default: the domain's top).
+    pub z_max: Option<Real>,
+}
+
+/// `[[load]]`: a load probe on a body.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Load {
+    /// Its name (the prefix of its CSV columns).
+    pub name: String,
+    /// The body's name.
+    pub body: String,
+    /// The reference area A of C = F / (rho0 g A) (m^2).
+    pub area: Real,
+}
+
+/// `[output]`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// The end time (s).
+    pub t_end: Real,
+    /// The gauge and load sampling interval (s; default 0.02).
+    #[serde(default = "defaults::sample_interval")]
+    pub sample_interval: Real,
+    /// The interval between ParaView frames (s; default 0: only `frame_times`).
+    #[serde(default)]
+    pub frame_interval: Real,
+    /// Extra frame times (s).
+    #[serde(default)]
+    pub frame_times: Vec<Real>,
+    /// Load ranges are taken from this time on (s; default: the wave maker's start).
+    pub ranges_from: Option<Real>,
+}
+
+/// 1-based line and column of a byte offset.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before
+        .rfind('\n')
+        .map_or(before.len(), |n| before.len() - n - 1)
+        + 1;
+    (line, column)
+}
+
+/// Checks of values, each naming its field.
+struct Checker<'a> {
+    path: &'a str,
+    text: &'a str,
+}
+
+impl Checker<'_> {
+    /// The line of `key` in section `[section]` (the first after its header), if found.
+    fn line_of(&self, field: &str) -> Option<usize> {
+        let (section, key) = field.rsplit_once('.').unwrap_or(("", field));
+        let section = section.split('[').next().unwrap_or("");
+        let key = key.split('[').next().unwrap_or(key);
+        let mut in_section = section.is_empty();
+        for (n, line) in self.text.lines().enumerate() {
+            let l = line.trim();
+            if l.starts_with('[') {
+                let name = l.trim_matches(|c| c == '[' || c == ']').trim();
+                in_section = name == section;
+                continue;
+            }
+            if in_section && l.split('=').next().map(str::trim) == Some(key) {
+                return Some(n + 1);
+            }
+        }
+        None
+    }
+
+    fn fail(&self, field: &str, value: impl std::fmt::Display, reason: &str) -> CliError {
+        let path = match self.line_of(field) {
+            Some(line) => format!("{}:{line}", self.path),
+            None => self.path.to_owned(),
+        };
+        CliError::Invalid {
+            path,
+            field: field.to_owned(),
+            value: value.to_string(),
+            reason: reason.to_owned(),
+        }
+    }
+
+    fn positive(&self, field: &str, v: Real) -> Result<Real, CliError> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.fail(field, v, "must be a finite number above 0"))
+        }
+    }
+
+    fn non_negative(&self, field: &str, v: Real) -> Result<Real, CliError> {
+        if v.is_finite() && v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(self.fail(field, v, "must be a finite number, 0 or above"))
+        }
+    }
+
+    fn finite(&self, field: &str, v: Real) -> Result<Real, CliError> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.fail(field, v, "must be a finite number"))
+        }
+    }
+
+    fn rectangle(&self, field: &str, min: [Real; 2], max: [Real; 2]) -> Result<(), CliError> {
+        for a in 0..2 {
+            self.finite(&format!("{field}.min"), min[a])?;
+            self.finite(&format!("{field}.max"), max[a])?;
+            if !(max[a] > min[a]) {
+                return Err(self.fail(
+                    &format!("{field}.max"),
+                    format!("{:?}", max),
+                    "each coordinate of max must exceed that of min",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn v2(a: [Real; 2]) -> Vector2 {
+    Vector2::new(a[0], a[1])
+}
+
+fn inside(x: &Vector2, min: [Real; 2], max: [Real; 2]) -> bool {
+    (0..2).all(|a| x[a] > min[a] && x[a] < max[a])
+}
+
+fn overlaps(a_min: [Real; 2], a_max: [Real; 2], b_min: [Real; 2], b_max: [Real; 2]) -> bool {
+    (0..2).all(|k| a_min[k] < b_max[k] && b_min[k] < a_max[k])
+}
+
+impl Scenario {
+    /// Parses a scenario from TOML text; `path` names the file in errors.
+    ///
+    /// # Errors
+    /// [`CliError::Parse`] with the line and column of the fault and what was expected.
+    pub fn parse(text: &str, path: &str) -> Result<Self, CliError> {
+        toml::from_str(text).map_err(|e| {
+            let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
+            CliError::Parse {
+                path: path.to_owned(),
+                line,
+                column,
+                message: e.message().trim().to_owned(),
+            }
+        })
+    }
+
+    /// Reads and parses a scenario file.
+    ///
+    /// # Errors
+    /// The file cannot be read, or [`Scenario::parse`] fails.
+    pub fn read(path: impl AsRef<std::path::Path>) -> Result<Self, CliError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| sphwave::core::Error::io(path, &e))?;
+        Self::parse(&text, &path.display().to_string())
+    }
+
+    /// The scenario as TOML text.
+    ///
+    /// # Errors
+    /// A value TOML cannot hold.
+    pub fn to_toml(&self) -> Result<String, CliError> {
+        toml::to_string_pretty(self).map_err(|e| CliError::Invalid {
+            path: String::from("<scenario>"),
+            field: String::from("(all)"),
+            value: String::new(),
+            reason: e.to_string(),
+        })
+    }
+
+    /// The run's parameters.
+    pub fn parameters(&self) -> Parameters {
+        let ph = &self.physics;
+        let mut p = Parameters::new(ph.dp);
+        p.smoothing = match ph.h {
+            Some(h) => SmoothingLength::Given(h),
+            None => SmoothingLength::Coefh(ph.coefh.unwrap_or(1.0)),
+        };
+        p.sound_speed = match ph.c0 {
+            Some(c0) => SoundSpeed::Given(c0),
+            None => SoundSpeed::Coefsound {
+                coefsound: ph.coefsound.unwrap_or(20.0),
+                depth: ph.sound_depth,
+            },
+        };
+        p.alpha = ph.alpha;
+        p.nu = ph.nu;
+        p.delta = ph.delta;
+        p.cfl = ph.cfl;
+        p.rho0 = ph.rho0;
+        p.gravity = ph.gravity;
+        p
+    }
+
+    /// The wave maker's law.
+    ///
+    /// # Errors
+    /// The law refuses its height, depth or duration coefficient.
+    pub fn law(&self, w: &WaveMaker) -> sphwave::core::Result<WaveLaw> {
+        let (h, d, g, cd) = (
+            w.height,
+            w.depth,
+            self.physics.gravity,
+            w.duration_coefficient,
+        );
+        Ok(match w.law {
+            LawName::Rayleigh => {
+                WaveLaw::Rayleigh(Rayleigh::with_duration_coefficient(h, d, g, cd)?)
+            }
+            LawName::Goring1978 => {
+                WaveLaw::Goring1978(Goring1978::with_duration_coefficient(h, d, g, cd)?)
+            }
+            LawName::Kdv => WaveLaw::KdV(KdV::with_duration_coefficient(h, d, g, cd)?),
+        })
+    }
+
+    /// Checks every value; `path` names the file in errors. Nothing is built.
+    ///
+    /// # Errors
+    /// [`CliError::Invalid`] naming the first field at fault, its line and why.
+    pub fn validate(&self, path: &str, text: &str) -> Result<(), CliError> {
+        let c = Checker { path, text };
+        let ph = &self.physics;
+        c.positive("physics.dp", ph.dp)?;
+        for (f, v) in [("physics.coefh", ph.coefh), ("physics.h", ph.h)] {
+            if let Some(v) = v {
+                c.positive(f, v)?;
+            }
+        }
+        for (f, v) in [
+            ("physics.coefsound", ph.coefsound),
+            ("physics.sound_depth", ph.sound_depth),
+            ("physics.c0", ph.c0),
+        ] {
+            if let Some(v) = v {
+                c.positive(f, v)?;
+            }
+        }
+        c.non_negative("physics.alpha", ph.alpha)?;
+        c.non_negative("physics.nu", ph.nu)?;
+        c.non_negative("physics.delta", ph.delta)?;
+        c.positive("physics.rho0", ph.rho0)?;
+        c.positive("physics.gravity", ph.gravity)?;
+        if !(ph.cfl.is_finite() && ph.cfl > 0.0 && ph.cfl <= 1.0) {
+            return Err(c.fail(
+                "physics.cfl",
+                ph.cfl,
+                "the Courant number must be in (0, 1]",
+            ));
+        }
+        let (dmin, dmax) = (self.domain.min, self.domain.max);
+        c.rectangle("domain", dmin, dmax)?;
+        if self.fluid.is_empty() {
+            return Err(c.fail(
+                "fluid",
+                "[]",
+                "a scenario needs at least one [[fluid]] block",
+            ));
+        }
+        let mut particles = 0.0;
+        for (k, f) in self.fluid.iter().enumerate() {
+            let name = format!("fluid[{k}]");
+            c.rectangle(&name, f.min, f.max)?;
+            if !(0..2).all(|a| f.min[a] >= dmin[a] && f.max[a] <= dmax[a]) {
+                return Err(c.fail(
+                    &format!("{name}.max"),
+                    format!("{:?} .. {:?}", f.min, f.max),
+                    "the fluid block lies (partly) outside the domain",
+                ));
+            }
+            if let Some(level) = f.level {
+                c.finite(&format!("{name}.level"), level)?;
+            }
+            particles += (f.max[0] - f.min[0]) * (f.max[1] - f.min[1]) / (ph.dp * ph.dp);
+        }
+        if let Some(t) = &self.tank {
+            c.rectangle("tank", t.min, t.max)?;
+            if t.layers == 0 || t.layers > 10 {
+                return Err(c.fail("tank.layers", t.layers, "must be 1 to 10"));
+            }
+            let th = t.layers as Real * ph.dp;
+            if !(t.min[0] - th >= dmin[0]
+                && t.min[1] - th >= dmin[1]
+                && t.max[0] + th <= dmax[0]
+                && t.max[1] <= dmax[1])
+            {
+                return Err(c.fail(
+                    "tank.max",
+                    format!("{:?} .. {:?}", t.min, t.max),
+                    "the tank and its walls must lie inside the domain",
+                ));
+            }
+            particles +=
+                2.0 * (t.max[0] - t.min[0] + t.max[1] - t.min[1]) * t.layers as Real / ph.dp;
+        }
+        if particles > MAX_PARTICLES {
+            return Err(c.fail(
+                "physics.dp",
+                ph.dp,
+                &format!("this dp would make about {particles:.3e} particles, more than the {MAX_PARTICLES:.0e} allowed"),
+            ));
+        }
+        let mut names = std::collections::HashSet::new();
+        for (k, b) in self.body.iter().enumerate() {
+            c.rectangle(&format!("body[{k}]"), b.min, b.max)?;
+            if !names.insert(b.name.as_str()) {
+                return Err(c.fail("body.name", &b.name, "two bodies share this name"));
+            }
+            if !(0..2).all(|a| b.min[a] >= dmin[a] && b.max[a] <= dmax[a]) {
+                return Err(c.fail(
+                    "body.max",
+                    format!("{:?}", b.max),
+                    "the body lies outside the domain",
+                ));
+            }
+        }
+        if let Some(w) = &self.wave_maker {
+            c.positive("wave_maker.height", w.height)?;
+            c.positive("wave_maker.depth", w.depth)?;
+            c.non_negative("wave_maker.start", w.start)?;
+            c.finite("wave_maker.x", w.x)?;
+            c.positive("wave_maker.duration_coefficient", w.duration_coefficient)?;
+            let ratio = w.height / w.depth;
+            if ratio > MAX_WAVE_RATIO {
+                return Err(c.fail(
+                    "wave_maker.height",
+                    w.height,
+                    &format!("H/d = {ratio:.3} is above the solitary-wave limit of about {MAX_WAVE_RATIO}"),
+                ));
+            }
+            if w.layers == 0 || w.layers > 10 {
+                return Err(c.fail("wave_maker.layers", w.layers, "must be 1 to 10"));
+            }
+            let law = self
+                .law(w)
+                .map_err(|e| c.fail("wave_maker.height", w.height, &e.to_string()))?;
+            let th = w.layers as Real * ph.dp;
+            if w.x - th < dmin[0] {
+                return Err(c.fail("wave_maker.x", w.x, "the paddle lies outside the domain"));
+            }
+            let h = self.parameters().smoothing_length::<2>().unwrap_or(ph.dp);
+            let reach = [w.x - th, w.x + law.stroke() + 2.0 * h];
+            let bottom = self.tank.as_ref().map_or(dmin[1], |t| t.min[1]);
+            let top = w
+                .top
+                .unwrap_or(self.tank.as_ref().map_or(dmax[1], |t| t.max[1]));
+            if !(top > bottom && top <= dmax[1]) {
+                return Err(c.fail(
+                    "wave_maker.top",
+                    top,
+                    "the paddle's top must lie above the bottom and inside the domain",
+                ));
+            }
+            for b in &self.body {
+                if overlaps([reach[0], bottom], [reach[1], top], b.min, b.max) {
+                    return Err(c.fail(
+                        "wave_maker.x",
+                        w.x,
+                        &format!(
+                            "body `{}` stands within the paddle's stroke ({:.3} m, to x = {:.3} m with 2h)",
+                            b.name,
+                            law.stroke(),
+                            reach[1]
+                        ),
+                    ));
+                }
+            }
+        }
+        for g in &self.gauge {
+            c.finite("gauge.x", g.x)?;
+            if !(g.x > dmin[0] && g.x < dmax[0]) {
+                return Err(c.fail("gauge.x", g.x, "the gauge lies outside the domain"));
+            }
+            let (lo, hi) = (g.z_min.unwrap_or(dmin[1]), g.z_max.unwrap_or(dmax[1]));
+            if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+                return Err(c.fail("gauge.z_max", hi, "z_max must be finite and above z_min"));
+            }
+        }
+        for l in &self.load {
+            c.positive("load.area", l.area)?;
+            if !self.body.iter().any(|b| b.name == l.body) {
+                return Err(c.fail("load.body", &l.body, "no [[body]] has this name"));
+            }
+        }
+        let o = &self.output;
+        c.positive("output.t_end", o.t_end)?;
+        c.non_negative("output.sample_interval", o.sample_interval)?;
+        c.non_negative("output.frame_interval", o.frame_interval)?;
+        for t in &o.frame_times {
+            c.non_negative("output.frame_times", *t)?;
+        }
+        if o.frame_interval > 0.0 && o.t_end / o.frame_interval > 1e5 {
+            return Err(c.fail(
+                "output.frame_interval",
+                o.frame_interval,
+                "more than 100,000 frames",
+            ));
+        }
+        if let Some(t) = o.ranges_from {
+            c.non_negative("output.ranges_from", t)?;
+        }
+        self.parameters().validate()?;
+        Ok(())
+    }
+
+    /// Validates the scenario, then builds its particles and the [`Case`].
+    ///
+    /// The particles, in this order: the fluid blocks on the lattice of spacing dp (less
+    /// the points inside bodies and behind the paddle's face), hydrostatic; the tank
+    /// walls; the paddle; the bodies, each with the hydrostatic density of the highest
+    /// still-water level.
+    ///
+    /// # Errors
+    /// [`Scenario::validate`]'s, or the builders'.
+    pub fn build(&self, path: &str, text: &str) -> Result<Case, CliError> {
+        self.validate(path, text)?;
+        let parameters = self.parameters();
+        let dp = parameters.dp;
+        let g = parameters.gravity;
+        let lattice = Lattice::new(dp)?;
+        let levels: Vec<Real> = self
+            .fluid
+            .iter()
+            .map(|f| f.level.unwrap_or(f.max[1]))
+            .collect();
+        let level = levels.iter().copied().fold(Real::NEG_INFINITY, Real::max);
+        // The EOS of the initial densities, with the c0 the simulation will derive.
+        let mut fluid = Particles::new();
+        for (f, l) in self.fluid.iter().zip(&levels) {
+            let provisional = Tait::new(parameters.rho0, 1.0)?;
+            fluid.append(&lattice.fluid_block(v2(f.min), v2(f.max), *l, g, &provisional, FLUID)?);
+        }
+        let paddle_x = self.wave_maker.as_ref().map(|w| w.x);
+        let bodies = &self.body;
+        fluid.retain_by_position(|x| {
+            paddle_x.is_none_or(|px| x[0] > px) && !bodies.iter().any(|b| inside(x, b.min, b.max))
+        });
+        if fluid.is_empty() {
+            return Err(CliError::Invalid {
+                path: path.to_owned(),
+                field: String::from("fluid"),
+                value: String::new(),
+                reason: String::from("no fluid particle is left outside the bodies and the paddle"),
+            });
+        }
+        let zs = fluid.position.iter().map(|x| x[1]);
+        let (zlo, zhi) = zs.fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), z| {
+            (a.min(z), b.max(z))
+        });
+        let c0 = parameters.reference_sound_speed(zhi - zlo + dp)?;
+        let eos = Tait::new(parameters.rho0, c0)?;
+        for (f, l) in self.fluid.iter().zip(&levels) {
+            let lo = v2(f.min);
+            let hi = v2(f.max);
+            for i in 0..fluid.len() {
+                if inside(
+                    &fluid.position[i],
+                    [lo[0] - 1e-12, lo[1] - 1e-12],
+                    [hi[0] + 1e-12, hi[1] + 1e-12],
+                ) {
+                    let z = fluid.position[i][1];
+                    let rho = if z < *l {
+                        eos.hydrostatic_density(g, *l, z)?
+                    } else {
+                        eos.reference_density()
+                    };
+                    fluid.density[i] = rho;
+                    fluid.pressure[i] = eos.pressure(rho);
+                }
+            }
+        }
+        let mut particles = fluid;
+        let rho0 = eos.reference_density();
+        if let Some(t) = &self.tank {
+            let open = |f: Face| t.open.contains(&f);
+            let faces = TankFaces {
+                lower: [!open(Face::Left), !open(Face::Bottom), !open(Face::Bottom)],
+                upper: [!open(Face::Right), !open(Face::Top), !open(Face::Top)],
+            };
+            let mut walls = lattice.tank_walls(v2(t.min), v2(t.max), t.layers, faces, rho0, WALLS);
+            set_hydrostatic_density(&mut walls, &eos, g, level)?;
+            particles.append(&walls);
+        }
+        let mut pistons = Vec::new();
+        if let Some(w) = &self.wave_maker {
+            let th = w.layers as Real * dp;
+            let bottom = self.tank.as_ref().map_or(self.domain.min[1], |t| t.min[1]);
+            let top = w
+                .top
+                .unwrap_or(self.tank.as_ref().map_or(self.domain.max[1], |t| t.max[1]));
+            let mut paddle = lattice.solid_box(
+                Vector2::new(w.x - th, bottom),
+                Vector2::new(w.x, top),
+                ParticleKind::MovingBoundary,
+                rho0,
+                PADDLE,
+            );
+            set_hydrostatic_density(&mut paddle, &eos, g, level)?;
+            particles.append(&paddle);
+            pistons.push(PistonSpec {
+                body: PADDLE,
+                law: self.law(w)?,
+                start: w.start,
+                x: w.x,
+            });
+        }
+        for (k, b) in self.body.iter().enumerate() {
+            let mut body = lattice.solid_box(
+                v2(b.min),
+                v2(b.max),
+                ParticleKind::FixedBoundary,
+                rho0,
+                BodyId(FIRST_BODY + k as u32),
+            );
+            set_hydrostatic_density(&mut body, &eos, g, level)?;
+            particles.append(&body);
+        }
+        let body_id = |name: &str| {
+            self.body
+                .iter()
+                .position(|b| b.name == name)
+                .map(|k| BodyId(FIRST_BODY + k as u32))
+        };
+        let probes = self
+            .load
+            .iter()
+            .filter_map(|l| {
+                body_id(&l.body).map(|body| LoadProbe {
+                    name: l.name.clone(),
+                    body,
+                    area: l.area,
+                })
+            })
+            .collect();
+        let (dmin, dmax) = (self.domain.min, self.domain.max);
+        let gauges = self
+            .gauge
+            .iter()
+            .map(|g| GaugeSpec {
+                name: g.name.clone(),
+                x: g.x,
+                z_min: g.z_min.unwrap_or(dmin[1]),
+                z_max: g.z_max.unwrap_or(dmax[1]),
+            })
+            .collect();
+        let o = &self.output;
+        Ok(Case {
+            name: self.name.clone(),
+            particles,
+            parameters,
+            domain: (v2(dmin), v2(dmax)),
+            physics: Physics {
+                kernel: self.physics.kernel,
+                viscosity: self.physics.viscosity,
+                diffusion: self.physics.diffusion,
+                integrator: self.physics.integrator,
+            },
+            pistons,
+            gauges,
+            probes,
+            output: OutputSpec {
+                t_end: o.t_end,
+                sample_interval: o.sample_interval,
+                frame_interval: o.frame_interval,
+                frame_times: o.frame_times.clone(),
+                ranges_from: o
+                    .ranges_from
+                    .unwrap_or(self.wave_maker.as_ref().map_or(0.0, |w| w.start)),
+            },
+        })
+    }
+}

@@ -1,0 +1,122 @@
+//! Scenario files: malformed ones get an error with the line, impossible values are
+//! refused before any particle is made, and valid ones build.
+
+use sphwave_cli::{CliError, Scenario};
+
+const CASE_B: &str = include_str!("../../../examples/solitary_box.toml");
+
+fn build(text: &str) -> Result<sphwave_cli::Case, CliError> {
+    Scenario::parse(text, "case.toml")?.build("case.toml", text)
+}
+
+fn replace(from: &str, to: &str) -> String {
+    assert!(CASE_B.contains(from), "{from:?} is not in the file");
+    CASE_B.replacen(from, to, 1)
+}
+
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines().position(|l| l.contains(needle)).unwrap() + 1
+}
+
+#[test]
+fn case_b_builds_and_checks() {
+    let case = build(CASE_B).unwrap();
+    let counts = case.counts();
+    assert!(counts.fluid > 20_000 && counts.moving > 0 && counts.fixed > 0);
+    let report = sphwave_cli::check(&case).unwrap();
+    // c0 = 10 sqrt(g d0), h = sqrt(2) dp.
+    assert!((report.c0 - 10.0 * 9.81f64.sqrt()).abs() < 1e-9);
+    assert!((report.h - 2f64.sqrt() * 0.05).abs() < 1e-12);
+    assert!(report.first_dt > 0.0 && report.first_dt < 0.2 * report.h / report.c0 * 1.0001);
+}
+
+#[test]
+fn a_wrong_type_names_its_line_and_what_was_expected() {
+    let text = replace("\ndp = 0.05\n", "\ndp = \"fine\"\n");
+    let Err(err) = Scenario::parse(&text, "case.toml") else {
+        panic!("parsed")
+    };
+    let CliError::Parse { line, message, .. } = &err else {
+        panic!("{err}")
+    };
+    assert_eq!(*line, line_of(&text, "dp = \"fine\""));
+    assert!(
+        message.contains("float") || message.contains("expected"),
+        "{message}"
+    );
+}
+
+#[test]
+fn an_unknown_or_missing_field_is_named() {
+    let text = replace("cfl = 0.2", "cfl = 0.2\nclf = 0.3");
+    let err = Scenario::parse(&text, "case.toml").unwrap_err().to_string();
+    assert!(
+        err.contains("clf") && err.contains(&format!(":{}:", line_of(&text, "clf"))),
+        "{err}"
+    );
+    let text = replace("t_end = 18.0\n", "");
+    let err = Scenario::parse(&text, "case.toml").unwrap_err().to_string();
+    assert!(err.contains("t_end"), "{err}");
+}
+
+fn refused(text: &str, field: &str) -> String {
+    match build(text) {
+        Err(e @ CliError::Invalid { .. }) => {
+            let s = e.to_string();
+            assert!(s.contains(field), "{s} does not name {field}");
+            s
+        }
+        Err(e) => panic!("expected a refusal of {field}, got {e}"),
+        Ok(_) => panic!("expected a refusal of {field}, the case built"),
+    }
+}
+
+#[test]
+fn impossible_values_are_refused_before_any_particle_is_made() {
+    let s = refused(&replace("\ndp = 0.05\n", "\ndp = -0.05\n"), "physics.dp");
+    assert!(
+        s.contains(&format!(
+            "case.toml:{}",
+            CASE_B
+                .lines()
+                .position(|l| l.trim() == "dp = 0.05")
+                .unwrap()
+                + 1
+        )),
+        "{s}"
+    );
+    refused(&replace("\ndp = 0.05\n", "\ndp = 0.0\n"), "physics.dp");
+    refused(&replace("\ndp = 0.05\n", "\ndp = nan\n"), "physics.dp");
+    // So fine a spacing would make billions of particles.
+    refused(&replace("\ndp = 0.05\n", "\ndp = 1e-5\n"), "physics.dp");
+    // Fluid outside the domain.
+    refused(
+        &replace("max = [80.0, 1.0]", "max = [90.0, 1.0]"),
+        "fluid[0].max",
+    );
+    // A body inside the paddle's stroke (1.44 m for H = 0.3 m).
+    refused(
+        &replace(
+            "min = [50.0, 0.6]\nmax = [55.0, 1.2]",
+            "min = [20.5, 0.6]\nmax = [25.0, 1.2]",
+        ),
+        "wave_maker.x",
+    );
+    // Above the solitary-wave limit.
+    let s = refused(
+        &replace("height = 0.3", "height = 0.8"),
+        "wave_maker.height",
+    );
+    assert!(s.contains("0.78"), "{s}");
+    refused(&replace("cfl = 0.2", "cfl = 1.5"), "physics.cfl");
+    refused(&replace("area = 3.0", "area = -3.0"), "load.area");
+    refused(&replace("body = \"box\"", "body = \"lid\""), "load.body");
+    refused(&replace("t_end = 18.0", "t_end = 0.0"), "output.t_end");
+}
+
+#[test]
+fn a_scenario_survives_a_round_trip_through_toml() {
+    let s = Scenario::parse(CASE_B, "case.toml").unwrap();
+    let again = Scenario::parse(&s.to_toml().unwrap(), "again.toml").unwrap();
+    assert_eq!(s, again);
+}

@@ -1,0 +1,160 @@
+//! Paper case B, the main job: a solitary wave against a fixed, partially submerged box
+//! (Lin et al. 2022, sec. 4). `cargo run --release` runs it on the defaults.
+
+use anyhow::{Context, Result, bail};
+use clap::Parser;
+use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED};
+use sphwave_examples::solitary_box::{
+    BoxCase, BoxResult, PAPER_RATIOS, write_figures, write_pictures, write_summary,
+};
+use std::path::PathBuf;
+
+/// A solitary wave from a Rayleigh piston strikes a fixed box: gauges, loads C_x and
+/// C_z, speed and vorticity, ParaView frames and the paper's figures.
+#[derive(Debug, Parser)]
+#[command(version, about)]
+struct Args {
+    /// Wave heights H/d, comma separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [0.3], help_heading = "Case")]
+    ratios: Vec<f64>,
+    /// Particle spacing dp (m); d0 = 1 m, so d0/dp = 1/dp (the paper's: 0.01).
+    #[arg(long, default_value_t = 0.05, help_heading = "Case")]
+    dp: f64,
+    /// End time (s; default: the crest passes x = 60 m, plus 4 s).
+    #[arg(long, help_heading = "Case")]
+    t_end: Option<f64>,
+    /// Settling time before the paddle starts (s).
+    #[arg(long, default_value_t = 1.0, help_heading = "Case")]
+    settle: f64,
+    /// The paddle's x at rest (m; the paper's flume: 0).
+    #[arg(long, default_value_t = 20.0, help_heading = "Case")]
+    paddle_x: f64,
+    /// The far wall's x (m; the paper's flume: 100).
+    #[arg(long, default_value_t = 80.0, help_heading = "Case")]
+    end_x: f64,
+    /// The paper's full set: dp = 0.01 m, 100 m flume, all seven H/d, 15 s settling, 55 s.
+    #[arg(long, help_heading = "Case")]
+    paper: bool,
+    /// ParaView frame interval (s).
+    #[arg(long, default_value_t = 0.5, help_heading = "Output")]
+    frame_interval: f64,
+    /// Output folder.
+    #[arg(long, default_value = "out/case-b", help_heading = "Output")]
+    out: PathBuf,
+    /// Write into an output folder that already holds a run.
+    #[arg(long, help_heading = "Output")]
+    force: bool,
+    /// Number of threads (0: all cores).
+    #[arg(long, default_value_t = 0, help_heading = "Run")]
+    threads: usize,
+}
+
+fn main() -> Result<()> {
+    let args = Args::parse();
+    if args.out.exists() && std::fs::read_dir(&args.out)?.next().is_some() && !args.force {
+        bail!(
+            "the output folder {} already holds files; pass --force to write over them, or --out to choose another",
+            args.out.display()
+        );
+    }
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()?;
+    let ratios = if args.paper {
+        PAPER_RATIOS.to_vec()
+    } else {
+        args.ratios.clone()
+    };
+    let mut results = Vec::new();
+    for &ratio in &ratios {
+        let mut case = if args.paper {
+            BoxCase::paper(ratio)
+        } else {
+            BoxCase {
+                ratio,
+                dp: args.dp,
+                settle: args.settle,
+                paddle_x: args.paddle_x,
+                end_x: args.end_x,
+                frame_interval: args.frame_interval,
+                ..BoxCase::default()
+            }
+        };
+        case.t_end = match args.t_end {
+            Some(t) if !args.paper => t,
+            _ if args.paper => case.t_end,
+            _ => case.suggested_t_end()?,
+        };
+        let built = case.case()?;
+        let n = built.counts().total();
+        let estimate = sphwave_cli::check(&built)?;
+        println!(
+            "case B: H/d = {ratio}, dp = {} m (d0/dp = {:.0}), {} particles, flume {} to {} m, paddle starts at {} s, to t = {:.2} s",
+            case.dp,
+            case.depth / case.dp,
+            n,
+            case.paddle_x,
+            case.end_x,
+            case.settle,
+            case.t_end
+        );
+        println!(
+            "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores){}",
+            estimate.particle_steps,
+            estimate.particle_steps / REFERENCE_SPEED / 60.0,
+            REFERENCE_SPEED,
+            if args.paper {
+                " -- the paper's case takes hours to days; a many-core machine is advised"
+            } else {
+                "; finer: --dp 0.025 (4x the particles, 8x the time), the paper's --paper"
+            }
+        );
+        let tag = built.name.clone();
+        let pictures = case.picture_times();
+        let out = args.out.clone();
+        let mut drawn = 0usize;
+        let mut hook = |frame: &Frame<'_>| -> sphwave::core::Result<()> {
+            // Frames land on the first step at or after each scheduled time.
+            if pictures
+                .iter()
+                .any(|t| frame.time >= *t && frame.time - t < 1e-2)
+            {
+                write_pictures(&out, &tag, frame)?;
+                drawn += 1;
+            }
+            Ok(())
+        };
+        let mut bar = ProgressBar::new(case.t_end, &format!("H/d = {ratio}"));
+        let summary = pool.install(|| sphwave_cli::run(&built, &args.out, &mut bar, &mut hook));
+        bar.finish();
+        let summary = summary.with_context(|| format!("running H/d = {ratio}"))?;
+        let result = BoxResult::new(&case, summary);
+        println!(
+            "  {} steps in {:.0} s ({:.2e} particle-steps/s): Delta C_x = {:.4}, Delta C_z = {:.4}, peaks {}, overtopping {}, max speed {:.2} m/s, {} pictures",
+            result.summary.steps,
+            result.summary.wall_time,
+            result.summary.speed,
+            result.delta_cx,
+            result.delta_cz,
+            result
+                .peaks
+                .iter()
+                .map(|(n, p)| format!("{n} {p:+.3} m"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            if result.overtopped { "yes" } else { "no" },
+            result.max_speed,
+            drawn
+        );
+        results.push(result);
+        write_summary(&args.out.join("summary.csv"), &results)?;
+        write_figures(&args.out, &results)?;
+    }
+    println!(
+        "outputs in {}: summary.csv, *_gauges.csv, *_loads.csv, fig*.png, pictures, frames/*.pvd",
+        args.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,470 @@
+//! Paper case B (Lin et al. 2022, sec. 4): a solitary wave from a Rayleigh piston
+//! strikes a fixed box that pierces the surface; free-surface gauges upstream (35 m), at
+//! the box centre (52.5 m) and downstream (60 m), the loads C_x and C_z on the box
+//! (eq. 20-22), and pictures of speed and vorticity around it.
+//!
+//! The paper's flume is 100 m long with the paddle at x = 0 and the box over x 50-55 m.
+//! Here the paddle stands at `paddle_x` (20 m by default) and the far wall at `end_x`
+//! (80 m): the wave forms within a few depths of the paddle (it has its full height by
+//! the 35 m gauge, 15 m on), and the far wall's reflection cannot return to the 60 m
+//! gauge before t_end. This cuts the particle count and the travel time by 40 % each;
+//! `--paper` runs the paper's full flume. The paper's instants (counted from the
+//! paddle's start, paddle at x = 0) map onto this flume by
+//! t = start + t_paper - paddle_x / c, c = sqrt(g (d + H)).
+
+use crate::plots::{Curve, ParticlePicture, line_chart, particle_picture};
+use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::core::{BodyId, ParticleKind, Real, Result, Vector2};
+use sphwave::fluid::{EquationOfState, Tait};
+use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
+use sphwave::{LoadProbe, Parameters, SmoothingLength, SoundSpeed};
+use sphwave_cli::RunSummary;
+use sphwave_cli::cases::{Case, GaugeSpec, OutputSpec, Physics, PistonSpec};
+use sphwave_cli::runs::Frame;
+use sphwave_cli::scenarios::{FIRST_BODY, FLUID, PADDLE, WALLS};
+use std::path::Path;
+
+/// The box's body id (the first fixed body of a scenario).
+pub const BOX: BodyId = BodyId(FIRST_BODY);
+
+/// The paper's wave heights H/d.
+pub const PAPER_RATIOS: [Real; 7] = [0.025, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5];
+
+/// The paper's picture instants (s after the paddle starts, paddle at x = 0; fig. 8).
+pub const PAPER_INSTANTS: [Real; 7] = [14.75, 16.25, 17.5, 18.5, 21.0, 26.25, 40.0];
+
+/// Case B's set-up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxCase {
+    /// Still depth d0 (m): 1.0.
+    pub depth: Real,
+    /// H/d.
+    pub ratio: Real,
+    /// Particle spacing (m): the paper's 0.01; 0.05 by default.
+    pub dp: Real,
+    /// The paddle face's x at rest (m).
+    pub paddle_x: Real,
+    /// The far wall's x (m).
+    pub end_x: Real,
+    /// The flume's height (m): 2.0.
+    pub height: Real,
+    /// The box's lower corner (m): (50, 0.6).
+    pub box_min: Vector2,
+    /// The box's upper corner (m): (55, 1.2).
+    pub box_max: Vector2,
+    /// When the paddle starts (s).
+    pub settle: Real,
+    /// The end time (s).
+    pub t_end: Real,
+    /// DualSPHysics's coefsound on d0.
+    pub coefsound: Real,
+    /// Artificial viscosity alpha (the paper's 0.01).
+    pub alpha: Real,
+    /// Wall and paddle layers.
+    pub layers: usize,
+    /// Gauge and load sampling interval (s).
+    pub sample_interval: Real,
+    /// ParaView frame interval (s).
+    pub frame_interval: Real,
+}
+
+impl Default for BoxCase {
+    fn default() -> Self {
+        Self {
+            depth: 1.0,
+            ratio: 0.3,
+            dp: 0.05,
+            paddle_x: 20.0,
+            end_x: 80.0,
+            height: 2.0,
+            box_min: Vector2::new(50.0, 0.6),
+            box_max: Vector2::new(55.0, 1.2),
+            settle: 1.0,
+            t_end: 18.0,
+            coefsound: 10.0,
+            alpha: 0.01,
+            layers: 2,
+            sample_interval: 0.02,
+            frame_interval: 0.5,
+        }
+    }
+}
+
+/// The gauges: upstream, at the box centre, downstream (m).
+pub const GAUGES: [(&str, Real); 3] = [("x35", 35.0), ("x52.5", 52.5), ("x60", 60.0)];
+
+impl BoxCase {
+    /// The paper's full case at H/d = `ratio`: 100 m flume, dp = 0.01 m, 15 s of
+    /// settling, 55 s.
+    pub fn paper(ratio: Real) -> Self {
+        Self {
+            ratio,
+            dp: 0.01,
+            paddle_x: 0.0,
+            end_x: 100.0,
+            settle: 15.0,
+            t_end: 55.0,
+            ..Self::default()
+        }
+    }
+
+    /// H (m).
+    pub fn wave_height(&self) -> Real {
+        self.ratio * self.depth
+    }
+
+    /// The paddle law.
+    pub fn law(&self) -> Result<Rayleigh> {
+        Rayleigh::new(self.wave_height(), self.depth, 9.81)
+    }
+
+    /// The celerity sqrt(g (d + H)) (m/s).
+    pub fn celerity(&self) -> Real {
+        (9.81 * (self.depth + self.wave_height())).sqrt()
+    }
+
+    /// The end time that lets the crest pass the 60 m gauge and 4 s more: the crest
+    /// leaves the paddle half a stroke duration after the start.
+    pub fn suggested_t_end(&self) -> Result<Real> {
+        let law = self.law()?;
+        Ok(self.settle + 0.5 * law.duration() + (60.0 - self.paddle_x) / self.celerity() + 4.0)
+    }
+
+    /// The paper's picture instants on this flume's clock (see the module's doc).
+    pub fn picture_times(&self) -> Vec<Real> {
+        PAPER_INSTANTS
+            .iter()
+            .map(|t| self.settle + t - self.paddle_x / self.celerity())
+            .filter(|t| *t > self.settle && *t <= self.t_end)
+            .collect()
+    }
+
+    /// The parameters: Wendland C2 with h = sqrt(2) dp, c0 = coefsound sqrt(g d0),
+    /// artificial viscosity, Molteni-Colagrossi diffusion delta = 0.1 (the paper's).
+    pub fn parameters(&self) -> Parameters {
+        let mut p = Parameters::new(self.dp);
+        p.smoothing = SmoothingLength::Coefh(1.0);
+        p.sound_speed = SoundSpeed::Coefsound {
+            coefsound: self.coefsound,
+            depth: Some(self.depth),
+        };
+        p.alpha = self.alpha;
+        p.delta = 0.1;
+        p
+    }
+
+    /// The domain: the tank, its walls and a margin.
+    pub fn domain(&self) -> (Vector2, Vector2) {
+        let margin = (self.layers as Real + 4.0) * self.dp;
+        (
+            Vector2::new(self.paddle_x - margin, -margin),
+            Vector2::new(self.end_x + margin, self.height + 0.5),
+        )
+    }
+
+    /// Assembles the case: fluid (less the box), walls, paddle, box, hydrostatic.
+    pub fn case(&self) -> Result<Case> {
+        let parameters = self.parameters();
+        let dp = self.dp;
+        let g = parameters.gravity;
+        let lattice = Lattice::new(dp)?;
+        let eos = Tait::new(
+            parameters.rho0,
+            parameters.reference_sound_speed(self.depth)?,
+        )?;
+        let mut particles = lattice.fluid_block(
+            Vector2::new(self.paddle_x, 0.0),
+            Vector2::new(self.end_x, self.depth),
+            self.depth,
+            g,
+            &eos,
+            FLUID,
+        )?;
+        let (bmin, bmax) = (self.box_min, self.box_max);
+        particles.retain_by_position(|x| !(0..2).all(|a| x[a] > bmin[a] && x[a] < bmax[a]));
+        let thickness = self.layers as Real * dp;
+        let faces = TankFaces {
+            lower: [false, true, true],
+            upper: [true, false, false],
+        };
+        let rho0 = eos.reference_density();
+        let mut walls = lattice.tank_walls(
+            Vector2::new(self.paddle_x - thickness, 0.0),
+            Vector2::new(self.end_x, self.height),
+            self.layers,
+            faces,
+            rho0,
+            WALLS,
+        );
+        set_hydrostatic_density(&mut walls, &eos, g, self.depth)?;
+        particles.append(&walls);
+        let mut paddle = lattice.solid_box(
+            Vector2::new(self.paddle_x - thickness, 0.0),
+            Vector2::new(self.paddle_x, self.height),
+            ParticleKind::MovingBoundary,
+            rho0,
+            PADDLE,
+        );
+        set_hydrostatic_density(&mut paddle, &eos, g, self.depth)?;
+        particles.append(&paddle);
+        let mut body = lattice.solid_box(bmin, bmax, ParticleKind::FixedBoundary, rho0, BOX);
+        set_hydrostatic_density(&mut body, &eos, g, self.depth)?;
+        particles.append(&body);
+        let area = (bmax[0] - bmin[0]) * (bmax[1] - bmin[1]);
+        Ok(Case {
+            name: format!("box_Hd{:.3}", self.ratio),
+            particles,
+            parameters,
+            domain: self.domain(),
+            physics: Physics::default(),
+            pistons: vec![PistonSpec {
+                body: PADDLE,
+                law: WaveLaw::Rayleigh(self.law()?),
+                start: self.settle,
+                x: self.paddle_x,
+            }],
+            gauges: GAUGES
+                .iter()
+                .map(|&(name, x)| GaugeSpec {
+                    name: name.to_owned(),
+                    x,
+                    z_min: self.domain().0[1],
+                    z_max: self.domain().1[1],
+                })
+                .collect(),
+            probes: vec![LoadProbe {
+                name: String::from("box"),
+                body: BOX,
+                area,
+            }],
+            output: OutputSpec {
+                t_end: self.t_end,
+                sample_interval: self.sample_interval,
+                frame_interval: self.frame_interval,
+                frame_times: self.picture_times(),
+                ranges_from: self.settle,
+            },
+        })
+    }
+}
+
+/// One run's summary row.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoxResult {
+    /// H/d.
+    pub ratio: Real,
+    /// Delta C_x = |C_x max - C_x min| over the wave's passage (paper fig. 7).
+    pub delta_cx: Real,
+    /// Delta C_z likewise.
+    pub delta_cz: Real,
+    /// The peak elevation (z - d0) at each gauge (m); at the box centre, the highest
+    /// water level on or under the box minus d0.
+    pub peaks: Vec<(String, Real)>,
+    /// Whether water stood on the box's top at its centre (the 52.5 m gauge above the
+    /// top by more than dp/2) at some sample.
+    pub overtopped: bool,
+    /// The largest fluid speed seen at a frame (m/s).
+    pub max_speed: Real,
+    /// The run.
+    pub summary: RunSummary,
+}
+
+impl BoxResult {
+    /// Reduces a run of `case` to the summary row.
+    pub fn new(case: &BoxCase, summary: RunSummary) -> Self {
+        let range = |name: &str| {
+            summary
+                .load(name)
+                .and_then(|s| sphwave::series_range(&s, case.settle))
+                .unwrap_or(Real::NAN)
+        };
+        let peaks = GAUGES
+            .iter()
+            .map(|(name, _)| {
+                let peak = summary
+                    .gauge(name)
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|p| p.1)
+                    .fold(Real::NEG_INFINITY, Real::max);
+                (name.to_string(), peak - case.depth)
+            })
+            .collect();
+        let top = case.box_max[1] + 0.5 * case.dp;
+        let overtopped = summary
+            .gauge("x52.5")
+            .unwrap_or_default()
+            .iter()
+            .any(|&(_, z)| z > top);
+        Self {
+            ratio: case.ratio,
+            delta_cx: range("box_Cx"),
+            delta_cz: range("box_Cz"),
+            peaks,
+            overtopped,
+            max_speed: summary.max_speed,
+            summary,
+        }
+    }
+}
+
+/// Writes the summary CSV (one row per run) atomically.
+pub fn write_summary(path: &Path, results: &[BoxResult]) -> Result<()> {
+    let mut s = String::from(
+        "H/d,delta_Cx,delta_Cz,peak_x35_m,peak_x52.5_m,peak_x60_m,overtopping,max_speed_m_s,particles,steps,wall_time_s,particle_steps_per_s\n",
+    );
+    for r in results {
+        let peak = |k: usize| r.peaks.get(k).map_or(Real::NAN, |p| p.1);
+        s.push_str(&format!(
+            "{},{:.6},{:.6},{:.5},{:.5},{:.5},{},{:.4},{},{},{:.1},{:.4e}\n",
+            r.ratio,
+            r.delta_cx,
+            r.delta_cz,
+            peak(0),
+            peak(1),
+            peak(2),
+            if r.overtopped { "yes" } else { "no" },
+            r.max_speed,
+            r.summary.counts.total(),
+            r.summary.steps,
+            r.summary.wall_time,
+            r.summary.speed
+        ));
+    }
+    sphwave::write_atomic(path, s.as_bytes())
+}
+
+/// Draws the paper's figures 4-7 from the runs: elevation at 35 and 60 m, at 52.5 m,
+/// C_x and C_z against t, and the ranges against H/d.
+pub fn write_figures(out: &Path, results: &[BoxResult]) -> Result<()> {
+    let labels: Vec<String> = results
+        .iter()
+        .map(|r| format!("H/d = {}", r.ratio))
+        .collect();
+    let series = |r: &BoxResult, name: &str, shift: Real| -> Vec<(Real, Real)> {
+        let s = if name.starts_with("box") {
+            r.summary.load(name)
+        } else {
+            r.summary.gauge(name)
+        };
+        s.unwrap_or_default()
+            .into_iter()
+            .map(|(t, v)| (t, v - shift))
+            .collect()
+    };
+    for (file, title, name, y) in [
+        (
+            "fig4_x35.png",
+            "Fig. 4a: free surface upstream, x = 35 m",
+            "x35",
+            "eta (m)",
+        ),
+        (
+            "fig4_x60.png",
+            "Fig. 4b: free surface downstream, x = 60 m",
+            "x60",
+            "eta (m)",
+        ),
+        (
+            "fig5_x52.5.png",
+            "Fig. 5: water level at the box centre, x = 52.5 m",
+            "x52.5",
+            "z (m)",
+        ),
+        (
+            "fig6_cx.png",
+            "Fig. 6a: horizontal load coefficient",
+            "box_Cx",
+            "C_x",
+        ),
+        (
+            "fig6_cz.png",
+            "Fig. 6b: vertical load coefficient",
+            "box_Cz",
+            "C_z",
+        ),
+    ] {
+        let shift = if name == "x35" || name == "x60" {
+            1.0
+        } else {
+            0.0
+        };
+        let data: Vec<Vec<(Real, Real)>> = results.iter().map(|r| series(r, name, shift)).collect();
+        let curves: Vec<Curve<'_>> = data
+            .iter()
+            .zip(&labels)
+            .map(|(points, label)| Curve {
+                label,
+                points,
+                markers: false,
+            })
+            .collect();
+        line_chart(&out.join(file), title, "t (s)", y, &curves)?;
+    }
+    if results.len() > 1 {
+        let cx: Vec<(Real, Real)> = results.iter().map(|r| (r.ratio, r.delta_cx)).collect();
+        let cz: Vec<(Real, Real)> = results.iter().map(|r| (r.ratio, r.delta_cz)).collect();
+        line_chart(
+            &out.join("fig7_ranges.png"),
+            "Fig. 7: load ranges against wave height",
+            "H/d",
+            "Delta C",
+            &[
+                Curve {
+                    label: "Delta C_x",
+                    points: &cx,
+                    markers: true,
+                },
+                Curve {
+                    label: "Delta C_z",
+                    points: &cz,
+                    markers: true,
+                },
+            ],
+        )?;
+    }
+    Ok(())
+}
+
+/// Draws a frame's particles around the box (x 45-62 m), coloured by speed and by
+/// vorticity (paper fig. 8-9), as `<tag>_speed_t<time>.png` and `_vorticity_`.
+pub fn write_pictures(out: &Path, tag: &str, frame: &Frame<'_>) -> Result<()> {
+    let p = frame.particles;
+    let (mut fluid, mut boundary, mut speed, mut vort) = (vec![], vec![], vec![], vec![]);
+    for i in 0..p.len() {
+        let x = (p.position[i][0], p.position[i][1]);
+        if p.kind[i] == ParticleKind::Fluid {
+            fluid.push(x);
+            speed.push(frame.speed[i]);
+            vort.push(frame.vorticity[i]);
+        } else {
+            boundary.push(x);
+        }
+    }
+    let window = (45.0, 62.0, 0.0, 2.0);
+    let t = frame.time;
+    particle_picture(
+        &out.join(format!("{tag}_speed_t{t:06.2}.png")),
+        &ParticlePicture {
+            title: &format!("{tag}: speed at t = {t:.2} s"),
+            fluid: &fluid,
+            values: &speed,
+            boundary: &boundary,
+            range: (0.0, 2.5),
+            window,
+            label: "|v| (m/s)",
+        },
+    )?;
+    particle_picture(
+        &out.join(format!("{tag}_vorticity_t{t:06.2}.png")),
+        &ParticlePicture {
+            title: &format!("{tag}: vorticity at t = {t:.2} s"),
+            fluid: &fluid,
+            values: &vort,
+            boundary: &boundary,
+            range: (-10.0, 10.0),
+            window,
+            label: "omega (1/s)",
+        },
+    )
+}

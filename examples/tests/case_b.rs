@@ -1,0 +1,105 @@
+//! Case B at small resolutions: overtopping for H/d = 0.3 and none for 0.1, the series
+//! written and parsed back, and the scenario file against the Rust-assembled case.
+
+use sphwave::core::Real;
+use sphwave_cli::Scenario;
+use sphwave_cli::runs::{NoHook, Quiet};
+use sphwave_examples::solitary_box::{BoxCase, BoxResult};
+
+/// A short flume (paddle at 30 m, far wall at 65 m) at d0/dp = 10, run until the crest
+/// has passed the box.
+fn short_case(ratio: Real) -> BoxCase {
+    let mut case = BoxCase {
+        ratio,
+        dp: 0.1,
+        paddle_x: 30.0,
+        end_x: 65.0,
+        settle: 0.5,
+        frame_interval: 0.0,
+        ..BoxCase::default()
+    };
+    let law = case.law().unwrap();
+    use sphwave::wavemakers::SolitaryLaw;
+    case.t_end =
+        case.settle + 0.5 * law.duration() + (55.0 - case.paddle_x) / case.celerity() + 3.0;
+    case
+}
+
+fn run(case: &BoxCase) -> (BoxResult, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let built = case.case().unwrap();
+    let summary = sphwave_cli::run(&built, dir.path(), &mut Quiet, &mut NoHook).unwrap();
+    (BoxResult::new(case, summary), dir)
+}
+
+/// The paper: overtopping at the box centre for H/d above 0.2 (freeboard 0.2 m), none
+/// below. The wave of H/d = 0.3 is 0.1 m higher than the freeboard; that of 0.1 is
+/// 0.1 m lower, and its run-up does not reach the box's centre.
+#[test]
+fn a_wave_of_0_3_overtops_the_box_and_one_of_0_1_does_not() {
+    let (high, dir) = run(&short_case(0.3));
+    let (low, _) = run(&short_case(0.1));
+    eprintln!(
+        "H/d 0.3: peaks {:?}, dCx {:.4}, dCz {:.4}; H/d 0.1: peaks {:?}, dCx {:.4}, dCz {:.4}",
+        high.peaks, high.delta_cx, high.delta_cz, low.peaks, low.delta_cx, low.delta_cz
+    );
+    assert!(
+        high.overtopped,
+        "H/d = 0.3 did not overtop: {:?}",
+        high.peaks
+    );
+    assert!(!low.overtopped, "H/d = 0.1 overtopped: {:?}", low.peaks);
+    // The upstream gauge sees the incoming crest: within 30 % of H at this coarse
+    // resolution for the higher wave (numerical damping lowers it).
+    let up = high.peaks[0].1;
+    assert!(up > 0.7 * 0.3 && up < 1.3 * 0.3, "peak at 35 m: {up}");
+    // Loads grow with the wave, the vertical range more than the horizontal (paper fig. 7).
+    assert!(high.delta_cz > low.delta_cz && high.delta_cx > low.delta_cx);
+    assert!(high.delta_cz > high.delta_cx);
+    // The series are on disk and parse back to what the run kept.
+    let name = high.summary.gauge_names.clone();
+    let (cols, rows) = sphwave::read_csv_series(dir.path().join("box_Hd0.300_gauges.csv")).unwrap();
+    assert_eq!(cols, name);
+    assert_eq!(rows.len(), high.summary.gauges.len());
+    let (cols, rows) = sphwave::read_csv_series(dir.path().join("box_Hd0.300_loads.csv")).unwrap();
+    assert_eq!(cols, ["box_Fx", "box_Fz", "box_Cx", "box_Cz"]);
+    assert_eq!(rows.len(), high.summary.loads.len());
+    assert!(rows.len() as Real > 0.9 * high.summary.gauges.len() as Real);
+}
+
+/// `examples/solitary_box.toml` builds the same particles, parameters, wave maker,
+/// gauges and probes as `BoxCase::default()`.
+#[test]
+fn the_scenario_file_builds_the_rust_case() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/solitary_box.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    let from_file = Scenario::parse(&text, path)
+        .unwrap()
+        .build(path, &text)
+        .unwrap();
+    let rust = BoxCase::default().case().unwrap();
+    assert_eq!(from_file.name, rust.name);
+    assert_eq!(from_file.particles.len(), rust.particles.len());
+    assert_eq!(from_file.particles, rust.particles);
+    assert_eq!(from_file.parameters, rust.parameters);
+    assert_eq!(from_file.physics, rust.physics);
+    assert_eq!(from_file.pistons, rust.pistons);
+    assert_eq!(from_file.probes, rust.probes);
+    let close = |a: Real, b: Real| (a - b).abs() < 1e-9;
+    for a in 0..2 {
+        assert!(close(from_file.domain.0[a], rust.domain.0[a]));
+        assert!(close(from_file.domain.1[a], rust.domain.1[a]));
+    }
+    assert_eq!(from_file.gauges.len(), rust.gauges.len());
+    for (f, r) in from_file.gauges.iter().zip(&rust.gauges) {
+        assert_eq!(f.name, r.name);
+        assert!(close(f.x, r.x) && close(f.z_min, r.z_min) && close(f.z_max, r.z_max));
+    }
+    let (fo, ro) = (&from_file.output, &rust.output);
+    assert!(close(fo.t_end, ro.t_end) && close(fo.sample_interval, ro.sample_interval));
+    assert!(close(fo.frame_interval, ro.frame_interval) && close(fo.ranges_from, ro.ranges_from));
+    assert_eq!(fo.frame_times.len(), ro.frame_times.len());
+    for (a, b) in fo.frame_times.iter().zip(&ro.frame_times) {
+        assert!((a - b).abs() < 1e-3, "frame time {a} against {b}");
+    }
+}
