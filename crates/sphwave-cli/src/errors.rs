@@ -28,6 +28,18 @@ pub enum CliError {
         /// Why it is refused.
         reason: String,
     },
+    /// The run was interrupted (SIGINT or SIGTERM) after writing a checkpoint.
+    #[error(
+        "interrupted at step {step}, t = {time} s; checkpoint written to {checkpoint} (go on with --resume)"
+    )]
+    Interrupted {
+        /// The step.
+        step: u64,
+        /// The simulated time (s).
+        time: f64,
+        /// The checkpoint file.
+        checkpoint: String,
+    },
     /// An error of the solver or of its outputs.
     #[error(transparent)]
     Sphwave(#[from] sphwave::core::Error),

@@ -6,6 +6,7 @@ use crate::cases::{
     Case, DiffusionChoice, IntegratorChoice, KernelChoice, ParticleCounts, ViscosityChoice,
 };
 use crate::errors::CliError;
+use sphwave::core::ParticleKind;
 use sphwave::core::{Particles, Real, Vector2};
 use sphwave::fluid::{
     DensityDiffusion, Fourtakas2019, Laminar, MolteniColagrossi2009, MonaghanArtificial,
@@ -17,10 +18,12 @@ use sphwave::integrators::{
 use sphwave::kernels::{CubicSpline, Kernel, WendlandC2};
 use sphwave::wavemakers::Piston;
 use sphwave::{
-    FreeSurfaceGauge, FromParameters, GaugeRecorder, LoadRecorder, Observer, ScalarField,
-    SeriesRow, SimulationBuilder, StepReport, VtkFrames,
+    Checkpoint, Decoder, Encoder, FreeSurfaceGauge, FromParameters, GaugeRecorder, LoadRecorder,
+    Observer, RecorderState, ScalarField, SeriesRow, SimulationBuilder, StepReport, VtkFrames,
 };
 use std::path::Path;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// The integrator chosen at run time: one `match` per step, outside the pair loop.
@@ -304,6 +307,8 @@ pub struct RunSummary {
     pub max_speed: Real,
     /// The frames written (time, file).
     pub frames: Vec<(Real, String)>,
+    /// Whether the run reached its end time (false after `stop_after_steps`).
+    pub complete: bool,
 }
 
 impl RunSummary {
@@ -327,25 +332,196 @@ fn column(names: &[String], rows: &[SeriesRow], name: &str) -> Option<Vec<(Real,
     )
 }
 
+/// How a run is saved and watched.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Write a checkpoint every this many steps (0: not by count).
+    pub checkpoint_steps: u64,
+    /// Write a checkpoint every this many wall-clock seconds (0: not by time).
+    pub checkpoint_seconds: Real,
+    /// Stop with a diagnosis once more than this fraction of the fluid particles has
+    /// been excluded (left the domain, non-finite, density out of limits).
+    pub max_excluded_fraction: Real,
+    /// Stop (after a checkpoint) once this call has taken this many steps; the run is
+    /// then incomplete and goes on with `resume`.
+    pub stop_after_steps: Option<u64>,
+    /// Go on from the checkpoint in the output folder.
+    pub resume: bool,
+    /// Set (by a SIGINT or SIGTERM handler) to stop the run after a checkpoint.
+    pub interrupt: Option<Arc<AtomicBool>>,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        Self {
+            checkpoint_steps: 0,
+            checkpoint_seconds: 600.0,
+            max_excluded_fraction: 0.01,
+            stop_after_steps: None,
+            resume: false,
+            interrupt: None,
+        }
+    }
+}
+
+/// The checkpoint file of `case` in the output folder `out`: `<name>.checkpoint`.
+pub fn checkpoint_path(out: &Path, case: &Case) -> std::path::PathBuf {
+    out.join(format!("{}.checkpoint", case.name))
+}
+
 struct RunJob<'a> {
     case: &'a Case,
     out: &'a Path,
+    options: &'a RunOptions,
     progress: &'a mut dyn Progress,
     hook: &'a mut dyn FrameHook,
 }
 
 /// The frame schedule: every `interval` from 0, and the extra times, merged, sorted.
-fn frame_schedule(case: &Case) -> Vec<Real> {
+fn frame_schedule(case: &Case) -> Result<Vec<Real>, CliError> {
     let o = &case.output;
     let mut times = o.frame_times.clone();
     if o.frame_interval > 0.0 {
-        let n = (o.t_end / o.frame_interval).floor() as usize;
+        let n = (o.t_end / o.frame_interval).floor();
+        if !(n <= 1e6) {
+            return Err(CliError::Invalid {
+                path: String::from("<case>"),
+                field: String::from("output.frame_interval"),
+                value: o.frame_interval.to_string(),
+                reason: String::from("more than a million frames"),
+            });
+        }
+        let n = n as usize;
         times.extend((0..=n).map(|k| k as Real * o.frame_interval));
     }
     times.retain(|t| t.is_finite() && *t <= o.t_end);
     times.sort_by(Real::total_cmp);
     times.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-    times
+    Ok(times)
+}
+
+/// A fingerprint of a case (CRC-32 of its description and initial particles), kept in
+/// the checkpoint so that a checkpoint of another case is refused.
+pub fn fingerprint(case: &Case) -> u32 {
+    let mut h = crc32fast::Hasher::new();
+    let description = format!(
+        "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
+        case.name,
+        case.parameters,
+        case.domain,
+        case.physics,
+        case.pistons,
+        case.gauges,
+        case.probes,
+        case.output
+    );
+    h.update(description.as_bytes());
+    let p = &case.particles;
+    for i in 0..p.len() {
+        for a in 0..2 {
+            h.update(&p.position[i][a].to_le_bytes());
+        }
+        h.update(&p.mass[i].to_le_bytes());
+        h.update(&p.density[i].to_le_bytes());
+    }
+    h.finalize()
+}
+
+/// The runner's own state in a checkpoint.
+#[derive(Debug, Clone, PartialEq)]
+struct RunnerState {
+    fingerprint: u32,
+    gauges: RecorderState,
+    loads: RecorderState,
+    frames: Vec<(Real, String)>,
+    next_frame: u64,
+    max_speed: Real,
+}
+
+fn put_recorder(e: &mut Encoder, r: &RecorderState) {
+    e.f64(r.next);
+    e.u64(r.samples.len() as u64);
+    for (t, values) in &r.samples {
+        e.f64(*t);
+        e.u64(values.len() as u64);
+        for v in values {
+            match v {
+                Some(x) => {
+                    e.u8(1);
+                    e.f64(*x);
+                }
+                None => e.u8(0),
+            }
+        }
+    }
+}
+
+fn get_recorder(d: &mut Decoder<'_>) -> sphwave::core::Result<RecorderState> {
+    let next = d.f64()?;
+    let n = d.u64()?;
+    let mut samples = Vec::new();
+    for _ in 0..n {
+        let t = d.f64()?;
+        let m = d.u64()?;
+        let mut values = Vec::new();
+        for _ in 0..m {
+            values.push(if d.u8()? == 1 { Some(d.f64()?) } else { None });
+        }
+        samples.push((t, values));
+    }
+    Ok(RecorderState { next, samples })
+}
+
+impl RunnerState {
+    fn encode(&self) -> Vec<u8> {
+        let mut e = Encoder::default();
+        e.u32(self.fingerprint);
+        put_recorder(&mut e, &self.gauges);
+        put_recorder(&mut e, &self.loads);
+        e.u64(self.frames.len() as u64);
+        for (t, f) in &self.frames {
+            e.f64(*t);
+            e.str(f);
+        }
+        e.u64(self.next_frame);
+        e.f64(self.max_speed);
+        e.finish()
+    }
+
+    fn decode(bytes: &[u8]) -> sphwave::core::Result<Self> {
+        let mut d = Decoder::new(bytes);
+        let fingerprint = d.u32()?;
+        let gauges = get_recorder(&mut d)?;
+        let loads = get_recorder(&mut d)?;
+        let n = d.u64()?;
+        let mut frames = Vec::new();
+        for _ in 0..n {
+            let t = d.f64()?;
+            frames.push((t, d.str()?));
+        }
+        Ok(Self {
+            fingerprint,
+            gauges,
+            loads,
+            frames,
+            next_frame: d.u64()?,
+            max_speed: d.f64()?,
+        })
+    }
+}
+
+/// The particles named in a diagnosis: at most five, as `id at (x, z)`.
+fn name_particles(p: &Particles<2>, indices: impl Iterator<Item = usize>) -> String {
+    let named: Vec<String> = indices
+        .take(5)
+        .map(|i| {
+            format!(
+                "{} at ({:.4}, {:.4})",
+                p.id[i], p.position[i][0], p.position[i][1]
+            )
+        })
+        .collect();
+    named.join(", ")
 }
 
 impl ModelJob for RunJob<'_> {
@@ -359,6 +535,7 @@ impl ModelJob for RunJob<'_> {
         let RunJob {
             case,
             out,
+            options,
             progress,
             hook,
         } = self;
@@ -391,57 +568,178 @@ impl ModelJob for RunJob<'_> {
             g.max(Real::MIN_POSITIVE),
             interval,
         )?;
-        let mut frames = VtkFrames::create(out.join("frames"), &case.name)?;
-        let schedule = frame_schedule(case);
-        let mut next_frame = 0;
+        let frames_dir = out.join("frames");
+        let mut frames = VtkFrames::create(&frames_dir, &case.name)?;
+        let schedule = frame_schedule(case)?;
+        let mut next_frame = 0usize;
         let mut max_speed: Real = 0.0;
-        let mut write_frame =
-            |time: Real, state: &State<2>, frames: &mut VtkFrames| -> Result<(), CliError> {
-                let p = &state.particles;
-                let speed = sphwave::speeds(p);
-                let vorticity = sphwave::vorticity_2d(p, &kernel, lo, hi)?;
-                for (s, k) in speed.iter().zip(&p.kind) {
-                    if *k == sphwave::core::ParticleKind::Fluid {
-                        max_speed = max_speed.max(*s);
-                    }
-                }
-                let fields = [
-                    ScalarField {
-                        name: "speed",
-                        values: &speed,
-                    },
-                    ScalarField {
-                        name: "vorticity",
-                        values: &vorticity,
-                    },
-                ];
-                frames.write(time, p, &fields)?;
-                hook.frame(&Frame {
-                    time,
-                    particles: p,
-                    speed: &speed,
-                    vorticity: &vorticity,
-                })?;
-                Ok(())
+        let fp = fingerprint(case);
+        let checkpoint_path = checkpoint_path(out, case);
+
+        if options.resume {
+            let checkpoint = Checkpoint::<2>::read(&checkpoint_path)?;
+            let refuse = |reason: &str| sphwave::core::Error::Checkpoint {
+                path: checkpoint_path.display().to_string(),
+                reason: reason.to_owned(),
             };
-        // The initial state.
-        Observer::<2>::observe(&mut gauge_rec, &StepReport::default(), sim.state())?;
-        if schedule.first().is_some_and(|t| *t <= 0.0) {
-            write_frame(0.0, sim.state(), &mut frames)?;
-            next_frame = 1;
+            let runner = RunnerState::decode(&checkpoint.extra)
+                .map_err(|_| refuse("its run state does not decode"))?;
+            if runner.fingerprint != fp {
+                return Err(
+                    refuse("it belongs to another case (or another version of this one)").into(),
+                );
+            }
+            sim.restore(checkpoint).map_err(|e| match e {
+                sphwave::core::Error::Checkpoint { reason, .. } => refuse(&reason),
+                e => e,
+            })?;
+            gauge_rec.restore(runner.gauges)?;
+            load_rec.restore(runner.loads)?;
+            frames = VtkFrames::resume(&frames_dir, &case.name, runner.frames)?;
+            next_frame = runner.next_frame as usize;
+            max_speed = runner.max_speed;
+            progress.log(&format!(
+                "resumed from {} at step {}, t = {:.4} s",
+                checkpoint_path.display(),
+                sim.state().step,
+                sim.time()
+            ));
         }
+
+        let mut write_frame = |time: Real,
+                               state: &State<2>,
+                               frames: &mut VtkFrames,
+                               max_speed: &mut Real|
+         -> Result<(), CliError> {
+            let p = &state.particles;
+            let speed = sphwave::speeds(p);
+            let vorticity = sphwave::vorticity_2d(p, &kernel, lo, hi)?;
+            for (s, k) in speed.iter().zip(&p.kind) {
+                if *k == ParticleKind::Fluid {
+                    *max_speed = max_speed.max(*s);
+                }
+            }
+            let fields = [
+                ScalarField {
+                    name: "speed",
+                    values: &speed,
+                },
+                ScalarField {
+                    name: "vorticity",
+                    values: &vorticity,
+                },
+            ];
+            frames.write(time, p, &fields)?;
+            hook.frame(&Frame {
+                time,
+                particles: p,
+                speed: &speed,
+                vorticity: &vorticity,
+            })?;
+            Ok(())
+        };
+        if !options.resume {
+            Observer::<2>::observe(&mut gauge_rec, &StepReport::default(), sim.state())?;
+            if schedule.first().is_some_and(|t| *t <= 0.0) {
+                write_frame(0.0, sim.state(), &mut frames, &mut max_speed)?;
+                next_frame = 1;
+            }
+        }
+        let save = |sim: &sphwave::Simulation<2, K, Tait, V, Df, AnyIntegrator>,
+                    gauge_rec: &GaugeRecorder<2, K>,
+                    load_rec: &LoadRecorder,
+                    frames: &VtkFrames,
+                    next_frame: usize,
+                    max_speed: Real|
+         -> Result<(), CliError> {
+            let runner = RunnerState {
+                fingerprint: fp,
+                gauges: gauge_rec.snapshot(),
+                loads: load_rec.snapshot(),
+                frames: frames.frames().to_vec(),
+                next_frame: next_frame as u64,
+                max_speed,
+            };
+            sim.checkpoint(runner.encode()).write(&checkpoint_path)?;
+            Ok(())
+        };
         let n_particles = counts.total() as Real;
+        let initial_fluid = counts.fluid.max(1) as Real;
         let t_end = case.output.t_end;
+        let first_step = sim.state().step;
+        let mut last_save = Instant::now();
+        let mut complete = true;
         while sim.time() < t_end {
-            let report = sim.step()?;
+            let before = sim.exclusions();
+            let report = match sim.step() {
+                Ok(r) => r,
+                Err(e) => {
+                    // The failed state, for a look in ParaView; no checkpoint of it.
+                    let _ = write_frame(sim.time(), sim.state(), &mut frames, &mut max_speed);
+                    return Err(e.into());
+                }
+            };
             let state = sim.state();
             gauge_rec.observe(&report, state)?;
             Observer::<2>::observe(&mut load_rec, &report, state)?;
             if next_frame < schedule.len() && report.time + 1e-12 >= schedule[next_frame] {
-                write_frame(report.time, state, &mut frames)?;
+                write_frame(report.time, state, &mut frames, &mut max_speed)?;
                 while next_frame < schedule.len() && schedule[next_frame] <= report.time + 1e-12 {
                     next_frame += 1;
                 }
+            }
+            // Diagnosis: a non-finite value, the time step at its floor, too many
+            // exclusions. The run stops after a last checkpoint and frame.
+            let after = sim.exclusions();
+            let mut failure = None;
+            if after.non_finite > before.non_finite {
+                let ex = sim.excluded();
+                let new = after.non_finite - before.non_finite;
+                failure = Some(format!(
+                    "{new} fluid particle(s) took a non-finite position, velocity or density: {}",
+                    name_particles(ex, ex.len().saturating_sub(report.newly_excluded)..ex.len())
+                ));
+            } else if report.clamped {
+                let p = &state.particles;
+                let worst = (0..p.len())
+                    .filter(|&i| p.kind[i] == ParticleKind::Fluid)
+                    .max_by(|&a, &b| {
+                        state.acceleration[a]
+                            .norm()
+                            .total_cmp(&state.acceleration[b].norm())
+                    });
+                failure = Some(format!(
+                    "the time step fell below its floor dt_min = {:.3e} s; the largest acceleration, {:.3e} m/s^2, is on particle {}",
+                    report.dt,
+                    worst.map_or(0.0, |i| state.acceleration[i].norm()),
+                    worst.map_or(String::from("(none)"), |i| name_particles(
+                        p,
+                        std::iter::once(i)
+                    ))
+                ));
+            } else if after.total() as Real > options.max_excluded_fraction * initial_fluid {
+                let ex = sim.excluded();
+                failure = Some(format!(
+                    "{} fluid particles excluded ({} left the domain, {} non-finite, {} with density out of limits), more than {} % of {}; the last: {}",
+                    after.total(),
+                    after.outside,
+                    after.non_finite,
+                    after.density,
+                    100.0 * options.max_excluded_fraction,
+                    counts.fluid,
+                    name_particles(ex, ex.len().saturating_sub(5)..ex.len())
+                ));
+            }
+            if let Some(diagnosis) = failure {
+                let time = report.time;
+                write_frame(time, state, &mut frames, &mut max_speed)?;
+                save(&sim, &gauge_rec, &load_rec, &frames, next_frame, max_speed)?;
+                return Err(sphwave::core::Error::RunFailed {
+                    step: report.step,
+                    time,
+                    diagnosis,
+                }
+                .into());
             }
             if report.newly_excluded > 0 {
                 progress.log(&format!(
@@ -450,39 +748,72 @@ impl ModelJob for RunJob<'_> {
                 ));
             }
             let elapsed = start.elapsed().as_secs_f64().max(1e-9);
-            progress.step(&report, report.step as Real * n_particles / elapsed);
+            progress.step(
+                &report,
+                (report.step - first_step) as Real * n_particles / elapsed,
+            );
+            let by_steps = options.checkpoint_steps > 0
+                && report.step.is_multiple_of(options.checkpoint_steps);
+            let by_time = options.checkpoint_seconds > 0.0
+                && last_save.elapsed().as_secs_f64() >= options.checkpoint_seconds;
+            let interrupted = options
+                .interrupt
+                .as_ref()
+                .is_some_and(|f| f.load(Ordering::SeqCst));
+            let chunk_done = options
+                .stop_after_steps
+                .is_some_and(|n| report.step - first_step >= n);
+            if by_steps || by_time || interrupted || chunk_done {
+                save(&sim, &gauge_rec, &load_rec, &frames, next_frame, max_speed)?;
+                last_save = Instant::now();
+            }
+            if interrupted {
+                return Err(CliError::Interrupted {
+                    step: report.step,
+                    time: report.time,
+                    checkpoint: checkpoint_path.display().to_string(),
+                });
+            }
+            if chunk_done && sim.time() < t_end {
+                complete = false;
+                break;
+            }
+        }
+        if complete {
+            // The final state, for a later look or a longer run.
+            save(&sim, &gauge_rec, &load_rec, &frames, next_frame, max_speed)?;
         }
         let wall_time = start.elapsed().as_secs_f64();
         let steps = sim.state().step;
-        let load_names = {
-            let (names, _) = sphwave::read_csv_series(load_rec.path())?;
-            names
-        };
         Ok(RunSummary {
             counts,
             steps,
             wall_time,
-            speed: steps as Real * n_particles / wall_time.max(1e-9),
+            speed: (steps - first_step) as Real * n_particles / wall_time.max(1e-9),
             excluded: sim.exclusions().total(),
             gauge_names: case.gauges.iter().map(|g| g.name.clone()).collect(),
             gauges: gauge_rec.samples().to_vec(),
-            load_names,
+            load_names: load_rec.columns().to_vec(),
             loads: load_rec.samples().to_vec(),
             max_speed,
             frames: frames.frames().to_vec(),
+            complete,
         })
     }
 }
 
-/// Runs `case`, writing `<name>_gauges.csv`, `<name>_loads.csv` and the ParaView frames
-/// (`frames/<name>_NNNNN.vtu`, `frames/<name>.pvd`) into `out`, which must exist.
+/// Runs `case`, writing `<name>_gauges.csv`, `<name>_loads.csv`, the ParaView frames
+/// (`frames/<name>_NNNNN.vtu`, `frames/<name>.pvd`) and checkpoints
+/// ([`checkpoint_path`]) into `out`, which must exist.
 ///
 /// # Errors
-/// Any error of the build or of a step, or an I/O error; what was written before stays
-/// on disk, whole.
+/// Any error of the build or of a step, a failed diagnosis
+/// (`sphwave::core::Error::RunFailed`), an interruption ([`CliError::Interrupted`]), or
+/// an I/O error; what was written before stays on disk, whole.
 pub fn run(
     case: &Case,
     out: &Path,
+    options: &RunOptions,
     progress: &mut dyn Progress,
     hook: &mut dyn FrameHook,
 ) -> Result<RunSummary, CliError> {
@@ -491,6 +822,7 @@ pub fn run(
         RunJob {
             case,
             out,
+            options,
             progress,
             hook,
         },

@@ -297,7 +297,7 @@ pub struct Output {
 
 /// 1-based line and column of a byte offset.
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
+    let before = text.get(..offset.min(text.len())).unwrap_or(text);
     let line = before.matches('\n').count() + 1;
     let column = before
         .rfind('\n')
@@ -563,7 +563,14 @@ impl Scenario {
             particles +=
                 2.0 * (t.max[0] - t.min[0] + t.max[1] - t.min[1]) * t.layers as Real / ph.dp;
         }
-        if particles > MAX_PARTICLES {
+        for b in &self.body {
+            let area = (b.max[0] - b.min[0]).abs() * (b.max[1] - b.min[1]).abs();
+            particles += area / (ph.dp * ph.dp);
+        }
+        if let Some(w) = &self.wave_maker {
+            particles += w.layers as Real * (dmax[1] - dmin[1]).abs() / ph.dp;
+        }
+        if !(particles <= MAX_PARTICLES) {
             return Err(c.fail(
                 "physics.dp",
                 ph.dp,

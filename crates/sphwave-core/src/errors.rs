@@ -91,4 +91,24 @@ pub enum Error {
         /// The largest number allowed.
         limit: usize,
     },
+    /// A checkpoint that cannot be loaded: truncated, corrupted, of another format
+    /// version, or of another case.
+    #[error("checkpoint {path} refused: {reason}")]
+    Checkpoint {
+        /// The file.
+        path: String,
+        /// Why it was refused.
+        reason: String,
+    },
+    /// A run stopped because its state failed a check; the diagnosis names the step,
+    /// the time, the quantity and the particles.
+    #[error("run stopped at step {step}, t = {time} s: {diagnosis}")]
+    RunFailed {
+        /// The step.
+        step: u64,
+        /// The simulated time (s).
+        time: f64,
+        /// What failed, and where.
+        diagnosis: String,
+    },
 }

@@ -128,6 +128,40 @@ where
         Ok(())
     }
 
+    /// Rebuilds the grid and lists from the positions they were last built from (a
+    /// checkpoint's), so that a restored run sorts and sums exactly as the uninterrupted
+    /// one. With no positions (or a count that differs from the state's, after an
+    /// exclusion), the grid is emptied and the next evaluation rebuilds it, as the
+    /// uninterrupted run would.
+    pub(crate) fn restore_grid(
+        &mut self,
+        positions: &[Vector<D>],
+        state: &State<D>,
+        rebuilds: u64,
+    ) -> Result<()> {
+        self.rebuilds = rebuilds;
+        if positions.len() != state.len() || positions.is_empty() {
+            self.grid.build(&[], None)?;
+            return Ok(());
+        }
+        self.grid.build(positions, Some(&state.particles.id))?;
+        if self.grid.order().iter().enumerate().any(|(k, &i)| k != i) {
+            // Leave no grid that could pass for valid.
+            self.grid.build(&[], None)?;
+            return Err(sphwave_core::Error::Checkpoint {
+                path: String::new(),
+                reason: String::from(
+                    "the grid positions are not in the state's cell order (not this run's checkpoint)",
+                ),
+            });
+        }
+        let kind = &state.particles.kind;
+        self.list.rebuild_with(&self.grid, |k, j| {
+            kind[k] == ParticleKind::Fluid || kind[j] == ParticleKind::Fluid
+        });
+        Ok(())
+    }
+
     /// The Verlet neighbour lists, valid with the grid.
     pub fn neighbour_list(&self) -> &NeighbourList {
         &self.list

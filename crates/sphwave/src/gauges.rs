@@ -108,6 +108,7 @@ pub struct GaugeRecorder<const D: usize, K> {
     next: Real,
     csv: crate::CsvSeries,
     samples: Vec<crate::SeriesRow>,
+    columns: Vec<String>,
 }
 
 impl<const D: usize, K: Kernel<D>> GaugeRecorder<D, K> {
@@ -129,6 +130,7 @@ impl<const D: usize, K: Kernel<D>> GaugeRecorder<D, K> {
         }
         Ok(Self {
             csv: crate::CsvSeries::create(path, names)?,
+            columns: names.iter().map(|n| n.to_string()).collect(),
             gauges,
             kernel,
             interval: interval.max(0.0),
@@ -154,6 +156,29 @@ impl<const D: usize, K: Kernel<D>> GaugeRecorder<D, K> {
                 self.next += self.interval;
             }
         }
+        Ok(())
+    }
+
+    /// Where the recorder stands, for a checkpoint.
+    pub fn snapshot(&self) -> crate::RecorderState {
+        crate::RecorderState {
+            next: self.next,
+            samples: self.samples.clone(),
+        }
+    }
+
+    /// Goes on from a checkpoint's [`crate::RecorderState`]: the CSV file is rewritten with
+    /// the state's samples ([`crate::CsvSeries::rewrite`]) and appended to from there, so
+    /// it ends byte for byte as the uninterrupted run's.
+    ///
+    /// # Errors
+    /// An I/O error.
+    pub fn restore(&mut self, state: crate::RecorderState) -> sphwave_core::Result<()> {
+        let columns: Vec<&str> = self.columns.iter().map(String::as_str).collect();
+        self.csv =
+            crate::CsvSeries::rewrite(self.csv.path(), &columns, &state.samples)?;
+        self.next = state.next;
+        self.samples = state.samples;
         Ok(())
     }
 

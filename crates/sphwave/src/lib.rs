@@ -13,6 +13,7 @@
 //! Each is re-exported under its short name ([`core`], [`kernels`], ...).
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod checkpoints;
 mod fields;
 mod files;
 mod forces;
@@ -25,6 +26,7 @@ mod series;
 mod simulation;
 mod vtk;
 
+pub use checkpoints::{CHECKPOINT_MAGIC, CHECKPOINT_VERSION, Checkpoint, Decoder, Encoder};
 pub use fields::{cross_2d, speeds, vorticity_2d, vorticity_term};
 pub use files::{temporary_path, write_atomic};
 pub use forces::WcsphForces;
@@ -33,7 +35,7 @@ pub use loads::{LoadProbe, LoadRecorder, body_force, load_coefficients, series_r
 pub use models::{EosFromParameters, FromParameters};
 pub use observers::{NoObserver, Observer, StepReport};
 pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};
-pub use series::{CsvSeries, SeriesRow, read_csv_series};
+pub use series::{CsvSeries, RecorderState, SeriesRow, read_csv_series};
 pub use simulation::{ExclusionCounts, Simulation, SimulationBuilder};
 pub use vtk::{ScalarField, VtkFrames, vtu_bytes};
 

@@ -62,6 +62,7 @@ pub struct LoadRecorder {
     next: Real,
     csv: CsvSeries,
     samples: Vec<SeriesRow>,
+    columns: Vec<String>,
 }
 
 fn axis_names(d: usize) -> &'static [&'static str] {
@@ -106,9 +107,10 @@ impl LoadRecorder {
                 }
             }
         }
-        let columns: Vec<&str> = columns.iter().map(String::as_str).collect();
+        let names: Vec<&str> = columns.iter().map(String::as_str).collect();
         Ok(Self {
-            csv: CsvSeries::create(path, &columns)?,
+            csv: CsvSeries::create(path, &names)?,
+            columns,
             probes,
             rho0,
             gravity,
@@ -140,9 +142,37 @@ impl LoadRecorder {
         Ok(())
     }
 
+    /// Where the recorder stands, for a checkpoint.
+    pub fn snapshot(&self) -> crate::RecorderState {
+        crate::RecorderState {
+            next: self.next,
+            samples: self.samples.clone(),
+        }
+    }
+
+    /// Goes on from a checkpoint's [`crate::RecorderState`]: the CSV file is rewritten with
+    /// the state's samples ([`crate::CsvSeries::rewrite`]) and appended to from there, so
+    /// it ends byte for byte as the uninterrupted run's.
+    ///
+    /// # Errors
+    /// An I/O error.
+    pub fn restore(&mut self, state: crate::RecorderState) -> sphwave_core::Result<()> {
+        let columns: Vec<&str> = self.columns.iter().map(String::as_str).collect();
+        self.csv =
+            crate::CsvSeries::rewrite(self.csv.path(), &columns, &state.samples)?;
+        self.next = state.next;
+        self.samples = state.samples;
+        Ok(())
+    }
+
     /// The samples taken so far (also on disk).
     pub fn samples(&self) -> &[SeriesRow] {
         &self.samples
+    }
+
+    /// The CSV's column names (without `time`).
+    pub fn columns(&self) -> &[String] {
+        &self.columns
     }
 
     /// The probes.

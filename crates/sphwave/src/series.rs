@@ -14,6 +14,17 @@ pub struct CsvSeries {
     writer: BufWriter<File>,
     columns: usize,
     rows: usize,
+    bytes: u64,
+}
+
+/// Where a recorder stood: what a checkpoint keeps of it, so that a resumed run appends
+/// exactly what the uninterrupted run would have written.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RecorderState {
+    /// The next sampling time (s).
+    pub next: Real,
+    /// The samples taken.
+    pub samples: Vec<SeriesRow>,
 }
 
 impl CsvSeries {
@@ -26,19 +37,58 @@ impl CsvSeries {
             path,
             columns: columns.len(),
             rows: 0,
+            bytes: 0,
         };
-        let header = std::iter::once("time")
-            .chain(columns.iter().copied())
-            .collect::<Vec<_>>()
-            .join(",");
-        series.write_line(&header)?;
+        series.write_line(&header_line(columns))?;
         Ok(series)
+    }
+
+    /// Rewrites `path` from `rows` (header and rows, exactly as [`CsvSeries::push`]
+    /// formats them), atomically, and opens it to append: how a resumed run restores its
+    /// series to the checkpoint's point, whatever the interrupted run left on disk.
+    ///
+    /// # Errors
+    /// An I/O error, or a row with the wrong number of values.
+    pub fn rewrite(path: impl AsRef<Path>, columns: &[&str], rows: &[SeriesRow]) -> Result<Self> {
+        let path = path.as_ref().to_path_buf();
+        let mut text = header_line(columns);
+        text.push('\n');
+        for (t, values) in rows {
+            if values.len() != columns.len() {
+                return Err(Error::LengthMismatch {
+                    what: "CSV row",
+                    found: values.len(),
+                    expected: columns.len(),
+                });
+            }
+            text.push_str(&row_line(*t, values));
+            text.push('\n');
+        }
+        crate::write_atomic(&path, text.as_bytes())?;
+        let file = std::fs::OpenOptions::new()
+            .append(true)
+            .open(&path)
+            .map_err(|e| Error::io(&path, &e))?;
+        Ok(Self {
+            path,
+            writer: BufWriter::new(file),
+            columns: columns.len(),
+            rows: rows.len(),
+            bytes: text.len() as u64,
+        })
     }
 
     fn write_line(&mut self, line: &str) -> Result<()> {
         writeln!(self.writer, "{line}")
             .and_then(|_| self.writer.flush())
-            .map_err(|e| Error::io(&self.path, &e))
+            .map_err(|e| Error::io(&self.path, &e))?;
+        self.bytes += line.len() as u64 + 1;
+        Ok(())
+    }
+
+    /// The file's length so far (bytes).
+    pub fn bytes(&self) -> u64 {
+        self.bytes
     }
 
     /// Appends one row: the time and one value per column (an empty field for `None`).
@@ -53,14 +103,7 @@ impl CsvSeries {
                 expected: self.columns,
             });
         }
-        let mut line = format!("{time:.6}");
-        for v in values {
-            line.push(',');
-            if let Some(v) = v {
-                line.push_str(&format!("{v:.8e}"));
-            }
-        }
-        self.write_line(&line)?;
+        self.write_line(&row_line(time, values))?;
         self.rows += 1;
         Ok(())
     }
@@ -74,6 +117,26 @@ impl CsvSeries {
     pub fn path(&self) -> &Path {
         &self.path
     }
+}
+
+fn header_line(columns: &[&str]) -> String {
+    std::iter::once("time")
+        .chain(columns.iter().copied())
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// A row as written: the time to 1e-6 s, the values in 9 significant digits, an empty
+/// field for `None`.
+fn row_line(time: Real, values: &[Option<Real>]) -> String {
+    let mut line = format!("{time:.6}");
+    for v in values {
+        line.push(',');
+        if let Some(v) = v {
+            line.push_str(&format!("{v:.8e}"));
+        }
+    }
+    line
 }
 
 /// One row of a series: the time and the values (`None` for an empty field).

@@ -2,7 +2,7 @@
 
 use crate::forces::{BodyMotion, WcsphForces};
 use crate::models::{EosFromParameters, FromParameters};
-use crate::{Derived, NoObserver, Observer, Parameters, StepReport};
+use crate::{Checkpoint, Derived, NoObserver, Observer, Parameters, StepReport};
 use rayon::prelude::*;
 use sphwave_boundaries::Motion;
 use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
@@ -184,6 +184,65 @@ where
         }
         self.state.retain(&self.mask);
         Ok(removed)
+    }
+
+    /// The whole state of the run, with the caller's `extra` bytes (observers' state),
+    /// for [`Checkpoint::write`].
+    pub fn checkpoint(&self, extra: Vec<u8>) -> Checkpoint<D> {
+        Checkpoint {
+            state: self.state.clone(),
+            grid_positions: self.forces.grid.sorted_positions().to_vec(),
+            rebuilds: self.forces.rebuilds(),
+            excluded: self.excluded.clone(),
+            exclusions: self.exclusions,
+            clamped_steps: self.clamped_steps,
+            extra,
+        }
+    }
+
+    /// Goes on from a checkpoint of this same case (a simulation built from the same
+    /// particles and parameters): afterwards every step gives the same bits as the
+    /// uninterrupted run's.
+    ///
+    /// # Errors
+    /// [`Error::Checkpoint`] if the checkpoint's particles cannot be this case's (other
+    /// counts, ids or masses); the simulation is then unchanged.
+    pub fn restore(&mut self, checkpoint: Checkpoint<D>) -> Result<()> {
+        let refuse = |reason: &str| Error::Checkpoint {
+            path: String::new(),
+            reason: reason.to_owned(),
+        };
+        let (now, then) = (&self.state.particles, &checkpoint.state.particles);
+        let total = |p: &Particles<D>, x: &Particles<D>| p.len() + x.len();
+        if total(now, &self.excluded) != total(then, &checkpoint.excluded) {
+            return Err(refuse("its particle count differs from this case's"));
+        }
+        let mass: Real = now.mass.iter().sum::<Real>() + self.excluded.mass.iter().sum::<Real>();
+        let mass_then: Real =
+            then.mass.iter().sum::<Real>() + checkpoint.excluded.mass.iter().sum::<Real>();
+        if (mass - mass_then).abs() > 1e-9 * mass.abs().max(1e-300) {
+            return Err(refuse("its total mass differs from this case's"));
+        }
+        checkpoint.state.particles.validate()?;
+        if !(checkpoint.state.time.is_finite() && checkpoint.state.time >= 0.0) {
+            return Err(refuse("its time is negative or not finite"));
+        }
+        let Checkpoint {
+            state,
+            grid_positions,
+            rebuilds,
+            excluded,
+            exclusions,
+            clamped_steps,
+            ..
+        } = checkpoint;
+        self.forces
+            .restore_grid(&grid_positions, &state, rebuilds)?;
+        self.state = state;
+        self.excluded = excluded;
+        self.exclusions = exclusions;
+        self.clamped_steps = clamped_steps;
+        Ok(())
     }
 
     /// The current state: particles (in the solver's cell order), rates, time.

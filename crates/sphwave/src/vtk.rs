@@ -126,6 +126,18 @@ impl VtkFrames {
         })
     }
 
+    /// Goes on with a series after a restart: the frames already written (time, file
+    /// name), as [`VtkFrames::frames`] gave them; the collection is rewritten with them.
+    ///
+    /// # Errors
+    /// The folder cannot be created or the collection written.
+    pub fn resume(dir: impl AsRef<Path>, name: &str, frames: Vec<(Real, String)>) -> Result<Self> {
+        let mut series = Self::create(dir, name)?;
+        series.frames = frames;
+        write_atomic(series.collection_path(), series.collection().as_bytes())?;
+        Ok(series)
+    }
+
     /// Writes one frame at simulated time `time` and updates the collection; returns the
     /// frame's path.
     pub fn write<const D: usize>(

@@ -3,11 +3,13 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
-use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED};
+use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions};
 use sphwave_examples::solitary_box::{
     BoxCase, BoxResult, PAPER_RATIOS, write_figures, write_pictures, write_summary,
 };
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A solitary wave from a Rayleigh piston strikes a fixed box: gauges, loads C_x and
 /// C_z, speed and vorticity, ParaView frames and the paper's figures.
@@ -66,6 +68,14 @@ fn main() -> Result<()> {
         PAPER_RATIOS.to_vec()
     } else {
         args.ratios.clone()
+    };
+    let interrupt = Arc::new(AtomicBool::new(false));
+    let flag = interrupt.clone();
+    ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))
+        .context("installing the SIGINT/SIGTERM handler")?;
+    let options = RunOptions {
+        interrupt: Some(interrupt),
+        ..RunOptions::default()
     };
     let mut results = Vec::new();
     for &ratio in &ratios {
@@ -127,7 +137,8 @@ fn main() -> Result<()> {
             Ok(())
         };
         let mut bar = ProgressBar::new(case.t_end, &format!("H/d = {ratio}"));
-        let summary = pool.install(|| sphwave_cli::run(&built, &args.out, &mut bar, &mut hook));
+        let summary =
+            pool.install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
         bar.finish();
         let summary = summary.with_context(|| format!("running H/d = {ratio}"))?;
         let result = BoxResult::new(&case, summary);

@@ -7,9 +7,11 @@
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
-use sphwave_cli::runs::{NoHook, ProgressBar, REFERENCE_SPEED};
+use sphwave_cli::runs::{NoHook, ProgressBar, REFERENCE_SPEED, RunOptions};
 use sphwave_cli::{Scenario, check, run};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Weakly compressible delta-SPH for free-surface flows: scenario files.
 #[derive(Debug, Parser)]
@@ -36,6 +38,31 @@ enum Command {
         /// Write into an output folder that already holds a run.
         #[arg(long, help_heading = "Output")]
         force: bool,
+        /// Go on from the checkpoint of an interrupted run in this output folder.
+        #[arg(long, value_name = "DIR", help_heading = "Checkpoints")]
+        resume: Option<PathBuf>,
+        /// Write a checkpoint every N steps (0: not by count).
+        #[arg(
+            long,
+            default_value_t = 0,
+            value_name = "N",
+            help_heading = "Checkpoints"
+        )]
+        checkpoint_steps: u64,
+        /// Write a checkpoint every T seconds of wall-clock time (0: not by time).
+        #[arg(
+            long,
+            default_value_t = 600.0,
+            value_name = "T",
+            help_heading = "Checkpoints"
+        )]
+        checkpoint_seconds: f64,
+        /// Stop after N steps of this call, with a checkpoint (go on with --resume).
+        #[arg(long, value_name = "N", help_heading = "Checkpoints")]
+        stop_after_steps: Option<u64>,
+        /// Stop with a diagnosis once more than this fraction of the fluid is excluded.
+        #[arg(long, default_value_t = 0.01, help_heading = "Run")]
+        max_excluded_fraction: f64,
         /// The number of threads (0: all cores).
         #[arg(long, default_value_t = 0, help_heading = "Run")]
         threads: usize,
@@ -83,18 +110,50 @@ fn main() -> Result<()> {
             case,
             out,
             force,
+            resume,
+            checkpoint_steps,
+            checkpoint_seconds,
+            stop_after_steps,
+            max_excluded_fraction,
             threads,
         } => {
             let (_, case) = load(&case)?;
-            let out = out.unwrap_or_else(|| PathBuf::from("out").join(&case.name));
-            prepare_output(&out, force)?;
+            let out = match (&resume, out) {
+                (Some(dir), _) => dir.clone(),
+                (None, Some(dir)) => dir,
+                (None, None) => PathBuf::from("out").join(&case.name),
+            };
+            if resume.is_none() {
+                prepare_output(&out, force)?;
+            }
+            let interrupt = Arc::new(AtomicBool::new(false));
+            let flag = interrupt.clone();
+            ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))
+                .context("installing the SIGINT/SIGTERM handler")?;
+            let options = RunOptions {
+                checkpoint_steps,
+                checkpoint_seconds,
+                max_excluded_fraction,
+                stop_after_steps,
+                resume: resume.is_some(),
+                interrupt: Some(interrupt),
+            };
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()?;
             let mut bar = ProgressBar::new(case.output.t_end, &case.name);
-            let summary = pool.install(|| run(&case, &out, &mut bar, &mut NoHook));
+            let summary = pool.install(|| run(&case, &out, &options, &mut bar, &mut NoHook));
             bar.finish();
             let summary = summary.with_context(|| format!("running {}", case.name))?;
+            if !summary.complete {
+                println!(
+                    "{}: stopped after step {} with a checkpoint; go on with --resume {}",
+                    case.name,
+                    summary.steps,
+                    out.display()
+                );
+                return Ok(());
+            }
             println!(
                 "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s), {} excluded; outputs in {}",
                 case.name,

@@ -1,0 +1,131 @@
+//! The `sphwave` binary: exit codes and messages, `--force`, SIGINT with a checkpoint
+//! and `--resume` to the same bytes, and I/O errors reported.
+
+use std::path::Path;
+use std::process::Command;
+
+const SMALL: &str = include_str!("restarts_small.toml");
+
+fn sphwave(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .args(args)
+        .env("RUST_BACKTRACE", "0")
+        .output()
+        .unwrap()
+}
+
+fn write_case(dir: &Path, text: &str) -> String {
+    let path = dir.join("case.toml");
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
+#[test]
+fn check_reports_the_case_and_refuses_a_bad_file_with_its_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = write_case(dir.path(), SMALL);
+    let ok = sphwave(&["check", &case]);
+    assert!(ok.status.success());
+    let text = String::from_utf8_lossy(&ok.stdout);
+    assert!(
+        text.contains("particles") && text.contains("first dt") && text.contains("memory"),
+        "{text}"
+    );
+    let bad = write_case(dir.path(), &SMALL.replace("dp = 0.05", "dp = -0.05"));
+    let out = sphwave(&["check", &bad]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("physics.dp") && err.contains("case.toml:"),
+        "{err}"
+    );
+}
+
+#[test]
+fn an_existing_run_is_not_overwritten_without_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = write_case(dir.path(), &SMALL.replace("t_end = 3.0", "t_end = 0.1"));
+    let out = dir.path().join("out").display().to_string();
+    assert!(sphwave(&["run", &case, "--out", &out]).status.success());
+    let again = sphwave(&["run", &case, "--out", &out]);
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("--force"));
+    assert!(
+        sphwave(&["run", &case, "--out", &out, "--force"])
+            .status
+            .success()
+    );
+}
+
+#[test]
+fn an_output_folder_that_cannot_be_made_is_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = write_case(dir.path(), &SMALL.replace("t_end = 3.0", "t_end = 0.1"));
+    let blocker = dir.path().join("file");
+    std::fs::write(&blocker, "not a folder").unwrap();
+    let out = blocker.join("out").display().to_string();
+    let r = sphwave(&["run", &case, "--out", &out]);
+    assert!(!r.status.success());
+    assert!(String::from_utf8_lossy(&r.stderr).contains("file/out"));
+}
+
+/// SIGINT mid-run: a checkpoint, a non-zero exit that says how to go on; `--resume`
+/// then ends with the same bytes as a run never interrupted.
+#[cfg(unix)]
+#[test]
+fn sigint_checkpoints_and_resume_gives_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = write_case(dir.path(), SMALL);
+    let straight = dir.path().join("straight").display().to_string();
+    assert!(
+        sphwave(&["run", &case, "--out", &straight])
+            .status
+            .success()
+    );
+    let cut = dir.path().join("cut").display().to_string();
+    let child = Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .args(["run", &case, "--out", &cut])
+        .env("RUST_BACKTRACE", "0")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait for the run to be under way (its first frame), then interrupt it.
+    let frame = Path::new(&cut).join("frames").join("small.pvd");
+    for _ in 0..200 {
+        if frame.exists() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    assert!(
+        Command::new("kill")
+            .args(["-INT", &child.id().to_string()])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success(),
+        "the run ended before the signal: {err}"
+    );
+    assert!(
+        err.contains("interrupted") && err.contains("--resume"),
+        "{err}"
+    );
+    assert!(Path::new(&cut).join("small.checkpoint").exists());
+    assert!(sphwave(&["run", &case, "--resume", &cut]).status.success());
+    for name in [
+        "small_gauges.csv",
+        "small_loads.csv",
+        "small.checkpoint",
+        "frames/small.pvd",
+    ] {
+        let a = std::fs::read(Path::new(&straight).join(name)).unwrap();
+        let b = std::fs::read(Path::new(&cut).join(name)).unwrap();
+        assert!(a == b, "{name} differs after the resume");
+    }
+}

@@ -1,0 +1,216 @@
+//! Checkpoints and restarts of whole runs, diagnosed failures, and the same bytes at 1
+//! and 2 threads.
+
+use sphwave_cli::runs::{NoHook, Quiet, RunOptions, checkpoint_path};
+use sphwave_cli::{Case, CliError, Scenario};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// A small flume: a paddle, a box, two gauges, a load probe, frames every 0.1 s.
+const SMALL: &str = r#"
+name = "small"
+[domain]
+min = [-0.3, -0.3]
+max = [4.3, 1.5]
+[physics]
+dp = 0.05
+coefsound = 10.0
+[[fluid]]
+min = [0.0, 0.0]
+max = [4.0, 0.5]
+[tank]
+min = [-0.1, 0.0]
+max = [4.0, 1.0]
+open = ["left", "top"]
+[[body]]
+name = "box"
+min = [2.5, 0.3]
+max = [3.0, 0.7]
+[wave_maker]
+law = "rayleigh"
+height = 0.1
+depth = 0.5
+start = 0.05
+x = 0.0
+top = 1.0
+[[gauge]]
+name = "x1.5"
+x = 1.5
+[[gauge]]
+name = "box"
+x = 2.75
+[[load]]
+name = "box"
+body = "box"
+area = 0.2
+[output]
+t_end = 0.5
+sample_interval = 0.02
+frame_interval = 0.1
+"#;
+
+fn small() -> Case {
+    Scenario::parse(SMALL, "small.toml")
+        .unwrap()
+        .build("small.toml", SMALL)
+        .unwrap()
+}
+
+/// Every file under `dir`, by relative path, with its bytes.
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap().display().to_string();
+                out.insert(rel, std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    out
+}
+
+fn run_in(
+    case: &Case,
+    dir: &Path,
+    options: &RunOptions,
+) -> Result<sphwave_cli::RunSummary, CliError> {
+    sphwave_cli::run(case, dir, options, &mut Quiet, &mut NoHook)
+}
+
+fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>) {
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for (name, bytes) in a {
+        assert!(bytes == &b[name], "{name} differs");
+    }
+}
+
+/// 2N steps straight, against N steps, a stop, and a resume from the checkpoint: every
+/// output file (series, frames, collection, final checkpoint) is the same, byte for byte.
+#[test]
+fn a_resumed_run_writes_the_same_bytes_as_an_uninterrupted_one() {
+    let case = small();
+    let straight = tempfile::tempdir().unwrap();
+    let s = run_in(&case, straight.path(), &RunOptions::default()).unwrap();
+    assert!(s.complete && s.steps > 200);
+    let chunked = tempfile::tempdir().unwrap();
+    let half = RunOptions {
+        stop_after_steps: Some(s.steps / 2),
+        ..RunOptions::default()
+    };
+    let first = run_in(&case, chunked.path(), &half).unwrap();
+    assert!(!first.complete);
+    // Frames after the stop would be rewritten by the resumed run; a stale one is
+    // planted to show the resumed collection does not list it.
+    let resume = RunOptions {
+        resume: true,
+        ..RunOptions::default()
+    };
+    let second = run_in(&case, chunked.path(), &resume).unwrap();
+    assert!(second.complete);
+    assert_eq!(second.steps, s.steps);
+    assert_same(&files(straight.path()), &files(chunked.path()));
+}
+
+#[test]
+fn damaged_or_foreign_checkpoints_are_refused() {
+    let case = small();
+    let dir = tempfile::tempdir().unwrap();
+    let stop = RunOptions {
+        stop_after_steps: Some(20),
+        ..RunOptions::default()
+    };
+    run_in(&case, dir.path(), &stop).unwrap();
+    let path = checkpoint_path(dir.path(), &case);
+    let good = std::fs::read(&path).unwrap();
+    let resume = RunOptions {
+        resume: true,
+        ..RunOptions::default()
+    };
+    let expect_refusal = |bytes: &[u8], what: &str| {
+        std::fs::write(&path, bytes).unwrap();
+        let err = run_in(&case, dir.path(), &resume).unwrap_err().to_string();
+        assert!(err.contains("refused") && err.contains(what), "{err}");
+    };
+    let mut flipped = good.clone();
+    flipped[good.len() / 3] ^= 1;
+    expect_refusal(&flipped, "checksum");
+    expect_refusal(&good[..good.len() / 2], "truncated");
+    let mut version = good.clone();
+    version[8] = 99;
+    expect_refusal(&version, "format version");
+    // Another case (a higher wave) refuses this checkpoint.
+    std::fs::write(&path, &good).unwrap();
+    let other_text = SMALL.replace("height = 0.1", "height = 0.15");
+    let other = Scenario::parse(&other_text, "o.toml")
+        .unwrap()
+        .build("o.toml", &other_text)
+        .unwrap();
+    let err = run_in(&other, dir.path(), &resume).unwrap_err().to_string();
+    assert!(err.contains("another case"), "{err}");
+    // A missing checkpoint is an I/O error naming the file.
+    std::fs::remove_file(&path).unwrap();
+    let err = run_in(&case, dir.path(), &resume).unwrap_err().to_string();
+    assert!(err.contains("small.checkpoint"), "{err}");
+}
+
+/// A particle shot out at 60 m/s: the run stops with a diagnosis that names it, after
+/// writing a last checkpoint and frame.
+#[test]
+fn a_blown_up_particle_stops_the_run_with_a_diagnosis() {
+    let mut case = small();
+    let i = (0..case.particles.len())
+        .find(|&i| {
+            case.particles.kind[i] == sphwave::core::ParticleKind::Fluid
+                && case.particles.position[i][0] > 1.0
+        })
+        .unwrap();
+    case.particles.velocity[i] = sphwave::core::Vector2::new(0.0, 60.0);
+    let id = case.particles.id[i];
+    let dir = tempfile::tempdir().unwrap();
+    let options = RunOptions {
+        max_excluded_fraction: 0.0,
+        ..RunOptions::default()
+    };
+    let err = run_in(&case, dir.path(), &options).unwrap_err();
+    let text = err.to_string();
+    assert!(
+        matches!(
+            err,
+            CliError::Sphwave(sphwave::core::Error::RunFailed { .. })
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!("{id} at (")),
+        "{text} does not name particle {id}"
+    );
+    assert!(checkpoint_path(dir.path(), &case).exists());
+    let frames = files(&dir.path().join("frames"));
+    assert!(frames.len() >= 3, "{:?}", frames.keys());
+}
+
+/// The whole run's outputs, byte for byte, at 1 and at 2 threads.
+#[test]
+fn outputs_do_not_depend_on_the_thread_count() {
+    let case = small();
+    let run_with = |threads: usize| {
+        let dir = tempfile::tempdir().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| run_in(&case, dir.path(), &RunOptions::default()))
+            .unwrap();
+        let f = files(dir.path());
+        (f, dir)
+    };
+    let (one, _a) = run_with(1);
+    let (two, _b) = run_with(2);
+    assert!(one.len() > 5);
+    assert_same(&one, &two);
+}

@@ -1,0 +1,85 @@
+//! Mutated scenario files (random bytes, deleted lines, wrong types, huge, negative and
+//! NaN numbers) always give Ok or a clear error: never a panic, never a hang.
+
+use proptest::prelude::*;
+use sphwave_cli::Scenario;
+
+const CASE_B: &str = include_str!("../../../examples/solitary_box.toml");
+
+/// Parses, validates and, when the case is small, builds. Builds of big cases (a
+/// mutation can make millions of particles, which is valid) are skipped: only their
+/// validation runs.
+fn try_everything(text: &str) {
+    let Ok(scenario) = Scenario::parse(text, "fuzz.toml") else {
+        return;
+    };
+    if scenario.validate("fuzz.toml", text).is_err() {
+        return;
+    }
+    let ph = &scenario.physics;
+    let area: f64 = scenario
+        .fluid
+        .iter()
+        .map(|f| (f.max[0] - f.min[0]) * (f.max[1] - f.min[1]))
+        .sum();
+    if area / (ph.dp * ph.dp) < 40_000.0 {
+        let _ = scenario.build("fuzz.toml", text);
+    }
+}
+
+/// The file's numbers, as (start, end) byte ranges.
+fn numbers(text: &str) -> Vec<(usize, usize)> {
+    let b = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i].is_ascii_digit() && (i == 0 || !b[i - 1].is_ascii_alphanumeric()) {
+            let start = i;
+            while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.' || b[i] == b'e') {
+                i += 1;
+            }
+            out.push((start, i));
+        } else {
+            i += 1;
+        }
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, .. ProptestConfig::default() })]
+
+    #[test]
+    fn random_bytes_never_panic(pos in 0usize..4000, bytes in proptest::collection::vec(any::<u8>(), 1..8)) {
+        let mut b = CASE_B.as_bytes().to_vec();
+        let at = pos % b.len();
+        for (k, x) in bytes.iter().enumerate() {
+            if at + k < b.len() {
+                b[at + k] = *x;
+            }
+        }
+        try_everything(&String::from_utf8_lossy(&b));
+    }
+
+    #[test]
+    fn deleted_lines_never_panic(line in 0usize..200) {
+        let lines: Vec<&str> = CASE_B.lines().collect();
+        let k = line % lines.len();
+        let text: String = lines.iter().enumerate().filter(|(i, _)| *i != k).map(|(_, l)| format!("{l}\n")).collect();
+        try_everything(&text);
+    }
+
+    #[test]
+    fn replaced_numbers_never_panic(which in 0usize..200, value in prop_oneof![
+        Just("nan".to_string()), Just("inf".to_string()), Just("-inf".to_string()),
+        Just("-1.0".to_string()), Just("0".to_string()), Just("1e308".to_string()),
+        Just("-1e308".to_string()), Just("1e-300".to_string()), Just("\"text\"".to_string()),
+        Just("[1.0]".to_string()), Just("true".to_string()), Just("99999999999999999999".to_string()),
+        (-1e6f64..1e6).prop_map(|x| format!("{x:?}")),
+    ]) {
+        let spans = numbers(CASE_B);
+        let (a, b) = spans[which % spans.len()];
+        let text = format!("{}{}{}", &CASE_B[..a], value, &CASE_B[b..]);
+        try_everything(&text);
+    }
+}
