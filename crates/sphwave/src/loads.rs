@@ -158,8 +158,7 @@ impl LoadRecorder {
     /// An I/O error.
     pub fn restore(&mut self, state: crate::RecorderState) -> sphwave_core::Result<()> {
         let columns: Vec<&str> = self.columns.iter().map(String::as_str).collect();
-        self.csv =
-            crate::CsvSeries::rewrite(self.csv.path(), &columns, &state.samples)?;
+        self.csv = crate::CsvSeries::rewrite(self.csv.path(), &columns, &state.samples)?;
         self.next = state.next;
         self.samples = state.samples;
         Ok(())
