@@ -390,18 +390,29 @@ pub fn write_figures(out: &Path, results: &[BoxResult]) -> Result<()> {
             0.0
         };
         let data: Vec<Vec<(Real, Real)>> = results.iter().map(|r| series(r, name, shift)).collect();
+        // A gauge outside the flume (or always dry) has no data: no curve, and no
+        // figure if no run has one.
         let curves: Vec<Curve<'_>> = data
             .iter()
             .zip(&labels)
+            .filter(|(points, _)| !points.is_empty())
             .map(|(points, label)| Curve {
                 label,
                 points,
                 markers: false,
             })
             .collect();
+        if curves.is_empty() {
+            continue;
+        }
         line_chart(&out.join(file), title, "t (s)", y, &curves)?;
     }
-    if results.len() > 1 {
+    if results
+        .iter()
+        .filter(|r| r.delta_cx.is_finite() && r.delta_cz.is_finite())
+        .count()
+        > 1
+    {
         let cx: Vec<(Real, Real)> = results.iter().map(|r| (r.ratio, r.delta_cx)).collect();
         let cz: Vec<(Real, Real)> = results.iter().map(|r| (r.ratio, r.delta_cz)).collect();
         line_chart(

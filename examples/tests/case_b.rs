@@ -110,3 +110,84 @@ fn the_scenario_file_builds_the_rust_case() {
         assert!((a - b).abs() < 1e-3, "frame time {a} against {b}");
     }
 }
+
+/// Every file under `dir`, by relative path, with its bytes.
+fn files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    let mut out = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap().display().to_string();
+                out.insert(rel, std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    out
+}
+
+/// Case B at d0/dp = 10 on a short flume for 1.5 s, through the main job's whole
+/// pipeline (series, loads, frames, pictures, figures, summary), at 1 and 2 threads:
+/// the same bytes in every file. The summary's wall-time and speed columns are the one
+/// exception, and are cut before the comparison.
+#[test]
+fn case_b_outputs_do_not_depend_on_the_thread_count() {
+    use sphwave_examples::solitary_box::{write_figures, write_pictures, write_summary};
+    let case = BoxCase {
+        dp: 0.1,
+        paddle_x: 40.0,
+        end_x: 65.0,
+        settle: 0.2,
+        t_end: 1.5,
+        frame_interval: 0.5,
+        ..BoxCase::default()
+    };
+    let run_with = |threads: usize| {
+        let dir = tempfile::tempdir().unwrap();
+        let built = case.case().unwrap();
+        let out = dir.path().to_path_buf();
+        let mut hook = |frame: &sphwave_cli::runs::Frame<'_>| write_pictures(&out, "pic", frame);
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let summary = pool
+            .install(|| {
+                sphwave_cli::run(
+                    &built,
+                    dir.path(),
+                    &RunOptions::default(),
+                    &mut Quiet,
+                    &mut hook,
+                )
+            })
+            .unwrap();
+        let results = [BoxResult::new(&case, summary)];
+        write_summary(&dir.path().join("summary.csv"), &results).unwrap();
+        write_figures(dir.path(), &results).unwrap();
+        let mut f = files(dir.path());
+        let summary = String::from_utf8(f["summary.csv"].clone()).unwrap();
+        let cut: String = summary
+            .lines()
+            .map(|l| l.rsplitn(3, ',').nth(2).unwrap_or(l).to_owned() + "\n")
+            .collect();
+        f.insert("summary.csv".into(), cut.into_bytes());
+        (f, dir)
+    };
+    let (one, _a) = run_with(1);
+    let (two, _b) = run_with(2);
+    assert!(one.keys().any(|k| k.ends_with(".png")) && one.keys().any(|k| k.ends_with(".vtu")));
+    assert_eq!(
+        one.keys().collect::<Vec<_>>(),
+        two.keys().collect::<Vec<_>>()
+    );
+    for (name, bytes) in &one {
+        assert!(
+            bytes == &two[name],
+            "{name} differs between 1 and 2 threads"
+        );
+    }
+}
