@@ -32,7 +32,7 @@ enum Command {
     Run {
         /// The scenario file (TOML).
         case: PathBuf,
-        /// The output folder (default: out/<name>).
+        /// The output folder (default: out/NAME, NAME the case's name).
         #[arg(long, help_heading = "Output")]
         out: Option<PathBuf>,
         /// Write into an output folder that already holds a run.
