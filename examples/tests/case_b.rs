@@ -111,22 +111,8 @@ fn the_scenario_file_builds_the_rust_case() {
     }
 }
 
-/// Every file under `dir`, by relative path, with its bytes.
 fn files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
-    let mut out = std::collections::BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let rel = p.strip_prefix(dir).unwrap().display().to_string();
-                out.insert(rel, std::fs::read(&p).unwrap());
-            }
-        }
-    }
-    out
+    sphwave_cli::runs::output_files(dir).unwrap()
 }
 
 /// Case B at d0/dp = 10 on a short flume for 1.5 s, through the main job's whole

@@ -593,8 +593,8 @@ impl ModelJob for RunJob<'_> {
                 sphwave::core::Error::Checkpoint { reason, .. } => refuse(&reason),
                 e => e,
             })?;
-            gauge_rec.restore(runner.gauges)?;
-            load_rec.restore(runner.loads)?;
+            gauge_rec.series_mut().restore(runner.gauges)?;
+            load_rec.series_mut().restore(runner.loads)?;
             frames = VtkFrames::resume(&frames_dir, &case.name, runner.frames)?;
             next_frame = runner.next_frame as usize;
             max_speed = runner.max_speed;
@@ -654,8 +654,8 @@ impl ModelJob for RunJob<'_> {
          -> Result<(), CliError> {
             let runner = RunnerState {
                 fingerprint: fp,
-                gauges: gauge_rec.snapshot(),
-                loads: load_rec.snapshot(),
+                gauges: gauge_rec.series().snapshot(),
+                loads: load_rec.series().snapshot(),
                 frames: frames.frames().to_vec(),
                 next_frame: next_frame as u64,
                 max_speed,
@@ -827,4 +827,29 @@ pub fn run(
             hook,
         },
     )
+}
+
+/// Every file under an output folder, by path relative to it, with its bytes: to
+/// compare two runs byte for byte (a restart against an uninterrupted run, 1 thread
+/// against 2).
+///
+/// # Errors
+/// An I/O error naming the file or folder.
+pub fn output_files(dir: &Path) -> Result<std::collections::BTreeMap<String, Vec<u8>>, CliError> {
+    let io = |p: &Path, e: std::io::Error| CliError::from(sphwave::core::Error::io(p, &e));
+    let mut out = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).map_err(|e| io(&d, e))? {
+            let p = entry.map_err(|e| io(&d, e))?.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap_or(&p).display().to_string();
+                let bytes = std::fs::read(&p).map_err(|e| io(&p, e))?;
+                out.insert(rel, bytes);
+            }
+        }
+    }
+    Ok(out)
 }

@@ -96,19 +96,13 @@ impl<const D: usize> FreeSurfaceGauge<D> {
 }
 
 /// An observer that samples free-surface gauges at a fixed interval of simulated time
-/// and streams the elevations to a CSV file ([`crate::CsvSeries`]), one column per gauge.
-///
-/// A sample is taken after the first step that reaches each sampling time (t = 0,
-/// interval, 2 interval, ...), at that step's time, which is recorded in the file.
+/// and streams the elevations to a CSV file, one column per gauge (see
+/// [`crate::SampledSeries`] for the schedule).
 #[derive(Debug)]
 pub struct GaugeRecorder<const D: usize, K> {
     gauges: Vec<FreeSurfaceGauge<D>>,
     kernel: K,
-    interval: Real,
-    next: Real,
-    csv: crate::CsvSeries,
-    samples: Vec<crate::SeriesRow>,
-    columns: Vec<String>,
+    series: crate::SampledSeries,
 }
 
 impl<const D: usize, K: Kernel<D>> GaugeRecorder<D, K> {
@@ -129,66 +123,43 @@ impl<const D: usize, K: Kernel<D>> GaugeRecorder<D, K> {
             });
         }
         Ok(Self {
-            csv: crate::CsvSeries::create(path, names)?,
-            columns: names.iter().map(|n| n.to_string()).collect(),
+            series: crate::SampledSeries::create(path, names, interval)?,
             gauges,
             kernel,
-            interval: interval.max(0.0),
-            next: 0.0,
-            samples: Vec::new(),
         })
     }
 
     /// Samples now if the time has come.
     pub fn sample(&mut self, time: Real, particles: &Particles<D>) -> sphwave_core::Result<()> {
-        if time + 1e-12 < self.next {
+        if !self.series.is_due(time) {
             return Ok(());
         }
-        let values: Vec<Option<Real>> = self
+        let values = self
             .gauges
             .iter()
             .map(|g| g.measure(particles, &self.kernel))
             .collect();
-        self.csv.push(time, &values)?;
-        self.samples.push((time, values));
-        if self.interval > 0.0 {
-            while self.next <= time + 1e-12 {
-                self.next += self.interval;
-            }
-        }
-        Ok(())
+        self.series.record(time, values)
     }
 
-    /// Where the recorder stands, for a checkpoint.
-    pub fn snapshot(&self) -> crate::RecorderState {
-        crate::RecorderState {
-            next: self.next,
-            samples: self.samples.clone(),
-        }
+    /// The series: samples, CSV path, checkpoint state ([`crate::SampledSeries`]).
+    pub fn series(&self) -> &crate::SampledSeries {
+        &self.series
     }
 
-    /// Goes on from a checkpoint's [`crate::RecorderState`]: the CSV file is rewritten with
-    /// the state's samples ([`crate::CsvSeries::rewrite`]) and appended to from there, so
-    /// it ends byte for byte as the uninterrupted run's.
-    ///
-    /// # Errors
-    /// An I/O error.
-    pub fn restore(&mut self, state: crate::RecorderState) -> sphwave_core::Result<()> {
-        let columns: Vec<&str> = self.columns.iter().map(String::as_str).collect();
-        self.csv = crate::CsvSeries::rewrite(self.csv.path(), &columns, &state.samples)?;
-        self.next = state.next;
-        self.samples = state.samples;
-        Ok(())
+    /// The series, to restore it from a checkpoint.
+    pub fn series_mut(&mut self) -> &mut crate::SampledSeries {
+        &mut self.series
     }
 
     /// The samples taken so far (also on disk).
     pub fn samples(&self) -> &[crate::SeriesRow] {
-        &self.samples
+        self.series.samples()
     }
 
     /// The CSV file's path.
     pub fn path(&self) -> &std::path::Path {
-        self.csv.path()
+        self.series.path()
     }
 }
 

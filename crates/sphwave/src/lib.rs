@@ -35,7 +35,7 @@ pub use loads::{LoadProbe, LoadRecorder, body_force, load_coefficients, series_r
 pub use models::{EosFromParameters, FromParameters};
 pub use observers::{NoObserver, Observer, StepReport};
 pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};
-pub use series::{CsvSeries, RecorderState, SeriesRow, read_csv_series};
+pub use series::{CsvSeries, RecorderState, SampledSeries, SeriesRow, read_csv_series};
 pub use simulation::{ExclusionCounts, Simulation, SimulationBuilder};
 pub use vtk::{ScalarField, VtkFrames, vtu_bytes};
 

@@ -1,7 +1,7 @@
 //! Loads on bodies: the force of the fluid on a body of boundary particles, and its
 //! dimensionless coefficients, streamed to CSV as the run goes.
 
-use crate::{CsvSeries, Observer, SeriesRow, StepReport};
+use crate::{Observer, SampledSeries, SeriesRow, StepReport};
 use sphwave_core::{BodyId, Error, Particles, Real, Result, Vector};
 use sphwave_integrators::State;
 use std::path::Path;
@@ -58,11 +58,7 @@ pub struct LoadRecorder {
     probes: Vec<LoadProbe>,
     rho0: Real,
     gravity: Real,
-    interval: Real,
-    next: Real,
-    csv: CsvSeries,
-    samples: Vec<SeriesRow>,
-    columns: Vec<String>,
+    series: SampledSeries,
 }
 
 fn axis_names(d: usize) -> &'static [&'static str] {
@@ -109,20 +105,16 @@ impl LoadRecorder {
         }
         let names: Vec<&str> = columns.iter().map(String::as_str).collect();
         Ok(Self {
-            csv: CsvSeries::create(path, &names)?,
-            columns,
+            series: SampledSeries::create(path, &names, interval)?,
             probes,
             rho0,
             gravity,
-            interval: interval.max(0.0),
-            next: 0.0,
-            samples: Vec::new(),
         })
     }
 
     /// Samples now if the time has come.
     pub fn sample<const D: usize>(&mut self, time: Real, state: &State<D>) -> Result<()> {
-        if time + 1e-12 < self.next {
+        if !self.series.is_due(time) {
             return Ok(());
         }
         let mut values = Vec::with_capacity(self.probes.len() * 2 * D);
@@ -132,56 +124,37 @@ impl LoadRecorder {
             values.extend(f.iter().map(|&v| Some(v)));
             values.extend(c.iter().map(|&v| Some(v)));
         }
-        self.csv.push(time, &values)?;
-        self.samples.push((time, values));
-        if self.interval > 0.0 {
-            while self.next <= time + 1e-12 {
-                self.next += self.interval;
-            }
-        }
-        Ok(())
+        self.series.record(time, values)
     }
 
-    /// Where the recorder stands, for a checkpoint.
-    pub fn snapshot(&self) -> crate::RecorderState {
-        crate::RecorderState {
-            next: self.next,
-            samples: self.samples.clone(),
-        }
+    /// The series: samples, columns, CSV path, checkpoint state.
+    pub fn series(&self) -> &SampledSeries {
+        &self.series
     }
 
-    /// Goes on from a checkpoint's [`crate::RecorderState`]: the CSV file is rewritten with
-    /// the state's samples ([`crate::CsvSeries::rewrite`]) and appended to from there, so
-    /// it ends byte for byte as the uninterrupted run's.
-    ///
-    /// # Errors
-    /// An I/O error.
-    pub fn restore(&mut self, state: crate::RecorderState) -> sphwave_core::Result<()> {
-        let columns: Vec<&str> = self.columns.iter().map(String::as_str).collect();
-        self.csv = crate::CsvSeries::rewrite(self.csv.path(), &columns, &state.samples)?;
-        self.next = state.next;
-        self.samples = state.samples;
-        Ok(())
+    /// The series, to restore it from a checkpoint.
+    pub fn series_mut(&mut self) -> &mut SampledSeries {
+        &mut self.series
     }
 
     /// The samples taken so far (also on disk).
     pub fn samples(&self) -> &[SeriesRow] {
-        &self.samples
+        self.series.samples()
     }
 
     /// The CSV's column names (without `time`).
     pub fn columns(&self) -> &[String] {
-        &self.columns
+        self.series.columns()
+    }
+
+    /// The CSV file's path.
+    pub fn path(&self) -> &Path {
+        self.series.path()
     }
 
     /// The probes.
     pub fn probes(&self) -> &[LoadProbe] {
         &self.probes
-    }
-
-    /// The CSV file's path.
-    pub fn path(&self) -> &Path {
-        self.csv.path()
     }
 }
 

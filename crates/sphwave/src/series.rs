@@ -182,3 +182,86 @@ pub fn read_csv_series(path: impl AsRef<Path>) -> Result<(Vec<String>, Vec<Serie
     }
     Ok((names, rows))
 }
+
+/// A series sampled at a fixed interval of simulated time and streamed to CSV: the
+/// schedule, the file and the samples kept in memory, shared by the recorders
+/// ([`crate::GaugeRecorder`], [`crate::LoadRecorder`]).
+///
+/// A sample is taken after the first step that reaches each sampling time (t = 0,
+/// interval, 2 interval, ...), at that step's time, which is recorded in the file.
+#[derive(Debug)]
+pub struct SampledSeries {
+    interval: Real,
+    next: Real,
+    csv: CsvSeries,
+    samples: Vec<SeriesRow>,
+    columns: Vec<String>,
+}
+
+impl SampledSeries {
+    /// A series with `columns`, sampled every `interval` seconds (0: every step),
+    /// written to `path`.
+    pub fn create(path: impl AsRef<Path>, columns: &[&str], interval: Real) -> Result<Self> {
+        Ok(Self {
+            csv: CsvSeries::create(path, columns)?,
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            interval: interval.max(0.0),
+            next: 0.0,
+            samples: Vec::new(),
+        })
+    }
+
+    /// Whether a sample is due at `time`.
+    pub fn is_due(&self, time: Real) -> bool {
+        time + 1e-12 >= self.next
+    }
+
+    /// Records a sample taken at `time` and moves the schedule on.
+    pub fn record(&mut self, time: Real, values: Vec<Option<Real>>) -> Result<()> {
+        self.csv.push(time, &values)?;
+        self.samples.push((time, values));
+        if self.interval > 0.0 {
+            while self.next <= time + 1e-12 {
+                self.next += self.interval;
+            }
+        }
+        Ok(())
+    }
+
+    /// Where the series stands, for a checkpoint.
+    pub fn snapshot(&self) -> RecorderState {
+        RecorderState {
+            next: self.next,
+            samples: self.samples.clone(),
+        }
+    }
+
+    /// Goes on from a checkpoint's [`RecorderState`]: the CSV file is rewritten with the
+    /// state's samples ([`CsvSeries::rewrite`]) and appended to from there, so it ends
+    /// byte for byte as the uninterrupted run's.
+    ///
+    /// # Errors
+    /// An I/O error.
+    pub fn restore(&mut self, state: RecorderState) -> Result<()> {
+        let columns: Vec<&str> = self.columns.iter().map(String::as_str).collect();
+        self.csv = CsvSeries::rewrite(self.csv.path(), &columns, &state.samples)?;
+        self.next = state.next;
+        self.samples = state.samples;
+        Ok(())
+    }
+
+    /// The samples taken so far (also on disk).
+    pub fn samples(&self) -> &[SeriesRow] {
+        &self.samples
+    }
+
+    /// The column names (without `time`).
+    pub fn columns(&self) -> &[String] {
+        &self.columns
+    }
+
+    /// The CSV file's path.
+    pub fn path(&self) -> &Path {
+        self.csv.path()
+    }
+}
