@@ -708,14 +708,21 @@ impl ModelJob for RunJob<'_> {
                             .norm()
                             .total_cmp(&state.acceleration[b].norm())
                     });
+                let fastest = (0..p.len())
+                    .filter(|&i| p.kind[i] == ParticleKind::Fluid)
+                    .max_by(|&a, &b| p.velocity[a].norm().total_cmp(&p.velocity[b].norm()));
+                let named = |i: Option<usize>| {
+                    i.map_or(String::from("(none)"), |i| {
+                        name_particles(p, std::iter::once(i))
+                    })
+                };
                 failure = Some(format!(
-                    "the time step fell below its floor dt_min = {:.3e} s; the largest acceleration, {:.3e} m/s^2, is on particle {}",
+                    "the time step fell below its floor dt_min = {:.3e} s; the largest acceleration, {:.3e} m/s^2, is on particle {}; the fastest particle, at {:.3} m/s, is {}",
                     report.dt,
                     worst.map_or(0.0, |i| state.acceleration[i].norm()),
-                    worst.map_or(String::from("(none)"), |i| name_particles(
-                        p,
-                        std::iter::once(i)
-                    ))
+                    named(worst),
+                    fastest.map_or(0.0, |i| p.velocity[i].norm()),
+                    named(fastest)
                 ));
             } else if after.total() as Real > options.max_excluded_fraction * initial_fluid {
                 let ex = sim.excluded();

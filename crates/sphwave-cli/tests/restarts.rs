@@ -164,6 +164,7 @@ fn a_blown_up_particle_stops_the_run_with_a_diagnosis() {
     };
     let err = run_in(&case, dir.path(), &options).unwrap_err();
     let text = err.to_string();
+    assert!(text.contains("time step fell below its floor"), "{text}");
     assert!(
         matches!(
             err,
@@ -178,6 +179,57 @@ fn a_blown_up_particle_stops_the_run_with_a_diagnosis() {
     assert!(checkpoint_path(dir.path(), &case).exists());
     let frames = files(&dir.path().join("frames"));
     assert!(frames.len() >= 3, "{:?}", frames.keys());
+}
+
+/// A droplet thrown out of the domain: with no exclusion allowed, the run stops and
+/// says how many particles left, by cause, and which.
+#[test]
+fn too_many_exclusions_stop_the_run_with_a_diagnosis() {
+    let mut case = small();
+    let i = (0..case.particles.len())
+        .find(|&i| case.particles.kind[i] == sphwave::core::ParticleKind::Fluid)
+        .unwrap();
+    // Alone near the domain's top, rising at 5 m/s: it leaves within a few steps.
+    case.particles.position[i] = sphwave::core::Vector2::new(2.0, 1.49);
+    case.particles.velocity[i] = sphwave::core::Vector2::new(0.0, 5.0);
+    let id = case.particles.id[i];
+    let dir = tempfile::tempdir().unwrap();
+    let options = RunOptions {
+        max_excluded_fraction: 0.0,
+        ..RunOptions::default()
+    };
+    let text = run_in(&case, dir.path(), &options).unwrap_err().to_string();
+    assert!(
+        text.contains("1 fluid particles excluded (1 left the domain"),
+        "{text}"
+    );
+    assert!(text.contains(&format!("{id} at (")), "{text}");
+    // With the default allowance (1 %) the same run goes on to its end.
+    let dir = tempfile::tempdir().unwrap();
+    let s = run_in(&case, dir.path(), &RunOptions::default()).unwrap();
+    assert!(s.complete && s.excluded == 1);
+}
+
+/// A particle of absurd mass drives its neighbours to infinite accelerations: the run
+/// stops at once, naming the particles whose values are no longer finite.
+#[test]
+fn non_finite_values_stop_the_run_with_a_diagnosis() {
+    let mut case = small();
+    let i = (0..case.particles.len())
+        .find(|&i| {
+            case.particles.kind[i] == sphwave::core::ParticleKind::Fluid
+                && case.particles.position[i][0] > 1.0
+        })
+        .unwrap();
+    case.particles.mass[i] = 1e300;
+    let dir = tempfile::tempdir().unwrap();
+    let err = run_in(&case, dir.path(), &RunOptions::default()).unwrap_err();
+    let text = err.to_string();
+    assert!(
+        text.contains("non-finite position, velocity or density") && text.contains(" at ("),
+        "{text}"
+    );
+    assert!(checkpoint_path(dir.path(), &case).exists());
 }
 
 /// The whole run's outputs, byte for byte, at 1 and at 2 threads.
