@@ -14,16 +14,16 @@
 
 use crate::plots::{Curve, line_chart};
 use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
-use sphwave::core::{BodyId, ParticleKind, Real, Result, Vector2};
+use sphwave::core::{BodyId, ParticleKind, Particles, Real, Result, Vector2};
 use sphwave::fluid::{EquationOfState, MolteniColagrossi2009, MonaghanArtificial, Tait};
 use sphwave::integrators::Symplectic;
 use sphwave::kernels::WendlandC2;
 use sphwave::wavemakers::theory::{crest_time, law_elevation};
-use sphwave::wavemakers::{Piston, Rayleigh, SolitaryLaw};
-use sphwave::{
-    FreeSurfaceGauge, GaugeRecorder, Parameters, Simulation, SimulationBuilder, SmoothingLength,
-    SoundSpeed,
-};
+use sphwave::wavemakers::{Piston, Rayleigh, SolitaryLaw, WaveLaw};
+use sphwave::{Parameters, Simulation, SimulationBuilder, SmoothingLength, SoundSpeed};
+use sphwave_cli::CliError;
+use sphwave_cli::cases::{Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec};
+use sphwave_cli::runs::{NoHook, Progress, Quiet, RunOptions};
 use std::path::Path;
 
 /// The flume simulation: Wendland C2, Tait, artificial viscosity (alpha = 0.01) and the
@@ -109,6 +109,15 @@ pub struct FlumeResult {
     pub wall_time: Real,
 }
 
+/// How a call of [`FlumeCase::run_with`] ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FlumeRun {
+    /// The run reached its end: the results.
+    Done(FlumeResult),
+    /// The run stopped with a checkpoint, to go on with `resume`.
+    Stopped,
+}
+
 impl FlumeCase {
     /// The wave height H (m).
     pub fn height(&self) -> Real {
@@ -146,8 +155,9 @@ impl FlumeCase {
         p
     }
 
-    /// Builds the flume: fluid, bottom and far wall, and the piston (its face at x = 0).
-    pub fn build(&self) -> Result<Flume> {
+    /// The flume's particles (fluid, bottom and far wall, the piston with its face at
+    /// x = 0) and its domain.
+    fn assemble(&self) -> Result<(Particles<2>, Vector2, Vector2)> {
         let parameters = self.parameters();
         let dp = self.dp();
         let lattice = Lattice::new(dp)?;
@@ -189,17 +199,71 @@ impl FlumeCase {
         set_hydrostatic_density(&mut paddle, &eos, g, self.depth)?;
         particles.append(&walls);
         particles.append(&paddle);
-        let law = self.law()?;
         let margin = thickness + 2.0 * dp;
-        SimulationBuilder::new(
+        Ok((
             particles,
-            parameters,
             Vector2::new(-margin, -margin),
             Vector2::new(self.length + margin, self.wall_height + 0.5),
-        )
-        .diffusion::<MolteniColagrossi2009>()
-        .motion(PADDLE, Box::new(Piston::new(law, 0.0)))
-        .build()
+        ))
+    }
+
+    /// Builds the flume's simulation.
+    pub fn build(&self) -> Result<Flume> {
+        let (particles, lo, hi) = self.assemble()?;
+        SimulationBuilder::new(particles, self.parameters(), lo, hi)
+            .diffusion::<MolteniColagrossi2009>()
+            .motion(PADDLE, Box::new(Piston::new(self.law()?, 0.0)))
+            .build()
+    }
+
+    /// The gauges' names: at `gauge_x`, and 1 m upstream (for the celerity).
+    pub fn gauge_names(&self) -> [String; 2] {
+        [
+            format!("x{}m", self.gauge_x),
+            format!("x{}m", self.gauge_x - 1.0),
+        ]
+    }
+
+    /// The case as a runnable [`Case`] for [`sphwave_cli::run`] (the same particles and
+    /// models as [`FlumeCase::build`]), named `flume_Hd<ratio>`.
+    pub fn case(&self) -> Result<Case> {
+        let (particles, lo, hi) = self.assemble()?;
+        let gauges = self
+            .gauge_names()
+            .iter()
+            .zip([self.gauge_x, self.gauge_x - 1.0])
+            .map(|(name, x)| GaugeSpec {
+                name: name.clone(),
+                x,
+                z_min: 0.0,
+                z_max: self.wall_height,
+            })
+            .collect();
+        Ok(Case {
+            name: format!("flume_Hd{:.2}", self.ratio),
+            particles,
+            parameters: self.parameters(),
+            domain: (lo, hi),
+            physics: Physics {
+                diffusion: DiffusionChoice::MolteniColagrossi,
+                ..Physics::default()
+            },
+            pistons: vec![PistonSpec {
+                body: PADDLE,
+                law: WaveLaw::Rayleigh(self.law()?),
+                start: 0.0,
+                x: 0.0,
+            }],
+            gauges,
+            probes: Vec::new(),
+            output: OutputSpec {
+                t_end: self.t_end,
+                sample_interval: self.sample_interval,
+                frame_interval: 0.0,
+                frame_times: Vec::new(),
+                ranges_from: 0.0,
+            },
+        })
     }
 
     /// The theoretical elevation at the gauge at time `t`: the first-order profile with
@@ -210,33 +274,47 @@ impl FlumeCase {
         law_elevation(law, 0.0, origin, self.gauge_x, t)
     }
 
-    /// Runs the case, streaming the gauges (at `gauge_x` and 1 m upstream, for the
-    /// celerity) to `out/gauge_Hd<ratio>.csv`.
-    pub fn run(&self, out: &Path) -> Result<FlumeResult> {
-        let start = std::time::Instant::now();
-        let mut sim = self.build()?;
-        let kernel = *sim.forces().kernel();
-        let dp = self.dp();
-        let tag = format!("Hd{:.2}", self.ratio);
-        // The gauge of the paper at gauge_x, and one 1 m upstream for the celerity.
-        let upstream = self.gauge_x - 1.0;
-        let gauges = [self.gauge_x, upstream]
-            .map(|x| FreeSurfaceGauge::new(Vector2::new(x, 0.0), 0.0, self.wall_height, dp / 4.0));
-        let mut recorder = GaugeRecorder::create(
-            out.join(format!("gauge_{tag}.csv")),
-            &[&format!("x{}m", self.gauge_x), &format!("x{upstream}m")],
-            gauges.to_vec(),
-            kernel,
-            self.sample_interval,
-        )?;
-        recorder.sample(0.0, &sim.state().particles)?;
-        sim.run_until(self.t_end, &mut recorder)?;
+    /// Runs the case through the checkpointing runner, streaming the gauges (at
+    /// `gauge_x` and 1 m upstream, for the celerity) to `out/flume_Hd<ratio>_gauges.csv`.
+    ///
+    /// # Errors
+    /// A failed build or run.
+    pub fn run(&self, out: &Path) -> std::result::Result<FlumeResult, CliError> {
+        match self.run_with(out, &RunOptions::default(), &mut Quiet)? {
+            FlumeRun::Done(r) => Ok(r),
+            // With no step limit the runner reaches the end or fails; this is a guard.
+            FlumeRun::Stopped => Err(CliError::Invalid {
+                path: String::from("<case A>"),
+                field: String::from("t_end"),
+                value: self.t_end.to_string(),
+                reason: String::from("the run stopped before its end"),
+            }),
+        }
+    }
+
+    /// Runs (or, with `options.resume`, goes on with) the case; `None` if the run stopped
+    /// before its end (`options.stop_after_steps`), with a checkpoint to go on from.
+    ///
+    /// # Errors
+    /// A failed build or run.
+    pub fn run_with(
+        &self,
+        out: &Path,
+        options: &RunOptions,
+        progress: &mut dyn Progress,
+    ) -> std::result::Result<FlumeRun, CliError> {
+        let summary = sphwave_cli::run(&self.case()?, out, options, progress, &mut NoHook)?;
+        if !summary.complete {
+            return Ok(FlumeRun::Stopped);
+        }
         let law = self.law()?;
+        let names = self.gauge_names();
         let series = |column: usize| -> Vec<(Real, Real)> {
-            recorder
-                .samples()
-                .iter()
-                .filter_map(|(t, v)| v[column].map(|z| (*t, z - self.depth)))
+            summary
+                .gauge(&names[column])
+                .unwrap_or_default()
+                .into_iter()
+                .map(|(t, z)| (t, z - self.depth))
                 .collect()
         };
         let measured = series(0);
@@ -249,19 +327,19 @@ impl FlumeCase {
         let crest_time = half_height_centre(&measured);
         let celerity = 1.0 / (crest_time - half_height_centre(&series(1)));
         let origin = -law.position(-0.5 * law.duration());
-        Ok(FlumeResult {
+        Ok(FlumeRun::Done(FlumeResult {
             case: *self,
             l2,
             crest,
             crest_time,
             theory_crest_time: crest_time_of(&law, origin, self.gauge_x),
             celerity,
-            particles: sim.state().len(),
-            steps: sim.state().step,
-            wall_time: start.elapsed().as_secs_f64(),
+            particles: summary.counts.total(),
+            steps: summary.steps,
+            wall_time: summary.wall_time,
             measured,
             theory,
-        })
+        }))
     }
 }
 

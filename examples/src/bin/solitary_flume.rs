@@ -4,8 +4,11 @@
 use anyhow::{Context, Result};
 use clap::Parser;
 use sphwave::wavemakers::SolitaryLaw;
-use sphwave_examples::solitary_flume::FlumeCase;
+use sphwave_cli::runs::{ProgressBar, RunOptions, checkpoint_path};
+use sphwave_examples::solitary_flume::{FlumeCase, FlumeRun};
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Solitary waves from a Rayleigh piston in an empty flume, checked against theory.
 #[derive(Debug, Parser)]
@@ -38,6 +41,20 @@ struct Args {
     /// Number of threads (0: all cores).
     #[arg(long, default_value_t = 0, help_heading = "Run")]
     threads: usize,
+    /// Go on from the checkpoints in the output folder (finished heights are skipped).
+    #[arg(long, help_heading = "Checkpoints")]
+    resume: bool,
+    /// Write a checkpoint every T seconds of wall-clock time.
+    #[arg(
+        long,
+        default_value_t = 600.0,
+        value_name = "T",
+        help_heading = "Checkpoints"
+    )]
+    checkpoint_seconds: f64,
+    /// Stop each height after N steps of this call, with a checkpoint.
+    #[arg(long, value_name = "N", help_heading = "Checkpoints")]
+    stop_after_steps: Option<u64>,
 }
 
 fn main() -> Result<()> {
@@ -47,6 +64,10 @@ fn main() -> Result<()> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;
+    let interrupt = Arc::new(AtomicBool::new(false));
+    let flag = interrupt.clone();
+    ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))
+        .context("installing the SIGINT/SIGTERM handler")?;
     pool.install(|| {
         for &ratio in &args.ratios {
             let case = FlumeCase {
@@ -66,7 +87,28 @@ fn main() -> Result<()> {
                 args.length,
                 args.t_end
             );
-            let result = case.run(&args.out).with_context(|| format!("running H/d = {ratio}"))?;
+            let tag = format!("Hd{:.2}", ratio);
+            if args.resume && args.out.join(format!("case_a_{tag}.png")).exists() {
+                println!("  done before (case_a_{tag}.csv); skipped");
+                continue;
+            }
+            let options = RunOptions {
+                checkpoint_seconds: args.checkpoint_seconds,
+                stop_after_steps: args.stop_after_steps,
+                resume: args.resume && checkpoint_path(&args.out, &case.case()?).exists(),
+                interrupt: Some(interrupt.clone()),
+                ..RunOptions::default()
+            };
+            let mut bar = ProgressBar::new(args.t_end, &format!("H/d = {ratio}"));
+            let run = case.run_with(&args.out, &options, &mut bar);
+            bar.finish();
+            let result = match run.with_context(|| format!("running H/d = {ratio}"))? {
+                FlumeRun::Done(r) => r,
+                FlumeRun::Stopped => {
+                    println!("  stopped with a checkpoint; go on with --resume");
+                    continue;
+                }
+            };
             result.write(&args.out).context("writing the results")?;
             let grimshaw = sphwave::wavemakers::theory::Grimshaw1971::new(case.height(), case.depth, 9.81);
             println!(
