@@ -263,7 +263,7 @@ pub struct BoxResult {
     /// Whether water stood on the box's top at its centre (the 52.5 m gauge above the
     /// top by more than dp/2) at some sample.
     pub overtopped: bool,
-    /// The largest fluid speed seen at a frame (m/s).
+    /// The largest fluid speed (m/s), at the frames and every gauge sample.
     pub max_speed: Real,
     /// The run.
     pub summary: RunSummary,

@@ -303,7 +303,7 @@ pub struct RunSummary {
     pub load_names: Vec<String>,
     /// The load samples (also in `<name>_loads.csv`).
     pub loads: Vec<SeriesRow>,
-    /// The largest fluid speed seen at a frame (m/s).
+    /// The largest fluid speed (m/s) at the frames and the gauges' sampling times.
     pub max_speed: Real,
     /// The frames written (time, file).
     pub frames: Vec<(Real, String)>,
@@ -680,7 +680,17 @@ impl ModelJob for RunJob<'_> {
                 }
             };
             let state = sim.state();
+            let sampled = gauge_rec.samples().len();
             gauge_rec.observe(&report, state)?;
+            if gauge_rec.samples().len() > sampled {
+                // The largest fluid speed, at the gauges' sampling times.
+                let p = &state.particles;
+                for (v, k) in p.velocity.iter().zip(&p.kind) {
+                    if *k == ParticleKind::Fluid {
+                        max_speed = max_speed.max(v.norm());
+                    }
+                }
+            }
             Observer::<2>::observe(&mut load_rec, &report, state)?;
             if next_frame < schedule.len() && report.time + 1e-12 >= schedule[next_frame] {
                 write_frame(report.time, state, &mut frames, &mut max_speed)?;
