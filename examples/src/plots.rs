@@ -64,9 +64,18 @@ pub fn line_chart(
     if !(x0.is_finite() && y0.is_finite()) {
         return Err(plot_error(path, "no finite data"));
     }
-    let pad = 0.05 * (y1 - y0).max(1e-9);
+    let pad = if y1 - y0 < 1e-12 {
+        0.05 * y0.abs().max(1.0)
+    } else {
+        0.05 * (y1 - y0)
+    };
     let xpad = if curves.iter().any(|c| c.markers) {
-        0.05 * (x1 - x0).max(1e-9)
+        // A single point (one wave height) gets a window around it.
+        if x1 - x0 < 1e-12 {
+            0.05 * x0.abs().max(1.0)
+        } else {
+            0.05 * (x1 - x0)
+        }
     } else {
         0.0
     };

@@ -407,11 +407,10 @@ pub fn write_figures(out: &Path, results: &[BoxResult]) -> Result<()> {
         }
         line_chart(&out.join(file), title, "t (s)", y, &curves)?;
     }
+    // With one wave height, fig. 7 is one point per range; --ratios draws the curve.
     if results
         .iter()
-        .filter(|r| r.delta_cx.is_finite() && r.delta_cz.is_finite())
-        .count()
-        > 1
+        .any(|r| r.delta_cx.is_finite() && r.delta_cz.is_finite())
     {
         let cx: Vec<(Real, Real)> = results.iter().map(|r| (r.ratio, r.delta_cx)).collect();
         let cz: Vec<(Real, Real)> = results.iter().map(|r| (r.ratio, r.delta_cz)).collect();

@@ -58,6 +58,8 @@ pub struct FlumeCase {
     pub coefsound: Real,
     /// DualSPHysics's coefh: h = coefh sqrt(2) dp.
     pub coefh: Real,
+    /// The artificial viscosity's alpha (the paper's 0.01).
+    pub alpha: Real,
     /// Wall and paddle thickness in particle layers.
     pub wall_layers: usize,
 }
@@ -75,6 +77,7 @@ impl Default for FlumeCase {
             sample_interval: 0.02,
             coefsound: 20.0,
             coefh: 1.0,
+            alpha: 0.01,
             wall_layers: 2,
         }
     }
@@ -150,7 +153,7 @@ impl FlumeCase {
             coefsound: self.coefsound,
             depth: Some(self.depth),
         };
-        p.alpha = 0.01;
+        p.alpha = self.alpha;
         p.delta = 0.1;
         p
     }

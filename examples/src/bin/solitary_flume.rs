@@ -32,6 +32,9 @@ struct Args {
     /// DualSPHysics's coefsound.
     #[arg(long, default_value_t = 20.0, help_heading = "Physics")]
     coefsound: f64,
+    /// The artificial viscosity's alpha (the paper's 0.01).
+    #[arg(long, default_value_t = 0.01, help_heading = "Physics")]
+    alpha: f64,
     /// DualSPHysics's coefh (h = coefh sqrt(2) dp).
     #[arg(long, default_value_t = 1.0, help_heading = "Physics")]
     coefh: f64,
@@ -78,6 +81,7 @@ fn main() -> Result<()> {
                 gauge_x: args.gauge_x,
                 coefsound: args.coefsound,
                 coefh: args.coefh,
+                alpha: args.alpha,
                 ..FlumeCase::default()
             };
             println!(
