@@ -116,7 +116,7 @@ pub struct FlumeResult {
 #[derive(Debug, Clone, PartialEq)]
 pub enum FlumeRun {
     /// The run reached its end: the results.
-    Done(FlumeResult),
+    Done(Box<FlumeResult>),
     /// The run stopped with a checkpoint, to go on with `resume`.
     Stopped,
 }
@@ -284,7 +284,7 @@ impl FlumeCase {
     /// A failed build or run.
     pub fn run(&self, out: &Path) -> std::result::Result<FlumeResult, CliError> {
         match self.run_with(out, &RunOptions::default(), &mut Quiet)? {
-            FlumeRun::Done(r) => Ok(r),
+            FlumeRun::Done(r) => Ok(*r),
             // With no step limit the runner reaches the end or fails; this is a guard.
             FlumeRun::Stopped => Err(CliError::Invalid {
                 path: String::from("<case A>"),
@@ -330,7 +330,7 @@ impl FlumeCase {
         let crest_time = half_height_centre(&measured);
         let celerity = 1.0 / (crest_time - half_height_centre(&series(1)));
         let origin = -law.position(-0.5 * law.duration());
-        Ok(FlumeRun::Done(FlumeResult {
+        Ok(FlumeRun::Done(Box::new(FlumeResult {
             case: *self,
             l2,
             crest,
@@ -342,7 +342,7 @@ impl FlumeCase {
             wall_time: summary.wall_time,
             measured,
             theory,
-        }))
+        })))
     }
 }
 

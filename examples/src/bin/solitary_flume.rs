@@ -107,7 +107,7 @@ fn main() -> Result<()> {
             let run = case.run_with(&args.out, &options, &mut bar);
             bar.finish();
             let result = match run.with_context(|| format!("running H/d = {ratio}"))? {
-                FlumeRun::Done(r) => r,
+                FlumeRun::Done(r) => *r,
                 FlumeRun::Stopped => {
                     println!("  stopped with a checkpoint; go on with --resume");
                     continue;
