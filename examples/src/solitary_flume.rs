@@ -60,6 +60,8 @@ pub struct FlumeCase {
     pub coefh: Real,
     /// The artificial viscosity's alpha (the paper's 0.01).
     pub alpha: Real,
+    /// The density diffusion's delta (the paper's 0.1).
+    pub delta: Real,
     /// Wall and paddle thickness in particle layers.
     pub wall_layers: usize,
 }
@@ -78,6 +80,7 @@ impl Default for FlumeCase {
             coefsound: 20.0,
             coefh: 1.0,
             alpha: 0.01,
+            delta: 0.1,
             wall_layers: 2,
         }
     }
@@ -154,7 +157,7 @@ impl FlumeCase {
             depth: Some(self.depth),
         };
         p.alpha = self.alpha;
-        p.delta = 0.1;
+        p.delta = self.delta;
         p
     }
 

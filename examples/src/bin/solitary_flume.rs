@@ -35,6 +35,9 @@ struct Args {
     /// The artificial viscosity's alpha (the paper's 0.01).
     #[arg(long, default_value_t = 0.01, help_heading = "Physics")]
     alpha: f64,
+    /// The density diffusion's delta (the paper's 0.1).
+    #[arg(long, default_value_t = 0.1, help_heading = "Physics")]
+    delta: f64,
     /// DualSPHysics's coefh (h = coefh sqrt(2) dp).
     #[arg(long, default_value_t = 1.0, help_heading = "Physics")]
     coefh: f64,
@@ -82,6 +85,7 @@ fn main() -> Result<()> {
                 coefsound: args.coefsound,
                 coefh: args.coefh,
                 alpha: args.alpha,
+                delta: args.delta,
                 ..FlumeCase::default()
             };
             println!(
