@@ -8,6 +8,7 @@ pub mod cases;
 pub mod errors;
 pub mod runs;
 pub mod scenarios;
+pub mod signals;
 
 pub use cases::{Case, GaugeSpec, OutputSpec, ParticleCounts, Physics, PistonSpec};
 pub use errors::CliError;

@@ -4,12 +4,11 @@
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions};
+use sphwave_cli::signals::stop_on_signals;
 use sphwave_examples::solitary_box::{
     BoxCase, BoxResult, PAPER_RATIOS, write_figures, write_pictures, write_summary,
 };
 use std::path::PathBuf;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A solitary wave from a Rayleigh piston strikes a fixed box: gauges, loads C_x and
 /// C_z, speed and vorticity, ParaView frames and the paper's figures.
@@ -69,10 +68,7 @@ fn main() -> Result<()> {
     } else {
         args.ratios.clone()
     };
-    let interrupt = Arc::new(AtomicBool::new(false));
-    let flag = interrupt.clone();
-    ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))
-        .context("installing the SIGINT/SIGTERM handler")?;
+    let interrupt = stop_on_signals()?;
     let options = RunOptions {
         interrupt: Some(interrupt),
         ..RunOptions::default()

@@ -5,10 +5,9 @@ use anyhow::{Context, Result};
 use clap::Parser;
 use sphwave::wavemakers::SolitaryLaw;
 use sphwave_cli::runs::{ProgressBar, RunOptions, checkpoint_path};
+use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use sphwave_examples::solitary_flume::{FlumeCase, FlumeRun};
 use std::path::PathBuf;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Solitary waves from a Rayleigh piston in an empty flume, checked against theory.
 #[derive(Debug, Parser)]
@@ -50,17 +49,8 @@ struct Args {
     /// Go on from the checkpoints in the output folder (finished heights are skipped).
     #[arg(long, help_heading = "Checkpoints")]
     resume: bool,
-    /// Write a checkpoint every T seconds of wall-clock time.
-    #[arg(
-        long,
-        default_value_t = 600.0,
-        value_name = "T",
-        help_heading = "Checkpoints"
-    )]
-    checkpoint_seconds: f64,
-    /// Stop each height after N steps of this call, with a checkpoint.
-    #[arg(long, value_name = "N", help_heading = "Checkpoints")]
-    stop_after_steps: Option<u64>,
+    #[command(flatten)]
+    checkpoints: CheckpointArgs,
 }
 
 fn main() -> Result<()> {
@@ -70,10 +60,7 @@ fn main() -> Result<()> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;
-    let interrupt = Arc::new(AtomicBool::new(false));
-    let flag = interrupt.clone();
-    ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))
-        .context("installing the SIGINT/SIGTERM handler")?;
+    let interrupt = stop_on_signals()?;
     pool.install(|| {
         for &ratio in &args.ratios {
             let case = FlumeCase {
@@ -101,8 +88,9 @@ fn main() -> Result<()> {
                 continue;
             }
             let options = RunOptions {
-                checkpoint_seconds: args.checkpoint_seconds,
-                stop_after_steps: args.stop_after_steps,
+                checkpoint_steps: args.checkpoints.checkpoint_steps,
+                checkpoint_seconds: args.checkpoints.checkpoint_seconds,
+                stop_after_steps: args.checkpoints.stop_after_steps,
                 resume: args.resume && checkpoint_path(&args.out, &case.case()?).exists(),
                 interrupt: Some(interrupt.clone()),
                 ..RunOptions::default()

@@ -8,10 +8,9 @@
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use sphwave_cli::runs::{NoHook, ProgressBar, REFERENCE_SPEED, RunOptions};
+use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use sphwave_cli::{Scenario, check, run};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Weakly compressible delta-SPH for free-surface flows: scenario files.
 #[derive(Debug, Parser)]
@@ -41,25 +40,8 @@ enum Command {
         /// Go on from the checkpoint of an interrupted run in this output folder.
         #[arg(long, value_name = "DIR", help_heading = "Checkpoints")]
         resume: Option<PathBuf>,
-        /// Write a checkpoint every N steps (0: not by count).
-        #[arg(
-            long,
-            default_value_t = 0,
-            value_name = "N",
-            help_heading = "Checkpoints"
-        )]
-        checkpoint_steps: u64,
-        /// Write a checkpoint every T seconds of wall-clock time (0: not by time).
-        #[arg(
-            long,
-            default_value_t = 600.0,
-            value_name = "T",
-            help_heading = "Checkpoints"
-        )]
-        checkpoint_seconds: f64,
-        /// Stop after N steps of this call, with a checkpoint (go on with --resume).
-        #[arg(long, value_name = "N", help_heading = "Checkpoints")]
-        stop_after_steps: Option<u64>,
+        #[command(flatten)]
+        checkpoints: CheckpointArgs,
         /// Stop with a diagnosis once more than this fraction of the fluid is excluded.
         #[arg(long, default_value_t = 0.01, help_heading = "Run")]
         max_excluded_fraction: f64,
@@ -111,9 +93,7 @@ fn main() -> Result<()> {
             out,
             force,
             resume,
-            checkpoint_steps,
-            checkpoint_seconds,
-            stop_after_steps,
+            checkpoints,
             max_excluded_fraction,
             threads,
         } => {
@@ -126,15 +106,12 @@ fn main() -> Result<()> {
             if resume.is_none() {
                 prepare_output(&out, force)?;
             }
-            let interrupt = Arc::new(AtomicBool::new(false));
-            let flag = interrupt.clone();
-            ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))
-                .context("installing the SIGINT/SIGTERM handler")?;
+            let interrupt = stop_on_signals()?;
             let options = RunOptions {
-                checkpoint_steps,
-                checkpoint_seconds,
+                checkpoint_steps: checkpoints.checkpoint_steps,
+                checkpoint_seconds: checkpoints.checkpoint_seconds,
                 max_excluded_fraction,
-                stop_after_steps,
+                stop_after_steps: checkpoints.stop_after_steps,
                 resume: resume.is_some(),
                 interrupt: Some(interrupt),
             };
