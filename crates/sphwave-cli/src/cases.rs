@@ -161,20 +161,4 @@ impl Case {
         }
         c
     }
-
-    /// The still-water depth that c0 is based on: the highest fluid particle's z plus
-    /// dp/2, over the lowest minus dp/2 (the fluid's own depth).
-    pub fn fluid_depth(&self) -> Real {
-        let z = self
-            .particles
-            .position
-            .iter()
-            .zip(&self.particles.kind)
-            .filter(|(_, k)| **k == ParticleKind::Fluid)
-            .map(|(x, _)| x[1]);
-        let (lo, hi) = z.fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), z| {
-            (lo.min(z), hi.max(z))
-        });
-        hi - lo + self.parameters.dp
-    }
 }

@@ -56,6 +56,14 @@ fn small() -> Case {
         .unwrap()
 }
 
+/// The first fluid particle beyond x (m).
+fn first_fluid_beyond(case: &Case, x: f64) -> usize {
+    let p = &case.particles;
+    (0..p.len())
+        .find(|&i| p.kind[i] == sphwave::core::ParticleKind::Fluid && p.position[i][0] > x)
+        .unwrap()
+}
+
 fn files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
     sphwave_cli::runs::output_files(dir).unwrap()
 }
@@ -149,12 +157,7 @@ fn damaged_or_foreign_checkpoints_are_refused() {
 #[test]
 fn a_blown_up_particle_stops_the_run_with_a_diagnosis() {
     let mut case = small();
-    let i = (0..case.particles.len())
-        .find(|&i| {
-            case.particles.kind[i] == sphwave::core::ParticleKind::Fluid
-                && case.particles.position[i][0] > 1.0
-        })
-        .unwrap();
+    let i = first_fluid_beyond(&case, 1.0);
     case.particles.velocity[i] = sphwave::core::Vector2::new(0.0, 60.0);
     let id = case.particles.id[i];
     let dir = tempfile::tempdir().unwrap();
@@ -215,12 +218,7 @@ fn too_many_exclusions_stop_the_run_with_a_diagnosis() {
 #[test]
 fn non_finite_values_stop_the_run_with_a_diagnosis() {
     let mut case = small();
-    let i = (0..case.particles.len())
-        .find(|&i| {
-            case.particles.kind[i] == sphwave::core::ParticleKind::Fluid
-                && case.particles.position[i][0] > 1.0
-        })
-        .unwrap();
+    let i = first_fluid_beyond(&case, 1.0);
     case.particles.mass[i] = 1e300;
     let dir = tempfile::tempdir().unwrap();
     let err = run_in(&case, dir.path(), &RunOptions::default()).unwrap_err();

@@ -14,7 +14,6 @@ pub struct CsvSeries {
     writer: BufWriter<File>,
     columns: usize,
     rows: usize,
-    bytes: u64,
 }
 
 /// Where a recorder stood: what a checkpoint keeps of it, so that a resumed run appends
@@ -37,7 +36,6 @@ impl CsvSeries {
             path,
             columns: columns.len(),
             rows: 0,
-            bytes: 0,
         };
         series.write_line(&header_line(columns))?;
         Ok(series)
@@ -74,7 +72,6 @@ impl CsvSeries {
             writer: BufWriter::new(file),
             columns: columns.len(),
             rows: rows.len(),
-            bytes: text.len() as u64,
         })
     }
 
@@ -82,13 +79,7 @@ impl CsvSeries {
         writeln!(self.writer, "{line}")
             .and_then(|_| self.writer.flush())
             .map_err(|e| Error::io(&self.path, &e))?;
-        self.bytes += line.len() as u64 + 1;
         Ok(())
-    }
-
-    /// The file's length so far (bytes).
-    pub fn bytes(&self) -> u64 {
-        self.bytes
     }
 
     /// Appends one row: the time and one value per column (an empty field for `None`).
