@@ -11,6 +11,21 @@ pub trait DensityDiffusion: Copy + Send + Sync + std::fmt::Debug {
     /// The diffusive density rate of i due to j; `dz = z_i - z_j` is the pair's vertical
     /// separation (the last component of r).
     fn density_rate<const D: usize>(&self, pair: &PairState<D>, dz: Real) -> Real;
+
+    /// Both rates of one pair visit: (the rate of i due to j, the rate of j due to i),
+    /// for a loop that visits each pair once; `volume_i` is V_i = m_i / rho_i. The
+    /// default evaluates [`DensityDiffusion::density_rate`] on the pair and on its
+    /// mirror ([`PairState::mirrored`]); models override it to share the common factor.
+    #[inline]
+    fn density_rates<const D: usize>(
+        &self,
+        pair: &PairState<D>,
+        dz: Real,
+        volume_i: Real,
+    ) -> (Real, Real) {
+        let mirror = pair.mirrored(0.0, volume_i);
+        (self.density_rate(pair, dz), self.density_rate(&mirror, -dz))
+    }
 }
 
 /// No density diffusion: plain continuity (paper eq. 3 alone).
@@ -61,6 +76,22 @@ impl DensityDiffusion for MolteniColagrossi2009 {
             * pair.r2
             * pair.inv_r2_eta2
             * pair.volume_j
+    }
+
+    #[inline]
+    fn density_rates<const D: usize>(
+        &self,
+        pair: &PairState<D>,
+        _dz: Real,
+        volume_i: Real,
+    ) -> (Real, Real) {
+        // psi_ji = -psi_ij: rho_i - rho_j against rho_j - rho_i, the rest symmetric.
+        let common = -self.coefficient
+            * (pair.rho_j - pair.rho_i)
+            * pair.grad_factor
+            * pair.r2
+            * pair.inv_r2_eta2;
+        (common * pair.volume_j, -common * volume_i)
     }
 }
 
@@ -139,5 +170,22 @@ impl DensityDiffusion for Fourtakas2019 {
     fn density_rate<const D: usize>(&self, pair: &PairState<D>, dz: Real) -> Real {
         let drho = pair.rho_j - pair.rho_i - self.hydrostatic_difference(dz);
         -self.coefficient * drho * pair.grad_factor * pair.r2 * pair.inv_r2_eta2 * pair.volume_j
+    }
+
+    #[inline]
+    fn density_rates<const D: usize>(
+        &self,
+        pair: &PairState<D>,
+        dz: Real,
+        volume_i: Real,
+    ) -> (Real, Real) {
+        // From j the density difference is rho_i - rho_j and the height z_j - z_i = -dz;
+        // the hydrostatic difference is not odd in dz (the Tait law is not linear), so
+        // it is evaluated at both.
+        let common = -self.coefficient * pair.grad_factor * pair.r2 * pair.inv_r2_eta2;
+        let drho = pair.rho_j - pair.rho_i;
+        let i = common * (drho - self.hydrostatic_difference(dz)) * pair.volume_j;
+        let j = common * (-drho - self.hydrostatic_difference(-dz)) * volume_i;
+        (i, j)
     }
 }

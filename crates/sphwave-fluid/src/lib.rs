@@ -30,5 +30,8 @@ mod viscosities;
 
 pub use density_diffusions::{DensityDiffusion, Fourtakas2019, MolteniColagrossi2009, NoDiffusion};
 pub use equations_of_state::{EquationOfState, LinearEos, Tait};
-pub use pairs::{PairState, convective_rate, density_rate, pressure_acceleration};
+pub use pairs::{
+    PairState, convective_rate, density_rate, density_rate_per_mass, pressure_acceleration,
+    pressure_acceleration_per_mass,
+};
 pub use viscosities::{Inviscid, Laminar, MonaghanArtificial, Viscosity};

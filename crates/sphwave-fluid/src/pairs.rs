@@ -62,29 +62,70 @@ impl<const D: usize> PairState<D> {
     pub fn grad(&self) -> Vector<D> {
         self.r * self.grad_factor
     }
+
+    /// The same pair seen from j: r and v change sign, the densities swap, and j's
+    /// neighbour is i, of mass `mass_i` and volume `volume_i`. The kernel factor and the
+    /// shared 1 / (r^2 + eta^2) are symmetric and carry over.
+    #[inline]
+    pub fn mirrored(&self, mass_i: Real, volume_i: Real) -> Self {
+        Self {
+            r: -self.r,
+            v: -self.v,
+            mass_j: mass_i,
+            rho_i: self.rho_j,
+            rho_j: self.rho_i,
+            volume_j: volume_i,
+            ..*self
+        }
+    }
 }
 
 /// The pressure part of the momentum equation for the pair (i, j).
 ///
 /// Lin et al. (2022), eq. 4 (Monaghan 1992): dv_i/dt = -sum_j m_j (P_i / rho_i^2 +
 /// P_j / rho_j^2) grad_i W_ij + ...; `p_over_rho2_i` = P_i / rho_i^2 and likewise for j,
-/// computed once per particle and stage. The term is antisymmetric in (i, j) once
-/// multiplied by m_i, so the pair forces conserve linear momentum exactly.
+/// computed once per particle and stage. This is m_j times
+/// [`pressure_acceleration_per_mass`].
 #[inline]
 pub fn pressure_acceleration<const D: usize>(
     pair: &PairState<D>,
     p_over_rho2_i: Real,
     p_over_rho2_j: Real,
 ) -> Vector<D> {
-    pair.r * (-pair.mass_j * (p_over_rho2_i + p_over_rho2_j) * pair.grad_factor)
+    pressure_acceleration_per_mass(pair, p_over_rho2_i, p_over_rho2_j) * pair.mass_j
+}
+
+/// The pressure pair term of eq. 4 per unit mass of the neighbour:
+/// G_ij = -(P_i / rho_i^2 + P_j / rho_j^2) grad_i W_ij.
+///
+/// G_ji = -G_ij (grad_j W_ji = -grad_i W_ij), so a loop that visits each pair once adds
+/// m_j G_ij to i and -m_i G_ij to j; the pair forces m_i m_j G_ij then cancel and
+/// linear momentum is conserved exactly.
+#[inline]
+pub fn pressure_acceleration_per_mass<const D: usize>(
+    pair: &PairState<D>,
+    p_over_rho2_i: Real,
+    p_over_rho2_j: Real,
+) -> Vector<D> {
+    pair.r * (-(p_over_rho2_i + p_over_rho2_j) * pair.grad_factor)
 }
 
 /// The continuity equation's pair term.
 ///
-/// Lin et al. (2022), eq. 3: drho_i/dt = sum_j m_j v_ij . grad_i W_ij.
+/// Lin et al. (2022), eq. 3: drho_i/dt = sum_j m_j v_ij . grad_i W_ij; m_j times
+/// [`density_rate_per_mass`].
 #[inline]
 pub fn density_rate<const D: usize>(pair: &PairState<D>) -> Real {
-    pair.mass_j * pair.grad_factor * pair.v.dot(&pair.r)
+    density_rate_per_mass(pair) * pair.mass_j
+}
+
+/// The continuity pair term of eq. 3 per unit mass of the neighbour,
+/// v_ij . grad_i W_ij. It is symmetric in (i, j) (v and the gradient both change
+/// sign), so one visit of the pair adds m_j times it to rho_i's rate and m_i times it to
+/// rho_j's.
+#[inline]
+pub fn density_rate_per_mass<const D: usize>(pair: &PairState<D>) -> Real {
+    pair.grad_factor * pair.v.dot(&pair.r)
 }
 
 /// The pair's contribution to the convective time-step limit: h |v_ij . r_ij| /

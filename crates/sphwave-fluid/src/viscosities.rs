@@ -4,9 +4,20 @@ use crate::PairState;
 use sphwave_core::{Real, Result, Vector, require_non_negative, require_positive};
 
 /// A viscous pair term: the acceleration of particle i due to neighbour j.
+///
+/// Every model here has the form m_j G_ij with G_ji = -G_ij, so a loop that visits each
+/// pair once adds m_j G_ij to i and -m_i G_ij to j, and the viscous pair forces conserve
+/// linear momentum exactly.
 pub trait Viscosity: Copy + Send + Sync + std::fmt::Debug {
-    /// The viscous acceleration of i due to j.
-    fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D>;
+    /// G_ij, the viscous acceleration of i due to j per unit mass of j; antisymmetric
+    /// under [`PairState::mirrored`].
+    fn acceleration_per_mass<const D: usize>(&self, pair: &PairState<D>) -> Vector<D>;
+
+    /// The viscous acceleration of i due to j, m_j G_ij.
+    #[inline]
+    fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
+        self.acceleration_per_mass(pair) * pair.mass_j
+    }
 }
 
 /// Monaghan's artificial viscosity.
@@ -55,13 +66,13 @@ impl MonaghanArtificial {
 
 impl Viscosity for MonaghanArtificial {
     #[inline]
-    fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
+    fn acceleration_per_mass<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
         // Only approaching pairs (v_ij . r_ij < 0) are damped: clamping v.r at zero makes
         // mu, and the term, vanish for receding pairs without a branch in the pair loop.
         let vr = pair.v.dot(&pair.r).min(0.0);
         let mu = self.h * vr * pair.inv_r2_eta2;
         let pi = -self.alpha * self.c0 * mu * 2.0 / (pair.rho_i + pair.rho_j);
-        pair.r * (-pair.mass_j * pi * pair.grad_factor)
+        pair.r * (-pi * pair.grad_factor)
     }
 }
 
@@ -86,10 +97,9 @@ impl Laminar {
 
 impl Viscosity for Laminar {
     #[inline]
-    fn acceleration<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
+    fn acceleration_per_mass<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
         let r_dot_grad = pair.grad_factor * pair.r2;
-        let coefficient =
-            pair.mass_j * 4.0 * self.nu * r_dot_grad * pair.inv_r2_eta2 / (pair.rho_i + pair.rho_j);
+        let coefficient = 4.0 * self.nu * r_dot_grad * pair.inv_r2_eta2 / (pair.rho_i + pair.rho_j);
         pair.v * coefficient
     }
 }
@@ -100,7 +110,7 @@ pub struct Inviscid;
 
 impl Viscosity for Inviscid {
     #[inline]
-    fn acceleration<const D: usize>(&self, _pair: &PairState<D>) -> Vector<D> {
+    fn acceleration_per_mass<const D: usize>(&self, _pair: &PairState<D>) -> Vector<D> {
         Vector::zeros()
     }
 }

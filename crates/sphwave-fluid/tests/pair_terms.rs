@@ -5,7 +5,8 @@ use proptest::prelude::*;
 use sphwave_core::{Real, Vector2};
 use sphwave_fluid::{
     DensityDiffusion, EquationOfState, Fourtakas2019, Laminar, MolteniColagrossi2009,
-    MonaghanArtificial, PairState, Tait, Viscosity, density_rate, pressure_acceleration,
+    MonaghanArtificial, PairState, Tait, Viscosity, density_rate, density_rate_per_mass,
+    pressure_acceleration, pressure_acceleration_per_mass,
 };
 use sphwave_kernels::{Kernel, WendlandC2};
 
@@ -54,6 +55,47 @@ proptest! {
             // Viscous forces never feed the pair's kinetic energy: power = F_ij . v_ij <= 0.
             prop_assert!(a.dot(&p.v) <= 1e-15);
         }
+    }
+
+    /// The forms a one-visit pair loop uses give what the two visits of the plain sums
+    /// give: i gains m_j G_ij and j gains -m_i G_ij; the continuity term is m_j and m_i
+    /// times one symmetric value; both diffusion rates of the pair are the two one-sided
+    /// rates.
+    #[test]
+    fn one_visit_pair_terms_equal_both_visits(d in v2(), vi in v2(), vj in v2(), rho_i in 980.0f64..1020.0,
+                                              rho_j in 980.0f64..1020.0, mi in 0.1f64..1.0, mj in 0.1f64..1.0,
+                                              z in 0.0f64..1.0) {
+        let xi = Vector2::new(0.3, z);
+        let xj = xi + d * (1.9 * H / d.norm().max(1e-9)) * 0.9;
+        let eos = Tait::new(1000.0, 30.0).unwrap();
+        let p = pair(xi, xj, vi, vj, rho_i, rho_j, mj);
+        let (vol_i, vol_j) = (mi / rho_i, mj / rho_j);
+        let q = p.mirrored(mi, vol_i);
+        prop_assert_eq!(q, swapped(&p, mi));
+        let close = |a: Vector2, b: Vector2| (a - b).norm() <= 1e-12 * a.norm().max(b.norm()).max(1e-300);
+        let (pi2, pj2) = (eos.pressure(rho_i) / (rho_i * rho_i), eos.pressure(rho_j) / (rho_j * rho_j));
+        let g = pressure_acceleration_per_mass(&p, pi2, pj2);
+        prop_assert!(close(g * mj, pressure_acceleration(&p, pi2, pj2)));
+        prop_assert!(close(-g * mi, pressure_acceleration(&q, pj2, pi2)));
+        let visc = MonaghanArtificial::new(0.01, 30.0, H).unwrap();
+        let lam = Laminar::new(1e-6, H).unwrap();
+        let (gv, gl) = (visc.acceleration_per_mass(&p), lam.acceleration_per_mass(&p));
+        prop_assert!(close(-gv * mi, visc.acceleration(&q)));
+        prop_assert!(close(-gl * mi, lam.acceleration(&q)));
+        let c = density_rate_per_mass(&p);
+        prop_assert!((c * mi - density_rate(&q)).abs() <= 1e-12 * c.abs() * mi + 1e-300);
+        let dz = p.r.y;
+        let mc = MolteniColagrossi2009::new(0.1, H, 30.0).unwrap();
+        let ft = Fourtakas2019::new(0.1, H, 9.81, &eos).unwrap();
+        for (both, one_i, one_j) in [
+            (mc.density_rates(&p, dz, vol_i), mc.density_rate(&p, dz), mc.density_rate(&q, -dz)),
+            (ft.density_rates(&p, dz, vol_i), ft.density_rate(&p, dz), ft.density_rate(&q, -dz)),
+        ] {
+            let scale = one_i.abs().max(one_j.abs()).max(1e-300);
+            prop_assert!((both.0 - one_i).abs() <= 1e-12 * scale, "{} vs {}", both.0, one_i);
+            prop_assert!((both.1 - one_j).abs() <= 1e-12 * scale, "{} vs {}", both.1, one_j);
+        }
+        prop_assert!(vol_j > 0.0);
     }
 
     #[test]

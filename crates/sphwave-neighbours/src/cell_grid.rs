@@ -211,7 +211,8 @@ impl<const D: usize> CellGrid<D> {
     pub fn cell_index(&self, x: &Vector<D>) -> Option<usize> {
         let mut index = 0usize;
         let mut stride = 1usize;
-        for a in 0..D {
+        // The last axis (z) fastest, x slowest.
+        for a in (0..D).rev() {
             // `!(a <= b)` rather than `a > b` so that NaN lands outside.
             if !(x[a] >= self.min[a] && x[a] <= self.max[a]) {
                 return None;
@@ -317,36 +318,63 @@ impl<const D: usize> CellGrid<D> {
     }
 
     /// The contiguous ranges of sorted indices that hold every particle of cell `c`'s
-    /// block of 3^D cells, one range per row of cells along x.
+    /// block of 3^D cells, one range per column of cells along z (the fastest axis), in
+    /// increasing order of sorted index.
     pub fn candidate_ranges(&self, c: usize) -> CandidateRanges {
+        let coords = self.cell_coordinates(c);
+        let last = D - 1;
+        let z_lo = coords[last].saturating_sub(1);
+        let z_hi = (coords[last] + 1).min(self.dims[last] - 1);
+        let mut ranges = CandidateRanges::new();
+        // Offsets over the axes 0..D-1, each in -1, 0, 1, x slowest.
+        let columns = 3usize.pow(D as u32 - 1);
+        'columns: for column in 0..columns {
+            let mut base = 0usize;
+            let mut digits = column;
+            let mut place = columns;
+            for a in 0..last {
+                place /= 3;
+                let offset = (digits / place) as isize - 1;
+                digits %= place;
+                let ca = coords[a] as isize + offset;
+                if ca < 0 || ca >= self.dims[a] as isize {
+                    continue 'columns;
+                }
+                base = base * self.dims[a] + ca as usize;
+            }
+            let base = base * self.dims[last];
+            ranges.push(self.cell_start[base + z_lo]..self.cell_start[base + z_hi + 1]);
+        }
+        ranges
+    }
+
+    /// The integer coordinates of cell `c` (x slowest, z fastest).
+    fn cell_coordinates(&self, c: usize) -> [usize; D] {
         let mut coords = [0usize; D];
         let mut rest = c;
-        for a in 0..D {
+        for a in (0..D).rev() {
             coords[a] = rest % self.dims[a];
             rest /= self.dims[a];
         }
-        let x_lo = coords[0].saturating_sub(1);
-        let x_hi = (coords[0] + 1).min(self.dims[0] - 1);
-        let mut ranges = CandidateRanges::new();
-        // Offsets over the axes 1..D, z slowest, each in -1, 0, 1.
-        let rows = 3usize.pow(D as u32 - 1);
-        'rows: for row in 0..rows {
-            let mut base = 0usize;
-            let mut stride = self.dims[0];
-            let mut digits = row;
-            for a in 1..D {
-                let offset = (digits % 3) as isize - 1;
-                digits /= 3;
-                let ca = coords[a] as isize + offset;
-                if ca < 0 || ca >= self.dims[a] as isize {
-                    continue 'rows;
-                }
-                base += ca as usize * stride;
-                stride *= self.dims[a];
-            }
-            ranges.push(self.cell_start[base + x_lo]..self.cell_start[base + x_hi + 1]);
-        }
-        ranges
+        coords
+    }
+
+    /// The number of slabs: the layers of cells with the same x index.
+    ///
+    /// Cells are numbered with x slowest, so a slab's particles are one contiguous range
+    /// of sorted indices ([`CellGrid::slab_particles`]), and a particle's neighbours lie
+    /// in its own slab and the two beside it. A loop that visits each pair once, from
+    /// the particle of lower sorted index, therefore writes only to its own slab and the
+    /// next one: slabs of one parity can be swept in parallel without touching each
+    /// other's particles, in an order that does not depend on the thread count.
+    pub fn slab_count(&self) -> usize {
+        self.dims[0]
+    }
+
+    /// The sorted indices of slab `s` (cells with x index `s`).
+    pub fn slab_particles(&self, s: usize) -> std::ops::Range<usize> {
+        let per_slab = self.cell_count() / self.dims[0];
+        self.cell_start[s * per_slab]..self.cell_start[(s + 1) * per_slab]
     }
 
     /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of sorted particle

@@ -2,9 +2,11 @@
 //! kernel support, with the particles counting-sorted by cell so that each cell's
 //! particles are contiguous in memory.
 //!
-//! Because cells are numbered with x fastest, the three cells of a row (x - 1, x, x + 1)
-//! are one contiguous range of sorted particles, so a particle's candidates are 3 ranges
-//! in 2D and 9 in 3D ([`CellGrid::candidate_ranges`]). Every visit runs through these
+//! Because cells are numbered with z fastest and x slowest, the three cells of a column
+//! (z - 1, z, z + 1) are one contiguous range of sorted particles, so a particle's
+//! candidates are 3 ranges in 2D and 9 in 3D ([`CellGrid::candidate_ranges`]), and each
+//! layer of cells across x (a slab, [`CellGrid::slab_particles`]) is one range too: a
+//! flume, long in x, has many slabs to sweep in parallel. Every visit runs through these
 //! ranges in a fixed order, so any sum over neighbours is the same whatever the number
 //! of threads.
 //!

@@ -17,12 +17,17 @@ const CHUNK: usize = 1024;
 /// and keeping the entries closer than `radius` finds exactly the neighbours, in the same
 /// order as [`CellGrid::for_each_neighbour_at`], but over about a third of the
 /// candidates (in 2D, pi (2.2 h)^2 against 9 (2.2 h)^2).
+///
+/// A half list ([`NeighbourList::rebuild_half_with`]) keeps each pair once, in the row of
+/// its particle of lower sorted index, for loops that evaluate a pair once and add its
+/// terms to both particles.
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourList {
     stride: usize,
     indices: Vec<u32>,
     counts: Vec<u32>,
     radius: Real,
+    half: bool,
 }
 
 impl NeighbourList {
@@ -45,6 +50,33 @@ impl NeighbourList {
     where
         P: Fn(usize, usize) -> bool + Sync,
     {
+        self.half = false;
+        self.fill(grid, keep);
+    }
+
+    /// As [`NeighbourList::rebuild_with`], but each pair is stored once, in the row of
+    /// its lower sorted index: row k holds the kept neighbours j > k. Because the grid
+    /// numbers cells with x slowest, every j in row k lies in k's slab or the next one
+    /// ([`CellGrid::slab_count`]).
+    pub fn rebuild_half_with<const D: usize, P>(&mut self, grid: &CellGrid<D>, keep: P)
+    where
+        P: Fn(usize, usize) -> bool + Sync,
+    {
+        self.half = true;
+        self.fill(grid, keep);
+    }
+
+    /// Whether each pair is stored once (a half list) rather than in both rows.
+    pub fn is_half(&self) -> bool {
+        self.half
+    }
+
+    /// Fills the rows (a half list when `self.half` is set: only j > k).
+    fn fill<const D: usize, P>(&mut self, grid: &CellGrid<D>, keep: P)
+    where
+        P: Fn(usize, usize) -> bool + Sync,
+    {
+        let half = self.half;
         let n = grid.len();
         let cutoff = grid.radius() + grid.skin();
         let c2 = cutoff * cutoff;
@@ -52,7 +84,13 @@ impl NeighbourList {
         let within = |k: usize, f: &mut dyn FnMut(usize)| {
             let xk = x[k];
             for range in grid.candidate_ranges(grid.cell_of(k)).as_slice() {
-                for j in range.clone() {
+                // Ranges ascend in sorted index, so a half row starts past k.
+                let start = if half {
+                    range.start.max(k + 1)
+                } else {
+                    range.start
+                };
+                for j in start..range.end {
                     if j != k && (xk - x[j]).norm_squared() < c2 && keep(k, j) {
                         f(j);
                     }
@@ -102,7 +140,8 @@ impl NeighbourList {
         &self.indices[start..start + self.counts[k] as usize]
     }
 
-    /// The total number of stored pairs.
+    /// The total number of stored entries: the number of pairs in a half list, twice
+    /// it in a full one.
     pub fn pairs(&self) -> usize {
         self.counts.iter().map(|&c| c as usize).sum()
     }

@@ -275,3 +275,42 @@ fn filtered_lists_keep_only_the_chosen_pairs() {
     }
     assert!(even.pairs() < all.pairs());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A half list holds each pair of the full list once, in the row of its lower
+    /// sorted index, and every entry of a row lies in the row's slab or the next one
+    /// (the property the solver's parallel slab sweep relies on); the slabs partition
+    /// the sorted particles in order.
+    #[test]
+    fn half_lists_hold_each_pair_once_within_two_slabs(points in cloud::<2>(300, 0.0, 3.0),
+                                                       radius in 0.1f64..0.8, skin_rel in 0.0f64..0.5) {
+        let mut grid = CellGrid::<2>::with_skin(Vector2::from_element(-1.0), Vector2::from_element(4.0), radius, skin_rel * radius).unwrap();
+        grid.build(&points, None).unwrap();
+        let (mut full, mut half) = (sphwave_neighbours::NeighbourList::new(), sphwave_neighbours::NeighbourList::new());
+        full.rebuild(&grid);
+        half.rebuild_half_with(&grid, |_, _| true);
+        prop_assert!(half.is_half() && !full.is_half());
+        prop_assert_eq!(2 * half.pairs(), full.pairs());
+        let mut slab_of = vec![usize::MAX; points.len()];
+        let mut next = 0;
+        for s in 0..grid.slab_count() {
+            let range = grid.slab_particles(s);
+            prop_assert_eq!(range.start, next);
+            next = range.end;
+            for k in range {
+                slab_of[k] = s;
+            }
+        }
+        prop_assert_eq!(next, points.len());
+        for k in 0..points.len() {
+            let want: Vec<u32> = full.candidates(k).iter().copied().filter(|&j| j as usize > k).collect();
+            prop_assert_eq!(half.candidates(k), &want[..]);
+            for &j in half.candidates(k) {
+                let (a, b) = (slab_of[k], slab_of[j as usize]);
+                prop_assert!(b == a || b == a + 1, "pair ({}, {}) spans slabs {} and {}", k, j, a, b);
+            }
+        }
+    }
+}

@@ -1,12 +1,13 @@
 //! The weakly compressible SPH right-hand side: the loop that drives the pair terms of
 //! `sphwave-fluid` over the neighbours of every particle.
 
+use crate::slab_sweeps::{RateWindow, sweep_slabs};
 use rayon::prelude::*;
 use sphwave_boundaries::{Motion, dbc_density_floor};
 use sphwave_core::{BodyId, ParticleKind, Real, Result, Vector};
 use sphwave_fluid::{
-    DensityDiffusion, EquationOfState, PairState, Viscosity, convective_rate, density_rate,
-    pressure_acceleration,
+    DensityDiffusion, EquationOfState, PairState, Viscosity, convective_rate,
+    density_rate_per_mass, pressure_acceleration_per_mass,
 };
 use sphwave_integrators::{Rates, State, System};
 use sphwave_kernels::Kernel;
@@ -33,9 +34,12 @@ pub(crate) struct BodyMotion<const D: usize> {
 /// it (pressure and viscosity, no gravity), which is stored for load probes and never
 /// applied.
 ///
-/// Each particle's sums run over its neighbours in the grid's fixed order (through the
-/// Verlet lists built with the grid), one particle per task, so the result does not
-/// depend on the number of threads.
+/// Each pair is evaluated once, from its particle of lower sorted index (a half Verlet
+/// list built with the grid), and its terms are added to both particles: m_j G_ij to i
+/// and -m_i G_ij to j for the antisymmetric momentum terms, m_j and m_i times the
+/// symmetric continuity term. The grid's slabs are swept even ones first, then odd ones
+/// ([`CellGrid::slab_count`]), so every particle receives its contributions in an order
+/// fixed by the grid, and the result does not depend on the number of threads.
 pub struct WcsphForces<const D: usize, K, E, V, Df> {
     pub(crate) kernel: K,
     pub(crate) eos: E,
@@ -104,6 +108,21 @@ where
         &self.eos
     }
 
+    /// The viscosity model.
+    pub fn viscosity(&self) -> &V {
+        &self.viscosity
+    }
+
+    /// The density diffusion model (applied to fluid-fluid pairs).
+    pub fn diffusion(&self) -> &Df {
+        &self.diffusion
+    }
+
+    /// The gravity vector (m/s^2).
+    pub fn gravity(&self) -> Vector<D> {
+        self.gravity
+    }
+
     /// The neighbour grid, valid for the state's particle order after an evaluation.
     pub fn grid(&self) -> &CellGrid<D> {
         &self.grid
@@ -120,7 +139,7 @@ where
             // Wall-wall pairs never interact (DBC walls see only fluid), so they stay out
             // of the lists; the pair loop's own check then never fires.
             let kind = &state.particles.kind;
-            self.list.rebuild_with(&self.grid, |k, j| {
+            self.list.rebuild_half_with(&self.grid, |k, j| {
                 kind[k] == ParticleKind::Fluid || kind[j] == ParticleKind::Fluid
             });
             self.rebuilds += 1;
@@ -156,13 +175,13 @@ where
             });
         }
         let kind = &state.particles.kind;
-        self.list.rebuild_with(&self.grid, |k, j| {
+        self.list.rebuild_half_with(&self.grid, |k, j| {
             kind[k] == ParticleKind::Fluid || kind[j] == ParticleKind::Fluid
         });
         Ok(())
     }
 
-    /// The Verlet neighbour lists, valid with the grid.
+    /// The half Verlet neighbour lists (each pair once), valid with the grid.
     pub fn neighbour_list(&self) -> &NeighbourList {
         &self.list
     }
@@ -211,24 +230,17 @@ where
         let (kernel, viscosity, diffusion) = (self.kernel, self.viscosity, self.diffusion);
         let (gravity, h, eta2) = (self.gravity, self.h, self.eta2);
 
-        state
-            .acceleration
-            .par_iter_mut()
-            .zip(state.density_rate.par_iter_mut())
-            .zip(self.convective.par_iter_mut())
-            .enumerate()
-            .with_min_len(CHUNK)
-            .for_each(|(i, ((acc, drho), conv))| {
+        let grid = &self.grid;
+        let sweep = |s: usize, window: &mut RateWindow<'_, D>| {
+            for i in grid.slab_particles(s) {
                 let fluid_i = kind[i] == ParticleKind::Fluid;
-                let (vi, rho_i, p2_i) = (v[i], rho[i], p2[i]);
+                let (vi, rho_i, p2_i, m_i, vol_i) = (v[i], rho[i], p2[i], m[i], vol[i]);
                 let mut a = Vector::<D>::zeros();
                 let mut d = 0.0;
                 let mut c: Real = 0.0;
                 list.for_each_neighbour_at(i, x, |j, r, r2| {
                     let fluid_j = kind[j] == ParticleKind::Fluid;
-                    if !fluid_i && !fluid_j {
-                        return;
-                    }
+                    debug_assert!(fluid_i || fluid_j, "wall-wall pairs are not listed");
                     let pair = PairState {
                         r,
                         r2,
@@ -240,25 +252,56 @@ where
                         volume_j: vol[j],
                         inv_r2_eta2: 1.0 / (r2 + eta2),
                     };
-                    a += pressure_acceleration(&pair, p2_i, p2[j]) + viscosity.acceleration(&pair);
-                    d += density_rate(&pair);
+                    // G_ij, antisymmetric: i gains m_j G_ij, j gains -m_i G_ij.
+                    let g = pressure_acceleration_per_mass(&pair, p2_i, p2[j])
+                        + viscosity.acceleration_per_mass(&pair);
+                    let continuity = density_rate_per_mass(&pair);
+                    let (mut d_i, mut d_j) = (continuity * pair.mass_j, continuity * m_i);
                     if fluid_i && fluid_j {
-                        d += diffusion.density_rate(&pair, r[D - 1]);
+                        let (di, dj) = diffusion.density_rates(&pair, r[D - 1], vol_i);
+                        d_i += di;
+                        d_j += dj;
                     }
-                    c = c.max(convective_rate(&pair, h));
+                    let conv = convective_rate(&pair, h);
+                    a += g * pair.mass_j;
+                    d += d_i;
+                    c = c.max(conv);
+                    window.add(j, g * -m_i, d_j, conv);
                 });
-                *acc = if fluid_i { a + gravity } else { a };
-                *drho = d;
-                *conv = c;
-            });
+                window.add(i, a, d, c);
+            }
+        };
+        {
+            let (acc, drho, conv) = (
+                &mut state.acceleration[..],
+                &mut state.density_rate[..],
+                &mut self.convective[..],
+            );
+            acc.par_iter_mut()
+                .with_min_len(CHUNK)
+                .for_each(|a| *a = Vector::zeros());
+            drho.par_iter_mut()
+                .with_min_len(CHUNK)
+                .for_each(|d| *d = 0.0);
+            conv.par_iter_mut()
+                .with_min_len(CHUNK)
+                .for_each(|c| *c = 0.0);
+            sweep_slabs(grid, RateWindow::new(acc, drho, conv), &sweep);
+        }
 
+        // The fluid's largest acceleration without gravity (the time-step limit), then
+        // gravity on the fluid; boundary particles keep the fluid's force per unit mass.
         let max_acceleration = state
             .acceleration
-            .par_iter()
+            .par_iter_mut()
             .zip(kind.par_iter())
             .with_min_len(CHUNK)
             .filter(|(_, k)| **k == ParticleKind::Fluid)
-            .map(|(a, _)| (a - gravity).norm())
+            .map(|(a, _)| {
+                let magnitude = a.norm();
+                *a += gravity;
+                magnitude
+            })
             .reduce(|| 0.0, Real::max);
         let max_convective = self
             .convective

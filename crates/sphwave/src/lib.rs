@@ -24,6 +24,7 @@ mod observers;
 mod parameters;
 mod series;
 mod simulation;
+mod slab_sweeps;
 mod vtk;
 
 pub use checkpoints::{CHECKPOINT_MAGIC, CHECKPOINT_VERSION, Checkpoint, Decoder, Encoder};

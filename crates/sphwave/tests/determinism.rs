@@ -11,7 +11,9 @@ fn run(threads: usize) -> (Particles<2>, Vec<u64>, Vec<u64>) {
         .build()
         .unwrap();
     pool.install(|| {
-        let (particles, parameters, lo, hi) = common::dam_break(0.01, 0.2, 0.4, 0.8);
+        // About 4,000 particles: enough for the pair sweep to split its slabs into
+        // several parallel tasks.
+        let (particles, parameters, lo, hi) = common::dam_break(0.005, 0.2, 0.4, 0.8);
         let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
             .build()
             .unwrap();
@@ -48,14 +50,19 @@ fn bits(p: &Particles<2>) -> Vec<u64> {
 }
 
 #[test]
-fn two_hundred_steps_are_bit_identical_on_one_and_two_threads() {
+fn two_hundred_steps_are_bit_identical_on_one_two_and_three_threads() {
     let (p1, dt1, a1) = run(1);
-    let (p2, dt2, a2) = run(2);
-    assert_eq!(dt1, dt2, "time steps differ");
-    assert_eq!(p1.len(), p2.len());
-    assert!(
-        bits(&p1) == bits(&p2),
-        "particle state differs between 1 and 2 threads"
-    );
-    assert!(a1 == a2, "accelerations differ between 1 and 2 threads");
+    for threads in [2, 3] {
+        let (p2, dt2, a2) = run(threads);
+        assert_eq!(dt1, dt2, "time steps differ on {threads} threads");
+        assert_eq!(p1.len(), p2.len());
+        assert!(
+            bits(&p1) == bits(&p2),
+            "particle state differs between 1 and {threads} threads"
+        );
+        assert!(
+            a1 == a2,
+            "accelerations differ between 1 and {threads} threads"
+        );
+    }
 }

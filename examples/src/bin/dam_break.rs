@@ -125,7 +125,9 @@ fn run<const D: usize, K: Kernel<D>>(args: &Args, mut sim: Case<D, K>) -> Result
         sim.forces().rebuilds(),
         sim.exclusions().total()
     );
-    let pairs = sim.forces().neighbour_list().pairs();
+    // Neighbours listed per particle: a half list stores each pair once.
+    let list = sim.forces().neighbour_list();
+    let pairs = list.pairs() * if list.is_half() { 2 } else { 1 };
     if let Some(path) = &args.record {
         use std::io::Write;
         let new = !path.exists();

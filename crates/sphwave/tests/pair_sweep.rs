@@ -1,0 +1,109 @@
+//! The solver's pair sweep (each pair once, added to both particles, slab by slab)
+//! against the plain definition: for every particle, the sum over all its neighbours
+//! found by an O(N^2) search, with the same pure pair terms.
+
+mod common;
+
+use sphwave::SimulationBuilder;
+use sphwave_core::{ParticleKind, Real, Vector};
+use sphwave_fluid::{DensityDiffusion, PairState, Viscosity, density_rate, pressure_acceleration};
+use sphwave_kernels::Kernel;
+
+/// Acceleration and density rate of every particle, by the definition (paper eq. 3-5,
+/// 7-8; DBC walls see the fluid only, diffusion acts between fluid particles only).
+fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
+    p: &sphwave_core::Particles<2>,
+    kernel: &K,
+    viscosity: &V,
+    diffusion: &Df,
+    gravity: Vector<2>,
+    p_over_rho2: &[Real],
+) -> (Vec<Vector<2>>, Vec<Real>) {
+    let h = kernel.smoothing_length();
+    let support = kernel.support_radius();
+    let n = p.len();
+    let mut acc = vec![Vector::<2>::zeros(); n];
+    let mut drho = vec![0.0; n];
+    for i in 0..n {
+        let fluid_i = p.kind[i] == ParticleKind::Fluid;
+        for j in 0..n {
+            let fluid_j = p.kind[j] == ParticleKind::Fluid;
+            let r = p.position[i] - p.position[j];
+            if i == j || r.norm() >= support || !(fluid_i || fluid_j) {
+                continue;
+            }
+            let pair = PairState::new(
+                r,
+                p.velocity[i] - p.velocity[j],
+                kernel.gradient_factor(r.norm()),
+                p.mass[j],
+                p.density[i],
+                p.density[j],
+                h,
+            );
+            acc[i] += pressure_acceleration(&pair, p_over_rho2[i], p_over_rho2[j])
+                + viscosity.acceleration(&pair);
+            drho[i] += density_rate(&pair);
+            if fluid_i && fluid_j {
+                drho[i] += diffusion.density_rate(&pair, r.y);
+            }
+        }
+        if fluid_i {
+            acc[i] += gravity;
+        }
+    }
+    (acc, drho)
+}
+
+#[test]
+fn the_pair_sweep_equals_the_sum_over_all_neighbours() {
+    let (particles, parameters, lo, hi) = common::dam_break(0.01, 0.2, 0.3, 0.6);
+    let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
+        .build()
+        .unwrap();
+    // Past the release, so that the flow is disordered and the walls are loaded.
+    for _ in 0..300 {
+        sim.step().unwrap();
+    }
+    // One evaluation at the current state leaves its rates in the state.
+    sim.first_time_step().unwrap();
+    let state = sim.state();
+    let p = &state.particles;
+    let forces = sim.forces();
+    let p_over_rho2: Vec<Real> = (0..p.len())
+        .map(|i| p.pressure[i] / (p.density[i] * p.density[i]))
+        .collect();
+    let (acc, drho) = reference_rates(
+        p,
+        forces.kernel(),
+        forces.viscosity(),
+        forces.diffusion(),
+        forces.gravity(),
+        &p_over_rho2,
+    );
+    let acc_scale = acc.iter().map(|a| a.norm()).fold(0.0, Real::max);
+    let drho_scale = drho.iter().map(|d| d.abs()).fold(0.0, Real::max);
+    assert!(
+        acc_scale > 1.0 && drho_scale > 1.0,
+        "the flow is not disordered yet"
+    );
+    let walls = (0..p.len())
+        .filter(|&i| p.kind[i] != ParticleKind::Fluid && acc[i].norm() > 0.0)
+        .count();
+    assert!(walls > 50, "only {walls} wall particles feel the fluid");
+    for i in 0..p.len() {
+        // Rounding only: one missing or doubled pair would be off by about
+        // acc_scale / 25.
+        let da = (state.acceleration[i] - acc[i]).norm();
+        let dd = (state.density_rate[i] - drho[i]).abs();
+        assert!(
+            da <= 1e-10 * acc_scale && dd <= 1e-10 * drho_scale,
+            "particle {i} ({:?}): acceleration {:?} against {:?}, density rate {} against {}",
+            p.kind[i],
+            state.acceleration[i],
+            acc[i],
+            state.density_rate[i],
+            drho[i]
+        );
+    }
+}
