@@ -163,6 +163,28 @@ impl Fourtakas2019 {
             self.rho0 * ((1.0 + x).powf(self.inv_gamma) - 1.0)
         }
     }
+
+    /// The hydrostatic differences at `dz` and `-dz` together, as
+    /// [`Fourtakas2019::hydrostatic_difference`] gives them: the series splits into its
+    /// even and odd parts, E(x^2) + x O(x^2) and E(x^2) - x O(x^2), so the two share one
+    /// evaluation.
+    #[inline]
+    pub fn hydrostatic_differences(&self, dz: Real) -> (Real, Real) {
+        let x = self.gz_over_b * dz;
+        if x.abs() < SERIES_LIMIT {
+            let s = &self.series;
+            let x2 = x * x;
+            let even = s[0] + x2 * (s[2] + x2 * s[4]);
+            let odd = x * (s[1] + x2 * (s[3] + x2 * s[5]));
+            let rx = self.rho0 * x;
+            (rx * (even + odd), -rx * (even - odd))
+        } else {
+            (
+                self.hydrostatic_difference(dz),
+                self.hydrostatic_difference(-dz),
+            )
+        }
+    }
 }
 
 impl DensityDiffusion for Fourtakas2019 {
@@ -184,8 +206,9 @@ impl DensityDiffusion for Fourtakas2019 {
         // it is evaluated at both.
         let common = -self.coefficient * pair.grad_factor * pair.r2 * pair.inv_r2_eta2;
         let drho = pair.rho_j - pair.rho_i;
-        let i = common * (drho - self.hydrostatic_difference(dz)) * pair.volume_j;
-        let j = common * (-drho - self.hydrostatic_difference(-dz)) * volume_i;
+        let (up, down) = self.hydrostatic_differences(dz);
+        let i = common * (drho - up) * pair.volume_j;
+        let j = common * (-drho - down) * volume_i;
         (i, j)
     }
 }

@@ -162,6 +162,13 @@ fn hydrostatic_difference_series_matches_the_power() {
         let x = 1000.0 * 9.81 * dz / eos.b();
         let exact = 1000.0 * ((1.0 + x).powf(1.0 / 7.0) - 1.0);
         let got = ft.hydrostatic_difference(dz);
+        let (up, down) = ft.hydrostatic_differences(dz);
+        let mirror = ft.hydrostatic_difference(-dz);
+        assert!(
+            (up - got).abs() <= 1e-14 * got.abs() + 1e-15
+                && (down - mirror).abs() <= 1e-14 * mirror.abs() + 1e-15,
+            "dz {dz}: pair ({up}, {down}) vs ({got}, {mirror})"
+        );
         assert!(
             (got - exact).abs() <= 1e-12 * exact.abs().max(1e-300) + 1e-15,
             "dz {dz}: {got} vs {exact}"
