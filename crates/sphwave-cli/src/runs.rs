@@ -151,8 +151,9 @@ pub struct CheckReport {
 }
 
 /// The measured 2-thread speed of docs/performance.md, used for the time estimates
-/// (particle-steps per second).
-pub const REFERENCE_SPEED: Real = 2.0e6;
+/// (particle-steps per second): the whole 2D dam break on the 2-core development
+/// machine runs at 3.0-3.4 x 10^6 with the slab sweep; the lower value is taken.
+pub const REFERENCE_SPEED: Real = 3.0e6;
 
 struct CheckJob<'a>(&'a Case);
 

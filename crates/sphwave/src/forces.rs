@@ -1,7 +1,7 @@
 //! The weakly compressible SPH right-hand side: the loop that drives the pair terms of
 //! `sphwave-fluid` over the neighbours of every particle.
 
-use crate::slab_sweeps::{RateWindow, sweep_slabs};
+use crate::slab_sweeps::{RateWindow, SlabSweep, sweep_slabs};
 use rayon::prelude::*;
 use sphwave_boundaries::{Motion, dbc_density_floor};
 use sphwave_core::{BodyId, ParticleKind, Real, Result, Vector};
@@ -12,6 +12,7 @@ use sphwave_fluid::{
 use sphwave_integrators::{Rates, State, System};
 use sphwave_kernels::Kernel;
 use sphwave_neighbours::{CellGrid, NeighbourList};
+use std::ops::Range;
 
 /// Particles below this count form one rayon task.
 const CHUNK: usize = 512;
@@ -271,44 +272,40 @@ where
                 window.add(i, a, d, c);
             }
         };
-        {
-            let (acc, drho, conv) = (
-                &mut state.acceleration[..],
-                &mut state.density_rate[..],
-                &mut self.convective[..],
-            );
-            acc.par_iter_mut()
-                .with_min_len(CHUNK)
-                .for_each(|a| *a = Vector::zeros());
-            drho.par_iter_mut()
-                .with_min_len(CHUNK)
-                .for_each(|d| *d = 0.0);
-            conv.par_iter_mut()
-                .with_min_len(CHUNK)
-                .for_each(|c| *c = 0.0);
-            sweep_slabs(grid, RateWindow::new(acc, drho, conv), &sweep);
-        }
-
-        // The fluid's largest acceleration without gravity (the time-step limit), then
-        // gravity on the fluid; boundary particles keep the fluid's force per unit mass.
-        let max_acceleration = state
-            .acceleration
-            .par_iter_mut()
-            .zip(kind.par_iter())
-            .with_min_len(CHUNK)
-            .filter(|(_, k)| **k == ParticleKind::Fluid)
-            .map(|(a, _)| {
-                let magnitude = a.norm();
-                *a += gravity;
-                magnitude
-            })
-            .reduce(|| 0.0, Real::max);
-        let max_convective = self
-            .convective
-            .par_iter()
-            .with_min_len(CHUNK)
-            .copied()
-            .reduce(|| 0.0, Real::max);
+        // Each range's rates start at zero; once complete, the fluid's largest
+        // acceleration without gravity (the time-step limit) is taken and gravity added;
+        // boundary particles keep the fluid's force per unit mass.
+        let parts = SlabSweep {
+            start: |range: Range<usize>, window: &mut RateWindow<'_, D>| {
+                let (acc, drho, conv) = window.rates_mut(range);
+                acc.fill(Vector::zeros());
+                drho.fill(0.0);
+                conv.fill(0.0);
+            },
+            sweep,
+            finish: |range: Range<usize>, window: &mut RateWindow<'_, D>| {
+                let kinds = &kind[range.clone()];
+                let (acc, _, conv) = window.rates_mut(range);
+                let mut largest = [0.0, 0.0];
+                for ((a, k), &c) in acc.iter_mut().zip(kinds).zip(conv.iter()) {
+                    if *k == ParticleKind::Fluid {
+                        largest[0] = a.norm().max(largest[0]);
+                        *a += gravity;
+                    }
+                    largest[1] = c.max(largest[1]);
+                }
+                largest
+            },
+        };
+        let [max_acceleration, max_convective] = sweep_slabs(
+            grid,
+            RateWindow::new(
+                &mut state.acceleration,
+                &mut state.density_rate,
+                &mut self.convective,
+            ),
+            &parts,
+        );
         Ok(Rates {
             max_acceleration,
             max_convective,

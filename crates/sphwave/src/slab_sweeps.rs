@@ -66,65 +66,218 @@ impl<'a, const D: usize> RateWindow<'a, D> {
         )
     }
 
+    /// The rates of the particles `range` (sorted indices inside the window):
+    /// acceleration, density rate and convective rate.
+    #[inline]
+    pub(crate) fn rates_mut(
+        &mut self,
+        range: Range<usize>,
+    ) -> (&mut [Vector<D>], &mut [Real], &mut [Real]) {
+        let local = range.start - self.offset..range.end - self.offset;
+        (
+            &mut self.acceleration[local.clone()],
+            &mut self.density_rate[local.clone()],
+            &mut self.convective[local],
+        )
+    }
+
     fn len(&self) -> usize {
         self.acceleration.len()
     }
 }
 
-/// Calls `sweep(s, window)` once for every slab s of `grid`, where the window holds (at
-/// least) slabs s and s + 1: all even slabs first, in parallel, then all odd ones.
+/// The three parts of a slab sweep: `start` on a range of particles before any pair
+/// adds to it (it zeroes the rates), `sweep` on a slab (it visits the pairs of the
+/// slab's rows), and `finish` on a range of particles once all their pairs are in (it
+/// completes the rates and returns two maxima, combined over all particles).
+pub(crate) struct SlabSweep<S, P, F> {
+    /// Prepares a range of particles.
+    pub start: S,
+    /// Visits the pairs of one slab's rows.
+    pub sweep: P,
+    /// Completes a range of particles and returns its two maxima.
+    pub finish: F,
+}
+
+/// Runs `parts` over every slab of `grid` and returns the two maxima of `finish`.
 ///
-/// A sweep that visits the pairs of a half neighbour list from the particles of slab s
-/// writes only to slabs s and s + 1 (see [`CellGrid::slab_count`]), so the tasks of a
-/// pass write to disjoint particles, and each particle receives its contributions in an
-/// order fixed by the grid alone: the result does not depend on the number of threads.
-pub(crate) fn sweep_slabs<const D: usize, F>(
+/// Unit u of a pass holds slabs 2u + parity and 2u + parity + 1: all even units first,
+/// in parallel, then all odd ones. A sweep that visits the pairs of a half neighbour
+/// list from the particles of slab s writes only to slabs s and s + 1 (see
+/// [`CellGrid::slab_count`]), so the tasks of a pass write to disjoint particles, and
+/// each particle receives its contributions in an order fixed by the grid alone: the
+/// result does not depend on the number of threads. The even units cover every slab, so
+/// each calls `start` on its two slabs before sweeping; the odd units are the last to
+/// write to their slabs, so each calls `finish` on them after sweeping, and slab 0 (in
+/// no odd unit) is finished at the end.
+pub(crate) fn sweep_slabs<const D: usize, S, P, F>(
     grid: &CellGrid<D>,
     window: RateWindow<'_, D>,
-    sweep: &F,
-) where
-    F: Fn(usize, &mut RateWindow<'_, D>) + Sync,
+    parts: &SlabSweep<S, P, F>,
+) -> [Real; 2]
+where
+    S: Fn(Range<usize>, &mut RateWindow<'_, D>) + Sync,
+    P: Fn(usize, &mut RateWindow<'_, D>) + Sync,
+    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> [Real; 2] + Sync,
 {
     let slabs = grid.slab_count();
-    // The window is re-borrowed for each pass through a fresh split of the same slices.
     let RateWindow {
         acceleration,
         density_rate,
         convective,
         ..
     } = window;
+    let mut maxima = [0.0; 2];
     for parity in 0..2 {
-        // Unit u holds slabs 2u + parity and 2u + parity + 1.
         let units = (slabs + 1 - parity) / 2;
         let window = RateWindow::new(
             &mut acceleration[..],
             &mut density_rate[..],
             &mut convective[..],
         );
-        sweep_units(grid, parity, 0..units, window, sweep);
+        maxima = combine(maxima, sweep_units(grid, parity, 0..units, window, parts));
     }
+    let mut window = RateWindow::new(acceleration, density_rate, convective);
+    combine(maxima, (parts.finish)(grid.slab_particles(0), &mut window))
 }
 
-fn sweep_units<const D: usize, F>(
+fn combine(a: [Real; 2], b: [Real; 2]) -> [Real; 2] {
+    [a[0].max(b[0]), a[1].max(b[1])]
+}
+
+/// The particles of slabs s and s + 1 (or s alone for the last slab).
+fn unit_particles<const D: usize>(grid: &CellGrid<D>, s: usize) -> Range<usize> {
+    let last = (s + 1).min(grid.slab_count() - 1);
+    grid.slab_particles(s).start..grid.slab_particles(last).end
+}
+
+fn sweep_units<const D: usize, S, P, F>(
     grid: &CellGrid<D>,
     parity: usize,
     units: Range<usize>,
     mut window: RateWindow<'_, D>,
-    sweep: &F,
-) where
-    F: Fn(usize, &mut RateWindow<'_, D>) + Sync,
+    parts: &SlabSweep<S, P, F>,
+) -> [Real; 2]
+where
+    S: Fn(Range<usize>, &mut RateWindow<'_, D>) + Sync,
+    P: Fn(usize, &mut RateWindow<'_, D>) + Sync,
+    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> [Real; 2] + Sync,
 {
     if units.len() <= 1 || window.len() < LEAF {
+        let mut maxima = [0.0; 2];
         for u in units {
-            sweep(2 * u + parity, &mut window);
+            let s = 2 * u + parity;
+            if parity == 0 {
+                (parts.start)(unit_particles(grid, s), &mut window);
+                (parts.sweep)(s, &mut window);
+            } else {
+                (parts.sweep)(s, &mut window);
+                let done = (parts.finish)(unit_particles(grid, s), &mut window);
+                maxima = combine(maxima, done);
+            }
         }
-        return;
+        return maxima;
     }
     let mid = units.start + units.len() / 2;
     let split = grid.slab_particles(2 * mid + parity).start;
     let (left, right) = window.split_at(split);
-    rayon::join(
-        || sweep_units(grid, parity, units.start..mid, left, sweep),
-        || sweep_units(grid, parity, mid..units.end, right, sweep),
+    let (a, b) = rayon::join(
+        || sweep_units(grid, parity, units.start..mid, left, parts),
+        || sweep_units(grid, parity, mid..units.end, right, parts),
     );
+    combine(a, b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sphwave_core::Vector2;
+    use sphwave_neighbours::NeighbourList;
+
+    /// Every particle is started once before any pair adds to it and finished once after
+    /// all its pairs are in (the first slab included), whatever the thread count: the
+    /// sweep counts each particle's pairs, and the finish marks it.
+    fn counts(points: &[Vector2], threads: usize) -> (Vec<Vector2>, [Real; 2]) {
+        let mut grid =
+            CellGrid::<2>::with_skin(Vector2::new(0.0, 0.0), Vector2::new(3.0, 1.0), 0.1, 0.01)
+                .unwrap();
+        grid.build(points, None).unwrap();
+        let mut list = NeighbourList::new();
+        list.rebuild_half_with(&grid, |_, _| true);
+        let n = points.len();
+        let (mut acc, mut drho, mut conv) = (
+            vec![Vector2::new(-7.0, -7.0); n],
+            vec![-7.0; n],
+            vec![-7.0; n],
+        );
+        let parts = SlabSweep {
+            start: |range: Range<usize>, w: &mut RateWindow<'_, 2>| {
+                let (a, d, c) = w.rates_mut(range);
+                a.fill(Vector2::zeros());
+                d.fill(0.0);
+                c.fill(0.0);
+            },
+            sweep: |s: usize, w: &mut RateWindow<'_, 2>| {
+                for i in grid.slab_particles(s) {
+                    for &j in list.candidates(i) {
+                        w.add(j as usize, Vector2::new(1.0, 0.0), 1.0, 0.0);
+                        w.add(i, Vector2::new(1.0, 0.0), 1.0, 0.0);
+                    }
+                }
+            },
+            finish: |range: Range<usize>, w: &mut RateWindow<'_, 2>| {
+                let (a, d, _) = w.rates_mut(range);
+                let mut largest: [Real; 2] = [0.0, 0.0];
+                for (a, d) in a.iter_mut().zip(d.iter()) {
+                    a.y += 1000.0;
+                    largest[0] = largest[0].max(a.x);
+                    largest[1] = largest[1].max(*d);
+                }
+                largest
+            },
+        };
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let maxima = pool.install(|| {
+            sweep_slabs(
+                &grid,
+                RateWindow::new(&mut acc, &mut drho, &mut conv),
+                &parts,
+            )
+        });
+        // Back to input order, with the full neighbour count for comparison.
+        let mut full = NeighbourList::new();
+        full.rebuild(&grid);
+        let mut out = vec![Vector2::zeros(); n];
+        for k in 0..n {
+            assert_eq!(acc[k].x, full.candidates(k).len() as Real, "particle {k}");
+            out[grid.order()[k]] = acc[k];
+        }
+        (out, maxima)
+    }
+
+    #[test]
+    fn every_particle_is_started_swept_and_finished_once() {
+        // A dense strip from x = 0 (the first slab) to x = 3 (the last), 3,000 points.
+        let points: Vec<Vector2> = (0..3000)
+            .map(|k| {
+                let a = (k as Real * 0.618_033_988_75).fract();
+                let b = (k as Real * 0.414_213_562_37).fract();
+                Vector2::new(3.0 * a, 0.3 * b)
+            })
+            .collect();
+        let (one, maxima) = counts(&points, 1);
+        assert!(
+            one.iter().all(|a| a.y == 1000.0),
+            "a particle was not finished once"
+        );
+        let most = one.iter().map(|a| a.x).fold(0.0, Real::max);
+        assert!(most > 5.0);
+        assert_eq!(maxima, [most, most]);
+        for threads in [2, 3] {
+            assert_eq!(counts(&points, threads), (one.clone(), maxima));
+        }
+    }
 }

@@ -6,7 +6,10 @@ mod common;
 
 use sphwave::SimulationBuilder;
 use sphwave_core::{ParticleKind, Real, Vector};
-use sphwave_fluid::{DensityDiffusion, PairState, Viscosity, density_rate, pressure_acceleration};
+use sphwave_fluid::{
+    DensityDiffusion, PairState, Viscosity, convective_rate, density_rate, pressure_acceleration,
+};
+use sphwave_integrators::Rates;
 use sphwave_kernels::Kernel;
 
 /// Acceleration and density rate of every particle, by the definition (paper eq. 3-5,
@@ -18,12 +21,16 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
     diffusion: &Df,
     gravity: Vector<2>,
     p_over_rho2: &[Real],
-) -> (Vec<Vector<2>>, Vec<Real>) {
+) -> (Vec<Vector<2>>, Vec<Real>, Rates) {
     let h = kernel.smoothing_length();
     let support = kernel.support_radius();
     let n = p.len();
     let mut acc = vec![Vector::<2>::zeros(); n];
     let mut drho = vec![0.0; n];
+    let mut rates = Rates {
+        max_acceleration: 0.0,
+        max_convective: 0.0,
+    };
     for i in 0..n {
         let fluid_i = p.kind[i] == ParticleKind::Fluid;
         for j in 0..n {
@@ -47,12 +54,14 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
             if fluid_i && fluid_j {
                 drho[i] += diffusion.density_rate(&pair, r.y);
             }
+            rates.max_convective = rates.max_convective.max(convective_rate(&pair, h));
         }
         if fluid_i {
+            rates.max_acceleration = rates.max_acceleration.max(acc[i].norm());
             acc[i] += gravity;
         }
     }
-    (acc, drho)
+    (acc, drho, rates)
 }
 
 #[test]
@@ -66,20 +75,26 @@ fn the_pair_sweep_equals_the_sum_over_all_neighbours() {
         sim.step().unwrap();
     }
     // One evaluation at the current state leaves its rates in the state.
-    sim.first_time_step().unwrap();
+    let dt = sim.first_time_step().unwrap();
     let state = sim.state();
     let p = &state.particles;
     let forces = sim.forces();
     let p_over_rho2: Vec<Real> = (0..p.len())
         .map(|i| p.pressure[i] / (p.density[i] * p.density[i]))
         .collect();
-    let (acc, drho) = reference_rates(
+    let (acc, drho, rates) = reference_rates(
         p,
         forces.kernel(),
         forces.viscosity(),
         forces.diffusion(),
         forces.gravity(),
         &p_over_rho2,
+    );
+    // The time step from the sweep's maxima against the one from the definition's.
+    let (dt_reference, _) = sim.time_step_control().dt(&rates);
+    assert!(
+        (dt - dt_reference).abs() <= 1e-12 * dt_reference,
+        "time step {dt} against {dt_reference}"
     );
     let acc_scale = acc.iter().map(|a| a.norm()).fold(0.0, Real::max);
     let drho_scale = drho.iter().map(|d| d.abs()).fold(0.0, Real::max);
