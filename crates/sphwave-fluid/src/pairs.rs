@@ -28,6 +28,9 @@ pub struct PairState<const D: usize> {
     /// 1 / (r^2 + eta^2) with eta^2 = 0.01 h^2, shared by the viscosity, the diffusion
     /// and the time-step terms so that each pair divides once.
     pub inv_r2_eta2: Real,
+    /// 1 / rho_ij = 2 / (rho_i + rho_j), the inverse of the pair's mean density (the
+    /// viscosity models' rho_ij); symmetric in i and j, computed once per pair.
+    pub inv_rho_mean: Real,
 }
 
 impl<const D: usize> PairState<D> {
@@ -54,6 +57,7 @@ impl<const D: usize> PairState<D> {
             rho_j,
             volume_j: mass_j / rho_j,
             inv_r2_eta2: 1.0 / (r2 + 0.01 * h * h),
+            inv_rho_mean: 2.0 / (rho_i + rho_j),
         }
     }
 
@@ -65,7 +69,7 @@ impl<const D: usize> PairState<D> {
 
     /// The same pair seen from j: r and v change sign, the densities swap, and j's
     /// neighbour is i, of mass `mass_i` and volume `volume_i`. The kernel factor and the
-    /// shared 1 / (r^2 + eta^2) are symmetric and carry over.
+    /// shared 1 / (r^2 + eta^2) and 1 / rho_ij are symmetric and carry over.
     #[inline]
     pub fn mirrored(&self, mass_i: Real, volume_i: Real) -> Self {
         Self {

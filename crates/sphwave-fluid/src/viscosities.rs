@@ -71,7 +71,7 @@ impl Viscosity for MonaghanArtificial {
         // mu, and the term, vanish for receding pairs without a branch in the pair loop.
         let vr = pair.v.dot(&pair.r).min(0.0);
         let mu = self.h * vr * pair.inv_r2_eta2;
-        let pi = -self.alpha * self.c0 * mu * 2.0 / (pair.rho_i + pair.rho_j);
+        let pi = -self.alpha * self.c0 * mu * pair.inv_rho_mean;
         pair.r * (-pi * pair.grad_factor)
     }
 }
@@ -99,7 +99,7 @@ impl Viscosity for Laminar {
     #[inline]
     fn acceleration_per_mass<const D: usize>(&self, pair: &PairState<D>) -> Vector<D> {
         let r_dot_grad = pair.grad_factor * pair.r2;
-        let coefficient = 4.0 * self.nu * r_dot_grad * pair.inv_r2_eta2 / (pair.rho_i + pair.rho_j);
+        let coefficient = 2.0 * self.nu * r_dot_grad * pair.inv_r2_eta2 * pair.inv_rho_mean;
         pair.v * coefficient
     }
 }

@@ -146,6 +146,13 @@ impl NeighbourList {
         self.counts.iter().map(|&c| c as usize).sum()
     }
 
+    /// The interaction radius the lists serve (the grid's, without the skin): the
+    /// candidates of a row lie within the radius plus the skin, its neighbours within
+    /// the radius.
+    pub fn radius(&self) -> Real {
+        self.radius
+    }
+
     /// The longest row: the most neighbours within radius + skin of any particle.
     pub fn stride(&self) -> usize {
         self.stride

@@ -54,7 +54,6 @@ pub struct WcsphForces<const D: usize, K, E, V, Df> {
     pub(crate) motions: Vec<BodyMotion<D>>,
     p_over_rho2: Vec<Real>,
     volume: Vec<Real>,
-    convective: Vec<Real>,
     rebuilds: u64,
 }
 
@@ -89,7 +88,6 @@ where
             motions,
             p_over_rho2: Vec::new(),
             volume: Vec::new(),
-            convective: Vec::new(),
             rebuilds: 0,
         }
     }
@@ -201,7 +199,6 @@ where
         let eos = self.eos;
         self.p_over_rho2.resize(n, 0.0);
         self.volume.resize(n, 0.0);
-        self.convective.resize(n, 0.0);
         {
             // Per particle, once per stage: P, P / rho^2 and V = m / rho.
             let p = &mut state.particles;
@@ -242,6 +239,7 @@ where
                 list.for_each_neighbour_at(i, x, |j, r, r2| {
                     let fluid_j = kind[j] == ParticleKind::Fluid;
                     debug_assert!(fluid_i || fluid_j, "wall-wall pairs are not listed");
+                    let rho_j = rho[j];
                     let pair = PairState {
                         r,
                         r2,
@@ -249,9 +247,10 @@ where
                         grad_factor: kernel.gradient_factor(r2.sqrt()),
                         mass_j: m[j],
                         rho_i,
-                        rho_j: rho[j],
+                        rho_j,
                         volume_j: vol[j],
                         inv_r2_eta2: 1.0 / (r2 + eta2),
+                        inv_rho_mean: 2.0 / (rho_i + rho_j),
                     };
                     // G_ij, antisymmetric: i gains m_j G_ij, j gains -m_i G_ij.
                     let g = pressure_acceleration_per_mass(&pair, p2_i, p2[j])
@@ -263,13 +262,13 @@ where
                         d_i += di;
                         d_j += dj;
                     }
-                    let conv = convective_rate(&pair, h);
                     a += g * pair.mass_j;
                     d += d_i;
-                    c = c.max(conv);
-                    window.add(j, g * -m_i, d_j, conv);
+                    c = c.max(convective_rate(&pair, h));
+                    window.add(j, g * -m_i, d_j);
                 });
-                window.add(i, a, d, c);
+                window.add(i, a, d);
+                window.raise(c);
             }
         };
         // Each range's rates start at zero; once complete, the fluid's largest
@@ -277,33 +276,27 @@ where
         // boundary particles keep the fluid's force per unit mass.
         let parts = SlabSweep {
             start: |range: Range<usize>, window: &mut RateWindow<'_, D>| {
-                let (acc, drho, conv) = window.rates_mut(range);
+                let (acc, drho) = window.rates_mut(range);
                 acc.fill(Vector::zeros());
                 drho.fill(0.0);
-                conv.fill(0.0);
             },
             sweep,
             finish: |range: Range<usize>, window: &mut RateWindow<'_, D>| {
                 let kinds = &kind[range.clone()];
-                let (acc, _, conv) = window.rates_mut(range);
-                let mut largest = [0.0, 0.0];
-                for ((a, k), &c) in acc.iter_mut().zip(kinds).zip(conv.iter()) {
+                let (acc, _) = window.rates_mut(range);
+                let mut largest: Real = 0.0;
+                for (a, k) in acc.iter_mut().zip(kinds) {
                     if *k == ParticleKind::Fluid {
-                        largest[0] = a.norm().max(largest[0]);
+                        largest = a.norm().max(largest);
                         *a += gravity;
                     }
-                    largest[1] = c.max(largest[1]);
                 }
                 largest
             },
         };
         let [max_acceleration, max_convective] = sweep_slabs(
             grid,
-            RateWindow::new(
-                &mut state.acceleration,
-                &mut state.density_rate,
-                &mut self.convective,
-            ),
+            RateWindow::new(&mut state.acceleration, &mut state.density_rate),
             &parts,
         );
         Ok(Rates {

@@ -10,38 +10,41 @@ use std::ops::Range;
 const LEAF: usize = 1024;
 
 /// The rates a pair sweep accumulates, over a contiguous window of sorted indices
-/// starting at `offset`: a task may write only to the particles of its window.
+/// starting at `offset`: a task may write only to the particles of its window. The
+/// window also keeps the largest value its pairs have raised (the time-step limit's
+/// convective rate): a maximum is exact whatever order it is taken in, so it needs no
+/// per-particle storage to stay independent of the thread count.
 pub(crate) struct RateWindow<'a, const D: usize> {
     offset: usize,
     acceleration: &'a mut [Vector<D>],
     density_rate: &'a mut [Real],
-    convective: &'a mut [Real],
+    largest: Real,
 }
 
 impl<'a, const D: usize> RateWindow<'a, D> {
     /// The window over all particles.
-    pub(crate) fn new(
-        acceleration: &'a mut [Vector<D>],
-        density_rate: &'a mut [Real],
-        convective: &'a mut [Real],
-    ) -> Self {
+    pub(crate) fn new(acceleration: &'a mut [Vector<D>], density_rate: &'a mut [Real]) -> Self {
         Self {
             offset: 0,
             acceleration,
             density_rate,
-            convective,
+            largest: 0.0,
         }
     }
 
     /// Adds a pair's contribution to particle `k` (a sorted index inside the window):
-    /// `a` to its acceleration and `drho` to its density rate, and raises its
-    /// convective rate to at least `c`.
+    /// `a` to its acceleration and `drho` to its density rate.
     #[inline]
-    pub(crate) fn add(&mut self, k: usize, a: Vector<D>, drho: Real, c: Real) {
+    pub(crate) fn add(&mut self, k: usize, a: Vector<D>, drho: Real) {
         let w = k - self.offset;
         self.acceleration[w] += a;
         self.density_rate[w] += drho;
-        self.convective[w] = self.convective[w].max(c);
+    }
+
+    /// Raises the window's largest pair value to at least `c`.
+    #[inline]
+    pub(crate) fn raise(&mut self, c: Real) {
+        self.largest = self.largest.max(c);
     }
 
     /// Splits the window at sorted index `k`: particles before k, and from k on.
@@ -49,35 +52,30 @@ impl<'a, const D: usize> RateWindow<'a, D> {
         let w = k - self.offset;
         let (a0, a1) = self.acceleration.split_at_mut(w);
         let (d0, d1) = self.density_rate.split_at_mut(w);
-        let (c0, c1) = self.convective.split_at_mut(w);
         (
             Self {
                 offset: self.offset,
                 acceleration: a0,
                 density_rate: d0,
-                convective: c0,
+                largest: 0.0,
             },
             Self {
                 offset: k,
                 acceleration: a1,
                 density_rate: d1,
-                convective: c1,
+                largest: 0.0,
             },
         )
     }
 
     /// The rates of the particles `range` (sorted indices inside the window):
-    /// acceleration, density rate and convective rate.
+    /// acceleration and density rate.
     #[inline]
-    pub(crate) fn rates_mut(
-        &mut self,
-        range: Range<usize>,
-    ) -> (&mut [Vector<D>], &mut [Real], &mut [Real]) {
+    pub(crate) fn rates_mut(&mut self, range: Range<usize>) -> (&mut [Vector<D>], &mut [Real]) {
         let local = range.start - self.offset..range.end - self.offset;
         (
             &mut self.acceleration[local.clone()],
-            &mut self.density_rate[local.clone()],
-            &mut self.convective[local],
+            &mut self.density_rate[local],
         )
     }
 
@@ -88,18 +86,20 @@ impl<'a, const D: usize> RateWindow<'a, D> {
 
 /// The three parts of a slab sweep: `start` on a range of particles before any pair
 /// adds to it (it zeroes the rates), `sweep` on a slab (it visits the pairs of the
-/// slab's rows), and `finish` on a range of particles once all their pairs are in (it
-/// completes the rates and returns two maxima, combined over all particles).
+/// slab's rows and may raise the window's largest pair value), and `finish` on a range
+/// of particles once all their pairs are in (it completes the rates and returns their
+/// largest value).
 pub(crate) struct SlabSweep<S, P, F> {
     /// Prepares a range of particles.
     pub start: S,
     /// Visits the pairs of one slab's rows.
     pub sweep: P,
-    /// Completes a range of particles and returns its two maxima.
+    /// Completes a range of particles and returns its largest value.
     pub finish: F,
 }
 
-/// Runs `parts` over every slab of `grid` and returns the two maxima of `finish`.
+/// Runs `parts` over every slab of `grid` and returns the largest value of `finish`
+/// and the largest value the pairs raised.
 ///
 /// Unit u of a pass holds slabs 2u + parity and 2u + parity + 1: all even units first,
 /// in parallel, then all odd ones. A sweep that visits the pairs of a half neighbour
@@ -118,27 +118,23 @@ pub(crate) fn sweep_slabs<const D: usize, S, P, F>(
 where
     S: Fn(Range<usize>, &mut RateWindow<'_, D>) + Sync,
     P: Fn(usize, &mut RateWindow<'_, D>) + Sync,
-    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> [Real; 2] + Sync,
+    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> Real + Sync,
 {
     let slabs = grid.slab_count();
     let RateWindow {
         acceleration,
         density_rate,
-        convective,
         ..
     } = window;
-    let mut maxima = [0.0; 2];
+    let mut maxima: [Real; 2] = [0.0; 2];
     for parity in 0..2 {
         let units = (slabs + 1 - parity) / 2;
-        let window = RateWindow::new(
-            &mut acceleration[..],
-            &mut density_rate[..],
-            &mut convective[..],
-        );
+        let window = RateWindow::new(&mut acceleration[..], &mut density_rate[..]);
         maxima = combine(maxima, sweep_units(grid, parity, 0..units, window, parts));
     }
-    let mut window = RateWindow::new(acceleration, density_rate, convective);
-    combine(maxima, (parts.finish)(grid.slab_particles(0), &mut window))
+    let mut window = RateWindow::new(acceleration, density_rate);
+    let first = (parts.finish)(grid.slab_particles(0), &mut window);
+    combine(maxima, [first, 0.0])
 }
 
 fn combine(a: [Real; 2], b: [Real; 2]) -> [Real; 2] {
@@ -161,10 +157,10 @@ fn sweep_units<const D: usize, S, P, F>(
 where
     S: Fn(Range<usize>, &mut RateWindow<'_, D>) + Sync,
     P: Fn(usize, &mut RateWindow<'_, D>) + Sync,
-    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> [Real; 2] + Sync,
+    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> Real + Sync,
 {
     if units.len() <= 1 || window.len() < LEAF {
-        let mut maxima = [0.0; 2];
+        let mut maxima: [Real; 2] = [0.0; 2];
         for u in units {
             let s = 2 * u + parity;
             if parity == 0 {
@@ -173,9 +169,10 @@ where
             } else {
                 (parts.sweep)(s, &mut window);
                 let done = (parts.finish)(unit_particles(grid, s), &mut window);
-                maxima = combine(maxima, done);
+                maxima[0] = maxima[0].max(done);
             }
         }
+        maxima[1] = window.largest;
         return maxima;
     }
     let mid = units.start + units.len() / 2;
@@ -205,33 +202,28 @@ mod tests {
         let mut list = NeighbourList::new();
         list.rebuild_half_with(&grid, |_, _| true);
         let n = points.len();
-        let (mut acc, mut drho, mut conv) = (
-            vec![Vector2::new(-7.0, -7.0); n],
-            vec![-7.0; n],
-            vec![-7.0; n],
-        );
+        let (mut acc, mut drho) = (vec![Vector2::new(-7.0, -7.0); n], vec![-7.0; n]);
         let parts = SlabSweep {
             start: |range: Range<usize>, w: &mut RateWindow<'_, 2>| {
-                let (a, d, c) = w.rates_mut(range);
+                let (a, d) = w.rates_mut(range);
                 a.fill(Vector2::zeros());
                 d.fill(0.0);
-                c.fill(0.0);
             },
             sweep: |s: usize, w: &mut RateWindow<'_, 2>| {
                 for i in grid.slab_particles(s) {
                     for &j in list.candidates(i) {
-                        w.add(j as usize, Vector2::new(1.0, 0.0), 1.0, 0.0);
-                        w.add(i, Vector2::new(1.0, 0.0), 1.0, 0.0);
+                        w.add(j as usize, Vector2::new(1.0, 0.0), 1.0);
+                        w.add(i, Vector2::new(1.0, 0.0), 1.0);
                     }
+                    w.raise(list.candidates(i).len() as Real);
                 }
             },
             finish: |range: Range<usize>, w: &mut RateWindow<'_, 2>| {
-                let (a, d, _) = w.rates_mut(range);
-                let mut largest: [Real; 2] = [0.0, 0.0];
-                for (a, d) in a.iter_mut().zip(d.iter()) {
+                let (a, _) = w.rates_mut(range);
+                let mut largest: Real = 0.0;
+                for a in a.iter_mut() {
                     a.y += 1000.0;
-                    largest[0] = largest[0].max(a.x);
-                    largest[1] = largest[1].max(*d);
+                    largest = largest.max(a.x);
                 }
                 largest
             },
@@ -240,13 +232,11 @@ mod tests {
             .num_threads(threads)
             .build()
             .unwrap();
-        let maxima = pool.install(|| {
-            sweep_slabs(
-                &grid,
-                RateWindow::new(&mut acc, &mut drho, &mut conv),
-                &parts,
-            )
-        });
+        let maxima =
+            pool.install(|| sweep_slabs(&grid, RateWindow::new(&mut acc, &mut drho), &parts));
+        // Every row raised its length: the largest is the longest half row.
+        let longest = (0..n).map(|k| list.candidates(k).len()).max().unwrap();
+        assert_eq!(maxima[1], longest as Real);
         // Back to input order, with the full neighbour count for comparison.
         let mut full = NeighbourList::new();
         full.rebuild(&grid);
@@ -275,7 +265,7 @@ mod tests {
         );
         let most = one.iter().map(|a| a.x).fold(0.0, Real::max);
         assert!(most > 5.0);
-        assert_eq!(maxima, [most, most]);
+        assert_eq!(maxima[0], most);
         for threads in [2, 3] {
             assert_eq!(counts(&points, threads), (one.clone(), maxima));
         }
