@@ -1,14 +1,12 @@
 //! The weakly compressible SPH right-hand side: the loop that drives the pair terms of
 //! `sphwave-fluid` over the neighbours of every particle.
 
+use crate::pair_sweeps::PairSweep;
 use crate::slab_sweeps::{RateWindow, SlabSweep, sweep_slabs};
 use rayon::prelude::*;
 use sphwave_boundaries::{Motion, dbc_density_floor};
 use sphwave_core::{BodyId, ParticleKind, Real, Result, Vector};
-use sphwave_fluid::{
-    DensityDiffusion, EquationOfState, PairState, Viscosity, convective_rate,
-    density_rate_per_mass, pressure_acceleration_per_mass,
-};
+use sphwave_fluid::{DensityDiffusion, EquationOfState, Viscosity};
 use sphwave_integrators::{Rates, State, System};
 use sphwave_kernels::Kernel;
 use sphwave_neighbours::{CellGrid, NeighbourList};
@@ -216,61 +214,26 @@ where
         }
 
         let particles = &state.particles;
-        let (x, v, rho, m, kind) = (
-            &particles.position[..],
-            &particles.velocity[..],
-            &particles.density[..],
-            &particles.mass[..],
-            &particles.kind[..],
-        );
-        let (p2, vol) = (&self.p_over_rho2[..], &self.volume[..]);
-        let list = &self.list;
-        let (kernel, viscosity, diffusion) = (self.kernel, self.viscosity, self.diffusion);
+        let kind = &particles.kind[..];
         let (gravity, h, eta2) = (self.gravity, self.h, self.eta2);
-
-        let grid = &self.grid;
-        let sweep = |s: usize, window: &mut RateWindow<'_, D>| {
-            for i in grid.slab_particles(s) {
-                let fluid_i = kind[i] == ParticleKind::Fluid;
-                let (vi, rho_i, p2_i, m_i, vol_i) = (v[i], rho[i], p2[i], m[i], vol[i]);
-                let mut a = Vector::<D>::zeros();
-                let mut d = 0.0;
-                let mut c: Real = 0.0;
-                list.for_each_neighbour_at(i, x, |j, r, r2| {
-                    let fluid_j = kind[j] == ParticleKind::Fluid;
-                    debug_assert!(fluid_i || fluid_j, "wall-wall pairs are not listed");
-                    let rho_j = rho[j];
-                    let pair = PairState {
-                        r,
-                        r2,
-                        v: vi - v[j],
-                        grad_factor: kernel.gradient_factor(r2.sqrt()),
-                        mass_j: m[j],
-                        rho_i,
-                        rho_j,
-                        volume_j: vol[j],
-                        inv_r2_eta2: 1.0 / (r2 + eta2),
-                        inv_rho_mean: 2.0 / (rho_i + rho_j),
-                    };
-                    // G_ij, antisymmetric: i gains m_j G_ij, j gains -m_i G_ij.
-                    let g = pressure_acceleration_per_mass(&pair, p2_i, p2[j])
-                        + viscosity.acceleration_per_mass(&pair);
-                    let continuity = density_rate_per_mass(&pair);
-                    let (mut d_i, mut d_j) = (continuity * pair.mass_j, continuity * m_i);
-                    if fluid_i && fluid_j {
-                        let (di, dj) = diffusion.density_rates(&pair, r[D - 1], vol_i);
-                        d_i += di;
-                        d_j += dj;
-                    }
-                    a += g * pair.mass_j;
-                    d += d_i;
-                    c = c.max(convective_rate(&pair, h));
-                    window.add(j, g * -m_i, d_j);
-                });
-                window.add(i, a, d);
-                window.raise(c);
-            }
+        let pairs = PairSweep {
+            x: &particles.position,
+            v: &particles.velocity,
+            rho: &particles.density,
+            mass: &particles.mass,
+            kind,
+            p_over_rho2: &self.p_over_rho2,
+            volume: &self.volume,
+            grid: &self.grid,
+            list: &self.list,
+            kernel: self.kernel,
+            viscosity: self.viscosity,
+            diffusion: self.diffusion,
+            h,
+            eta2,
         };
+        let grid = &self.grid;
+        let sweep = |s: usize, window: &mut RateWindow<'_, D>| pairs.sweep_slab(s, window);
         // Each range's rates start at zero; once complete, the fluid's largest
         // acceleration without gravity (the time-step limit) is taken and gravity added;
         // boundary particles keep the fluid's force per unit mass.

@@ -21,6 +21,7 @@ mod gauges;
 mod loads;
 mod models;
 mod observers;
+mod pair_sweeps;
 mod parameters;
 mod series;
 mod simulation;

@@ -41,6 +41,12 @@ impl<'a, const D: usize> RateWindow<'a, D> {
         self.density_rate[w] += drho;
     }
 
+    /// The largest value the window's pairs have raised.
+    #[cfg(test)]
+    pub(crate) fn largest(&self) -> Real {
+        self.largest
+    }
+
     /// Raises the window's largest pair value to at least `c`.
     #[inline]
     pub(crate) fn raise(&mut self, c: Real) {
