@@ -181,8 +181,23 @@ where
         maxima[1] = window.largest;
         return maxima;
     }
-    let mid = units.start + units.len() / 2;
-    let split = grid.slab_particles(2 * mid + parity).start;
+    // Split where the particles (the work) halve, not the units: the fluid may fill a
+    // few of the slabs only.
+    let first = |u: usize| grid.slab_particles(2 * u + parity).start;
+    let target = window.offset + window.len() / 2;
+    // The first unit past units.start whose particles start at or after the target (the
+    // starts ascend with u), keeping at least one unit on each side.
+    let (mut lo, mut hi) = (units.start + 1, units.end - 1);
+    while lo < hi {
+        let u = lo + (hi - lo) / 2;
+        if first(u) < target {
+            lo = u + 1;
+        } else {
+            hi = u;
+        }
+    }
+    let mid = lo;
+    let split = first(mid);
     let (left, right) = window.split_at(split);
     let (a, b) = rayon::join(
         || sweep_units(grid, parity, units.start..mid, left, parts),
