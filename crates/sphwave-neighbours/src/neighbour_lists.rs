@@ -8,8 +8,9 @@ use sphwave_core::{Real, Vector};
 const CHUNK: usize = 1024;
 
 /// The neighbours of every particle within `radius + skin` of it at the last build, in
-/// the grid's fixed visiting order, stored as rows of a fixed stride (the longest row),
-/// so that rebuilding allocates nothing once the storage has grown to size.
+/// the grid's fixed visiting order, stored as rows of a fixed stride (the longest row
+/// with some room to spare), so that rebuilding allocates nothing once the storage has
+/// grown to size.
 ///
 /// While no particle has moved more than `skin / 2` since the build (the rule that
 /// [`CellGrid::is_valid_for`] checks), two particles now closer than `radius` were closer
@@ -37,8 +38,8 @@ impl NeighbourList {
     }
 
     /// Rebuilds the lists from `grid` (just built) for neighbours closer than
-    /// `grid.radius() + grid.skin()` at the grid's build positions. Two parallel passes
-    /// (count, then fill), so the result does not depend on the thread count.
+    /// `grid.radius() + grid.skin()` at the grid's build positions. Each row is filled by
+    /// one task in the grid's order, so the result does not depend on the thread count.
     pub fn rebuild<const D: usize>(&mut self, grid: &CellGrid<D>) {
         self.rebuild_with(grid, |_, _| true);
     }
@@ -98,28 +99,35 @@ impl NeighbourList {
             }
         };
         self.counts.resize(n, 0);
-        self.counts
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(CHUNK)
-            .for_each(|(k, count)| {
-                let mut c = 0u32;
-                within(k, &mut |_| c += 1);
-                *count = c;
-            });
-        self.stride = self.counts.par_iter().copied().max().unwrap_or(0).max(1) as usize;
-        self.indices.resize(n * self.stride, 0);
-        self.indices
-            .par_chunks_mut(self.stride)
-            .enumerate()
-            .with_min_len(CHUNK / 8)
-            .for_each(|(k, row)| {
-                let mut m = 0;
-                within(k, &mut |j| {
-                    row[m] = j as u32;
-                    m += 1;
+        // One pass fills rows of the last build's capacity and counts every row; only if
+        // a row outgrew it (rare: particles move little between builds) is the pass
+        // repeated with the capacity the counts call for.
+        let mut stride = self.stride.max(1);
+        loop {
+            self.indices.resize(n * stride, 0);
+            self.indices
+                .par_chunks_mut(stride)
+                .zip(self.counts.par_iter_mut())
+                .enumerate()
+                .with_min_len(CHUNK / 8)
+                .for_each(|(k, (row, count))| {
+                    let mut m = 0;
+                    within(k, &mut |j| {
+                        if let Some(slot) = row.get_mut(m) {
+                            *slot = j as u32;
+                        }
+                        m += 1;
+                    });
+                    *count = m as u32;
                 });
-            });
+            let longest = self.counts.par_iter().copied().max().unwrap_or(0) as usize;
+            if longest <= stride {
+                break;
+            }
+            // Room for a few more neighbours than now, so that the next build fits.
+            stride = longest + longest / 8 + 1;
+        }
+        self.stride = stride;
         self.radius = grid.radius();
     }
 
@@ -153,7 +161,8 @@ impl NeighbourList {
         self.radius
     }
 
-    /// The longest row: the most neighbours within radius + skin of any particle.
+    /// The row capacity: at least the most neighbours within radius + skin of any
+    /// particle (a little more once the lists have grown, so that the next build fits).
     pub fn stride(&self) -> usize {
         self.stride
     }
