@@ -245,6 +245,31 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// One list rebuilt over clouds of different density (its rows outgrowing their
+    /// capacity, then holding fewer) matches a fresh list every time.
+    #[test]
+    fn a_reused_list_matches_a_fresh_one(clouds in prop::collection::vec(cloud::<2>(200, 0.0, 3.0), 1..5),
+                                         scales in prop::collection::vec(0.2f64..1.0, 5)) {
+        let mut reused = sphwave_neighbours::NeighbourList::new();
+        for (points, scale) in clouds.iter().zip(&scales) {
+            // Shrinking the cloud towards the origin packs more neighbours into a row.
+            let points: Vec<Vector2> = points.iter().map(|p| p * *scale).collect();
+            let mut grid = CellGrid::<2>::with_skin(Vector2::from_element(-1.0), Vector2::from_element(4.0), 0.3, 0.05).unwrap();
+            grid.build(&points, None).unwrap();
+            reused.rebuild_half_with(&grid, |_, _| true);
+            let mut fresh = sphwave_neighbours::NeighbourList::new();
+            fresh.rebuild_half_with(&grid, |_, _| true);
+            prop_assert!(reused.stride() >= (0..points.len()).map(|k| fresh.candidates(k).len()).max().unwrap_or(0));
+            for k in 0..points.len() {
+                prop_assert_eq!(reused.candidates(k), fresh.candidates(k));
+            }
+        }
+    }
+}
+
 #[test]
 fn filtered_lists_keep_only_the_chosen_pairs() {
     let points: Vec<Vector2> = (0..400)
