@@ -107,13 +107,26 @@ where
             h,
             eta2,
         } = *self;
+        let r2max = list.radius() * list.radius();
         for i in grid.slab_particles(s) {
             let fluid_i = kind[i] == ParticleKind::Fluid;
             let (vi, rho_i, p2_i, m_i, vol_i) = (v[i], rho[i], p_over_rho2[i], mass[i], volume[i]);
             let mut a = Vector::<D>::zeros();
             let mut d = 0.0;
             let mut c: Real = 0.0;
-            list.for_each_neighbour_at(i, x, |j, r, r2| {
+            let xi = x[i];
+            // The loop over the list is written out here, not taken from
+            // `NeighbourList::for_each_neighbour_at`, so that the whole pair loop is one
+            // function body: a callee the compiler chose not to inline would be compiled
+            // for the baseline only, even when called from the AVX-512 build.
+            for &j in list.candidates(i) {
+                let j = j as usize;
+                let r = xi - x[j];
+                let r2 = r.norm_squared();
+                // The list holds the candidates within the radius plus the skin.
+                if r2 >= r2max {
+                    continue;
+                }
                 let fluid_j = kind[j] == ParticleKind::Fluid;
                 debug_assert!(fluid_i || fluid_j, "wall-wall pairs are not listed");
                 let rho_j = rho[j];
@@ -143,7 +156,7 @@ where
                 d += d_i;
                 c = c.max(convective_rate(&pair, h));
                 window.add(j, g * -m_i, d_j);
-            });
+            }
             window.add(i, a, d);
             window.raise(c);
         }
