@@ -152,7 +152,7 @@ pub struct CheckReport {
 
 /// The measured 2-thread speed of docs/performance.md, used for the time estimates
 /// (particle-steps per second): the whole 2D dam break on the 2-core development
-/// machine runs at 4.8-4.9 x 10^6 with the AVX-512 build of the pair loop, and about 7 %
+/// machine runs at 5.0 x 10^6 with the AVX-512 build of the pair loop, and about 7 %
 /// slower with the baseline build; the estimate takes 4.5 x 10^6.
 pub const REFERENCE_SPEED: Real = 4.5e6;
 
