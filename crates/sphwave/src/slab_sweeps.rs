@@ -104,6 +104,39 @@ pub(crate) struct SlabSweep<S, P, F> {
     pub finish: F,
 }
 
+/// The three parts of a slab sweep as the driver calls them (implemented by
+/// [`SlabSweep`] for its three closures).
+pub(crate) trait SweepParts<const D: usize>: Sync {
+    /// Prepares a range of particles.
+    fn start(&self, range: Range<usize>, window: &mut RateWindow<'_, D>);
+    /// Visits the pairs of one slab's rows.
+    fn sweep(&self, slab: usize, window: &mut RateWindow<'_, D>);
+    /// Completes a range of particles and returns its largest value.
+    fn finish(&self, range: Range<usize>, window: &mut RateWindow<'_, D>) -> Real;
+}
+
+impl<const D: usize, S, P, F> SweepParts<D> for SlabSweep<S, P, F>
+where
+    S: Fn(Range<usize>, &mut RateWindow<'_, D>) + Sync,
+    P: Fn(usize, &mut RateWindow<'_, D>) + Sync,
+    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> Real + Sync,
+{
+    #[inline]
+    fn start(&self, range: Range<usize>, window: &mut RateWindow<'_, D>) {
+        (self.start)(range, window)
+    }
+
+    #[inline]
+    fn sweep(&self, slab: usize, window: &mut RateWindow<'_, D>) {
+        (self.sweep)(slab, window)
+    }
+
+    #[inline]
+    fn finish(&self, range: Range<usize>, window: &mut RateWindow<'_, D>) -> Real {
+        (self.finish)(range, window)
+    }
+}
+
 /// Runs `parts` over every slab of `grid` and returns the largest value of `finish`
 /// and the largest value the pairs raised.
 ///
@@ -116,16 +149,11 @@ pub(crate) struct SlabSweep<S, P, F> {
 /// each calls `start` on its two slabs before sweeping; the odd units are the last to
 /// write to their slabs, so each calls `finish` on them after sweeping, and slab 0 (in
 /// no odd unit) is finished at the end.
-pub(crate) fn sweep_slabs<const D: usize, S, P, F>(
+pub(crate) fn sweep_slabs<const D: usize, T: SweepParts<D>>(
     grid: &CellGrid<D>,
     window: RateWindow<'_, D>,
-    parts: &SlabSweep<S, P, F>,
-) -> [Real; 2]
-where
-    S: Fn(Range<usize>, &mut RateWindow<'_, D>) + Sync,
-    P: Fn(usize, &mut RateWindow<'_, D>) + Sync,
-    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> Real + Sync,
-{
+    parts: &T,
+) -> [Real; 2] {
     let slabs = grid.slab_count();
     let RateWindow {
         acceleration,
@@ -139,7 +167,7 @@ where
         maxima = combine(maxima, sweep_units(grid, parity, 0..units, window, parts));
     }
     let mut window = RateWindow::new(acceleration, density_rate);
-    let first = (parts.finish)(grid.slab_particles(0), &mut window);
+    let first = parts.finish(grid.slab_particles(0), &mut window);
     combine(maxima, [first, 0.0])
 }
 
@@ -153,28 +181,23 @@ fn unit_particles<const D: usize>(grid: &CellGrid<D>, s: usize) -> Range<usize> 
     grid.slab_particles(s).start..grid.slab_particles(last).end
 }
 
-fn sweep_units<const D: usize, S, P, F>(
+fn sweep_units<const D: usize, T: SweepParts<D>>(
     grid: &CellGrid<D>,
     parity: usize,
     units: Range<usize>,
     mut window: RateWindow<'_, D>,
-    parts: &SlabSweep<S, P, F>,
-) -> [Real; 2]
-where
-    S: Fn(Range<usize>, &mut RateWindow<'_, D>) + Sync,
-    P: Fn(usize, &mut RateWindow<'_, D>) + Sync,
-    F: Fn(Range<usize>, &mut RateWindow<'_, D>) -> Real + Sync,
-{
+    parts: &T,
+) -> [Real; 2] {
     if units.len() <= 1 || window.len() < LEAF {
         let mut maxima: [Real; 2] = [0.0; 2];
         for u in units {
             let s = 2 * u + parity;
             if parity == 0 {
-                (parts.start)(unit_particles(grid, s), &mut window);
-                (parts.sweep)(s, &mut window);
+                parts.start(unit_particles(grid, s), &mut window);
+                parts.sweep(s, &mut window);
             } else {
-                (parts.sweep)(s, &mut window);
-                let done = (parts.finish)(unit_particles(grid, s), &mut window);
+                parts.sweep(s, &mut window);
+                let done = parts.finish(unit_particles(grid, s), &mut window);
                 maxima[0] = maxima[0].max(done);
             }
         }
