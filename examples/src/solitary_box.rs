@@ -15,11 +15,11 @@
 use crate::plots::{Curve, ParticlePicture, line_chart, particle_picture};
 use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
 use sphwave::core::{BodyId, ParticleKind, Real, Result, Vector2};
-use sphwave::fluid::{EquationOfState, Tait};
+use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{LoadProbe, Parameters, SmoothingLength, SoundSpeed};
 use sphwave_cli::RunSummary;
-use sphwave_cli::cases::{Case, GaugeSpec, OutputSpec, Physics, PistonSpec};
+use sphwave_cli::cases::{Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec};
 use sphwave_cli::runs::Frame;
 use sphwave_cli::scenarios::{FIRST_BODY, FLUID, PADDLE, WALLS};
 use std::path::Path;
@@ -60,8 +60,18 @@ pub struct BoxCase {
     pub coefsound: Real,
     /// Artificial viscosity alpha (the paper's 0.01).
     pub alpha: Real,
+    /// DualSPHysics's coefh: h = coefh sqrt(2) dp.
+    pub coefh: Real,
+    /// The density diffusion model.
+    pub diffusion: DiffusionChoice,
+    /// The discrete forms of the equations and the diffusion's scope.
+    pub formulation: Formulation,
     /// Wall and paddle layers.
     pub layers: usize,
+    /// Every fluid particle's initial position is moved by up to this fraction of dp
+    /// along each axis (a fixed pseudo-random pattern; 0: the lattice as it is), for
+    /// the sensitivity of the results to round-off-sized changes.
+    pub perturbation: Real,
     /// Gauge and load sampling interval (s).
     pub sample_interval: Real,
     /// ParaView frame interval (s).
@@ -83,12 +93,23 @@ impl Default for BoxCase {
             t_end: 18.0,
             coefsound: 10.0,
             alpha: 0.01,
+            coefh: DEFAULT_COEFH,
+            diffusion: DEFAULT_DIFFUSION,
+            formulation: Formulation::default(),
             layers: 2,
+            perturbation: 0.0,
             sample_interval: 0.02,
             frame_interval: 0.5,
         }
     }
 }
+
+/// The main job's smoothing length rule, coefh (h = coefh sqrt(2) dp), chosen from the
+/// study in docs/validation.md ("Formulation and smoothing length").
+pub const DEFAULT_COEFH: Real = sphwave_cli::scenarios::DEFAULT_COEFH;
+
+/// The main job's density diffusion, chosen from the same study.
+pub const DEFAULT_DIFFUSION: DiffusionChoice = DiffusionChoice::Fourtakas;
 
 /// The gauges: upstream, at the box centre, downstream (m).
 pub const GAUGES: [(&str, Real); 3] = [("x35", 35.0), ("x52.5", 52.5), ("x60", 60.0)];
@@ -130,6 +151,29 @@ impl BoxCase {
         Ok(self.settle + 0.5 * law.duration() + (60.0 - self.paddle_x) / self.celerity() + 4.0)
     }
 
+    /// The model in one line (no commas, for CSV): h, c0, alpha, diffusion, formulation.
+    pub fn configuration(&self) -> String {
+        format!(
+            "h = {:.3} dp; c0 = {} sqrt(g d0); alpha {}; {:?} delta 0.1; {}",
+            self.coefh * 2.0_f64.sqrt(),
+            self.coefsound,
+            self.alpha,
+            self.diffusion,
+            self.formulation
+        )
+        .replace(',', ";")
+    }
+
+    /// The width of the load series' moving average (s): a fifth of the wave's time
+    /// scale 1 / (k c), k and c from the paddle law (paper eq. 15, 18); 0.13 s at
+    /// H/d = 0.3, 0.46 s at H/d = 0.025. The filter keeps what varies on the wave's time
+    /// scale (within 1 % at the frequency k c / (2 pi)) and removes the particle-impact
+    /// spikes, which are much shorter ([`sphwave::moving_average`]).
+    pub fn load_filter_window(&self) -> Result<Real> {
+        let law = self.law()?;
+        Ok(0.2 / (law.wavenumber() * law.celerity()))
+    }
+
     /// The paper's picture instants on this flume's clock (see the module's doc).
     pub fn picture_times(&self) -> Vec<Real> {
         PAPER_INSTANTS
@@ -139,11 +183,12 @@ impl BoxCase {
             .collect()
     }
 
-    /// The parameters: Wendland C2 with h = sqrt(2) dp, c0 = coefsound sqrt(g d0),
-    /// artificial viscosity, Molteni-Colagrossi diffusion delta = 0.1 (the paper's).
+    /// The parameters: Wendland C2 with h = coefh sqrt(2) dp, c0 = coefsound sqrt(g d0),
+    /// artificial viscosity, diffusion delta = 0.1 (the paper's), the formulation.
     pub fn parameters(&self) -> Parameters {
         let mut p = Parameters::new(self.dp);
-        p.smoothing = SmoothingLength::Coefh(1.0);
+        p.smoothing = SmoothingLength::Coefh(self.coefh);
+        p.formulation = self.formulation;
         p.sound_speed = SoundSpeed::Coefsound {
             coefsound: self.coefsound,
             depth: Some(self.depth),
@@ -182,6 +227,9 @@ impl BoxCase {
         )?;
         let (bmin, bmax) = (self.box_min, self.box_max);
         particles.retain_by_position(|x| !(0..2).all(|a| x[a] > bmin[a] && x[a] < bmax[a]));
+        if self.perturbation != 0.0 {
+            perturb(&mut particles.position, self.perturbation * dp);
+        }
         let thickness = self.layers as Real * dp;
         let faces = TankFaces {
             lower: [false, true, true],
@@ -216,7 +264,10 @@ impl BoxCase {
             particles,
             parameters,
             domain: self.domain(),
-            physics: Physics::default(),
+            physics: Physics {
+                diffusion: self.diffusion,
+                ..Physics::default()
+            },
             pistons: vec![PistonSpec {
                 body: PADDLE,
                 law: WaveLaw::Rayleigh(self.law()?),
@@ -248,15 +299,42 @@ impl BoxCase {
     }
 }
 
+/// Moves each position by a pseudo-random amount in [-amplitude, amplitude] along each
+/// axis, the same for every run (a SplitMix64 sequence from a fixed seed).
+fn perturb(positions: &mut [Vector2], amplitude: Real) {
+    let mut state: u64 = 0x05EE_D0FC_A5EB;
+    let mut next = || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        // Uniform in [-1, 1).
+        (z >> 11) as Real / (1u64 << 52) as Real - 1.0
+    };
+    for x in positions.iter_mut() {
+        for a in 0..2 {
+            x[a] += amplitude * next();
+        }
+    }
+}
+
 /// One run's summary row.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BoxResult {
     /// H/d.
     pub ratio: Real,
-    /// Delta C_x = |C_x max - C_x min| over the wave's passage (paper fig. 7).
+    /// Delta C_x = |C_x max - C_x min| over the wave's passage (paper fig. 7), of the
+    /// series filtered by [`BoxCase::load_filter_window`].
     pub delta_cx: Real,
     /// Delta C_z likewise.
     pub delta_cz: Real,
+    /// Delta C_x of the raw series (every sample as recorded).
+    pub delta_cx_raw: Real,
+    /// Delta C_z of the raw series.
+    pub delta_cz_raw: Real,
+    /// The filter's window (s).
+    pub filter_window: Real,
     /// The peak elevation (z - d0) at each gauge (m); at the box centre, the highest
     /// water level on or under the box minus d0.
     pub peaks: Vec<(String, Real)>,
@@ -265,6 +343,10 @@ pub struct BoxResult {
     pub overtopped: bool,
     /// The largest fluid speed (m/s), at the frames and every gauge sample.
     pub max_speed: Real,
+    /// The particle spacing (m).
+    pub dp: Real,
+    /// The model's description (kernel, h, diffusion, formulation), with no commas.
+    pub configuration: String,
     /// The run.
     pub summary: RunSummary,
 }
@@ -272,10 +354,13 @@ pub struct BoxResult {
 impl BoxResult {
     /// Reduces a run of `case` to the summary row.
     pub fn new(case: &BoxCase, summary: RunSummary) -> Self {
-        let range = |name: &str| {
+        let window = case.load_filter_window().unwrap_or(0.0);
+        let range = |name: &str, window: Real| {
             summary
                 .load(name)
-                .and_then(|s| sphwave::series_range(&s, case.settle))
+                .and_then(|s| {
+                    sphwave::series_range(&sphwave::moving_average(&s, window), case.settle)
+                })
                 .unwrap_or(Real::NAN)
         };
         let peaks = GAUGES
@@ -298,11 +383,16 @@ impl BoxResult {
             .any(|&(_, z)| z > top);
         Self {
             ratio: case.ratio,
-            delta_cx: range("box_Cx"),
-            delta_cz: range("box_Cz"),
+            delta_cx: range("box_Cx", window),
+            delta_cz: range("box_Cz", window),
+            delta_cx_raw: range("box_Cx", 0.0),
+            delta_cz_raw: range("box_Cz", 0.0),
+            filter_window: window,
             peaks,
             overtopped,
             max_speed: summary.max_speed,
+            dp: case.dp,
+            configuration: case.configuration(),
             summary,
         }
     }
@@ -311,15 +401,20 @@ impl BoxResult {
 /// Writes the summary CSV (one row per run) atomically.
 pub fn write_summary(path: &Path, results: &[BoxResult]) -> Result<()> {
     let mut s = String::from(
-        "H/d,delta_Cx,delta_Cz,peak_x35_m,peak_x52.5_m,peak_x60_m,overtopping,max_speed_m_s,particles,steps,wall_time_s,particle_steps_per_s\n",
+        "H/d,dp_m,configuration,delta_Cx,delta_Cz,delta_Cx_raw,delta_Cz_raw,filter_window_s,peak_x35_m,peak_x52.5_m,peak_x60_m,overtopping,max_speed_m_s,particles,steps,wall_time_s,particle_steps_per_s\n",
     );
     for r in results {
         let peak = |k: usize| r.peaks.get(k).map_or(Real::NAN, |p| p.1);
         s.push_str(&format!(
-            "{},{:.6},{:.6},{:.5},{:.5},{:.5},{},{:.4},{},{},{:.1},{:.4e}\n",
+            "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.4},{:.5},{:.5},{:.5},{},{:.4},{},{},{:.1},{:.4e}\n",
             r.ratio,
+            r.dp,
+            r.configuration,
             r.delta_cx,
             r.delta_cz,
+            r.delta_cx_raw,
+            r.delta_cz_raw,
+            r.filter_window,
             peak(0),
             peak(1),
             peak(2),
@@ -371,18 +466,6 @@ pub fn write_figures(out: &Path, results: &[BoxResult]) -> Result<()> {
             "x52.5",
             "z (m)",
         ),
-        (
-            "fig6_cx.png",
-            "Fig. 6a: horizontal load coefficient",
-            "box_Cx",
-            "C_x",
-        ),
-        (
-            "fig6_cz.png",
-            "Fig. 6b: vertical load coefficient",
-            "box_Cz",
-            "C_z",
-        ),
     ] {
         let shift = if name == "x35" || name == "x60" {
             1.0
@@ -407,6 +490,7 @@ pub fn write_figures(out: &Path, results: &[BoxResult]) -> Result<()> {
         }
         line_chart(&out.join(file), title, "t (s)", y, &curves)?;
     }
+    write_load_figures(out, results)?;
     // With one wave height, fig. 7 is one point per range; --ratios draws the curve.
     if results
         .iter()
@@ -432,6 +516,52 @@ pub fn write_figures(out: &Path, results: &[BoxResult]) -> Result<()> {
                 },
             ],
         )?;
+    }
+    Ok(())
+}
+
+/// Fig. 6: C_x and C_z against t, each run's raw series and its moving average (the
+/// one Delta C is taken from).
+fn write_load_figures(out: &Path, results: &[BoxResult]) -> Result<()> {
+    for (file, title, name, y) in [
+        (
+            "fig6_cx.png",
+            "Fig. 6a: horizontal load coefficient (raw and filtered)",
+            "box_Cx",
+            "C_x",
+        ),
+        (
+            "fig6_cz.png",
+            "Fig. 6b: vertical load coefficient (raw and filtered)",
+            "box_Cz",
+            "C_z",
+        ),
+    ] {
+        let mut data = Vec::new();
+        for r in results {
+            let raw = r.summary.load(name).unwrap_or_default();
+            if raw.is_empty() {
+                continue;
+            }
+            let filtered = sphwave::moving_average(&raw, r.filter_window);
+            data.push((format!("H/d = {} raw", r.ratio), raw));
+            data.push((
+                format!("H/d = {} filtered ({:.2} s)", r.ratio, r.filter_window),
+                filtered,
+            ));
+        }
+        if data.is_empty() {
+            continue;
+        }
+        let curves: Vec<Curve<'_>> = data
+            .iter()
+            .map(|(label, points)| Curve {
+                label,
+                points,
+                markers: false,
+            })
+            .collect();
+        line_chart(&out.join(file), title, "t (s)", y, &curves)?;
     }
     Ok(())
 }

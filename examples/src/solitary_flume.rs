@@ -15,21 +15,14 @@
 use crate::plots::{Curve, line_chart};
 use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Result, Vector2};
-use sphwave::fluid::{EquationOfState, MolteniColagrossi2009, MonaghanArtificial, Tait};
-use sphwave::integrators::Symplectic;
-use sphwave::kernels::WendlandC2;
+use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::wavemakers::theory::{crest_time, law_elevation};
-use sphwave::wavemakers::{Piston, Rayleigh, SolitaryLaw, WaveLaw};
-use sphwave::{Parameters, Simulation, SimulationBuilder, SmoothingLength, SoundSpeed};
+use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
+use sphwave::{Parameters, SmoothingLength, SoundSpeed};
 use sphwave_cli::CliError;
 use sphwave_cli::cases::{Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec};
 use sphwave_cli::runs::{NoHook, Progress, Quiet, RunOptions};
 use std::path::Path;
-
-/// The flume simulation: Wendland C2, Tait, artificial viscosity (alpha = 0.01) and the
-/// Molteni-Colagrossi diffusion of the paper (eq. 5), symplectic.
-pub type Flume =
-    Simulation<2, WendlandC2<2>, Tait, MonaghanArtificial, MolteniColagrossi2009, Symplectic>;
 
 /// The paddle's body id.
 pub const PADDLE: BodyId = BodyId(2);
@@ -64,6 +57,11 @@ pub struct FlumeCase {
     pub delta: Real,
     /// Wall and paddle thickness in particle layers.
     pub wall_layers: usize,
+    /// The discrete forms of the equations and the diffusion's scope.
+    pub formulation: Formulation,
+    /// The density diffusion model (the paper's: Molteni & Colagrossi; the default:
+    /// Fourtakas et al. 2019, from the study in docs/validation.md).
+    pub diffusion: DiffusionChoice,
 }
 
 impl Default for FlumeCase {
@@ -78,10 +76,12 @@ impl Default for FlumeCase {
             t_end: 4.0,
             sample_interval: 0.02,
             coefsound: 20.0,
-            coefh: 1.0,
+            coefh: crate::solitary_box::DEFAULT_COEFH,
             alpha: 0.01,
             delta: 0.1,
             wall_layers: 2,
+            formulation: Formulation::default(),
+            diffusion: crate::solitary_box::DEFAULT_DIFFUSION,
         }
     }
 }
@@ -158,6 +158,7 @@ impl FlumeCase {
         };
         p.alpha = self.alpha;
         p.delta = self.delta;
+        p.formulation = self.formulation;
         p
     }
 
@@ -213,15 +214,6 @@ impl FlumeCase {
         ))
     }
 
-    /// Builds the flume's simulation.
-    pub fn build(&self) -> Result<Flume> {
-        let (particles, lo, hi) = self.assemble()?;
-        SimulationBuilder::new(particles, self.parameters(), lo, hi)
-            .diffusion::<MolteniColagrossi2009>()
-            .motion(PADDLE, Box::new(Piston::new(self.law()?, 0.0)))
-            .build()
-    }
-
     /// The gauges' names: at `gauge_x`, and 1 m upstream (for the celerity).
     pub fn gauge_names(&self) -> [String; 2] {
         [
@@ -230,8 +222,8 @@ impl FlumeCase {
         ]
     }
 
-    /// The case as a runnable [`Case`] for [`sphwave_cli::run`] (the same particles and
-    /// models as [`FlumeCase::build`]), named `flume_Hd<ratio>`.
+    /// The case as a runnable [`Case`] for [`sphwave_cli::run`], named
+    /// `flume_Hd<ratio>`.
     pub fn case(&self) -> Result<Case> {
         let (particles, lo, hi) = self.assemble()?;
         let gauges = self
@@ -251,7 +243,7 @@ impl FlumeCase {
             parameters: self.parameters(),
             domain: (lo, hi),
             physics: Physics {
-                diffusion: DiffusionChoice::MolteniColagrossi,
+                diffusion: self.diffusion,
                 ..Physics::default()
             },
             pistons: vec![PistonSpec {

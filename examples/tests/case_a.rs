@@ -1,11 +1,14 @@
 //! Paper case A at a CI-sized resolution (d/dp = 20): the Rayleigh piston makes the
 //! right solitary wave, and the gauge sees it.
 //!
-//! Bounds. At d/dp = 20 (H/dp = 8 for H/d = 0.4, 2 for 0.1) the paper's own error
-//! (L2 = 0.005 and 0.014 at d/dp = 71) is out of reach; what the test demands is that the
-//! wave is the theoretical one within the resolution's error, and that any broken piece
-//! fails: the crest within 10 % of H, its arrival within 3 % of theory, and an L2 that is
-//! a fraction of what a wrong wave gives. Each L2 bound is checked against the L2 of two
+//! Bounds. With the default model (h = 1.70 dp, Fourtakas diffusion, no diffusion next
+//! to walls; docs/validation.md, "Formulation and smoothing length") the small wave
+//! meets the paper's own error at d/dp = 20: L2 below its 0.005 (0.0019 measured on
+//! 2026-12-16; 0.0057 with the earlier h = 1.41 dp and Molteni-Colagrossi diffusion, which
+//! this bound now fails). The high wave is held to L2 below 0.02 (0.0119 over 4 s
+//! measured) and to the crest within 10 % of H (it overshoots by 8.5 %, as at the
+//! paper's d/dp = 71 by 5.8 %); both to the arrival within 3 % of theory; and each L2
+//! bound is a fraction of what a wrong wave gives. Each L2 bound is checked against the L2 of two
 //! wrong answers computed from theory itself: no wave at all (a paddle that does not
 //! move), and the right wave 10 % late (a wrong celerity or a mis-timed paddle).
 
@@ -82,5 +85,5 @@ fn solitary_wave_h_over_d_0_4() {
 
 #[test]
 fn solitary_wave_h_over_d_0_1() {
-    check(0.1, 4.0, 0.01);
+    check(0.1, 4.0, 0.005);
 }

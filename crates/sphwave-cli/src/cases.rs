@@ -35,10 +35,27 @@ pub enum DiffusionChoice {
     /// None.
     None,
     /// Molteni & Colagrossi (2009), the paper's (eq. 5).
-    #[default]
     MolteniColagrossi,
-    /// Fourtakas et al. (2019), DualSPHysics's default.
+    /// Fourtakas et al. (2019), DualSPHysics's default; sphwave's, as the study in
+    /// docs/validation.md ("Formulation and smoothing length") chose.
+    #[default]
     Fourtakas,
+}
+
+impl std::str::FromStr for DiffusionChoice {
+    type Err = String;
+
+    /// The names of the scenario files: `"none"`, `"molteni-colagrossi"`, `"fourtakas"`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "none" => Ok(Self::None),
+            "molteni-colagrossi" => Ok(Self::MolteniColagrossi),
+            "fourtakas" => Ok(Self::Fourtakas),
+            other => Err(format!(
+                "unknown diffusion `{other}` (expected \"molteni-colagrossi\", \"fourtakas\" or \"none\")"
+            )),
+        }
+    }
 }
 
 /// The time integrator (`sphwave::integrators`).

@@ -75,6 +75,36 @@ pub struct Domain {
     pub max: [Real; 2],
 }
 
+/// The coefh of a scenario that gives neither `coefh` nor `h`: 1.2 (h = 1.70 dp), which
+/// keeps a solitary wave's crest at d/dp = 20 where h = 1.41 dp loses a tenth of it in
+/// ten depths (docs/validation.md, "Formulation and smoothing length").
+pub const DEFAULT_COEFH: Real = 1.2;
+
+/// A preset of `sphwave::fluid::Formulation`, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FormulationChoice {
+    /// `Formulation::default()`: the paper's eq. 3-4, no diffusion next to walls.
+    #[default]
+    Sphwave,
+    /// `Formulation::dualsphysics()`.
+    Dualsphysics,
+    /// `Formulation::paper()`: the paper's eq. 3-5 as printed, diffusion on every fluid pair.
+    Paper,
+}
+
+impl FormulationChoice {
+    /// The formulation.
+    pub fn formulation(self) -> sphwave::fluid::Formulation {
+        use sphwave::fluid::Formulation;
+        match self {
+            Self::Sphwave => Formulation::default(),
+            Self::Dualsphysics => Formulation::dualsphysics(),
+            Self::Paper => Formulation::paper(),
+        }
+    }
+}
+
 /// `[physics]`.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -84,7 +114,9 @@ pub struct PhysicsSection {
     /// `"wendland-c2"` (default) or `"cubic-spline"`.
     #[serde(default)]
     pub kernel: KernelChoice,
-    /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default 1; ignored if `h` is given).
+    /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default 1.2, h = 1.70 dp, from the
+    /// study in docs/validation.md; DualSPHysics's own default is 1; ignored if `h` is
+    /// given).
     pub coefh: Option<Real>,
     /// The smoothing length h (m), if given directly.
     pub h: Option<Real>,
@@ -104,12 +136,17 @@ pub struct PhysicsSection {
     /// The laminar kinematic viscosity nu (m^2/s; default 1e-6).
     #[serde(default = "defaults::nu")]
     pub nu: Real,
-    /// `"molteni-colagrossi"` (default), `"fourtakas"` or `"none"`.
+    /// `"fourtakas"` (default), `"molteni-colagrossi"` (the paper's) or `"none"`.
     #[serde(default)]
     pub diffusion: DiffusionChoice,
     /// The density diffusion's delta (default 0.1).
     #[serde(default = "defaults::delta")]
     pub delta: Real,
+    /// The discrete forms of the equations and where the diffusion acts: `"sphwave"`
+    /// (default), `"dualsphysics"` (to reproduce a DualSPHysics run) or `"paper"`
+    /// (`sphwave::fluid::Formulation`).
+    #[serde(default)]
+    pub formulation: FormulationChoice,
     /// `"symplectic"` (default) or `"verlet"`.
     #[serde(default)]
     pub integrator: IntegratorChoice,
@@ -444,7 +481,7 @@ impl Scenario {
         let mut p = Parameters::new(ph.dp);
         p.smoothing = match ph.h {
             Some(h) => SmoothingLength::Given(h),
-            None => SmoothingLength::Coefh(ph.coefh.unwrap_or(1.0)),
+            None => SmoothingLength::Coefh(ph.coefh.unwrap_or(DEFAULT_COEFH)),
         };
         p.sound_speed = match ph.c0 {
             Some(c0) => SoundSpeed::Given(c0),
@@ -456,6 +493,7 @@ impl Scenario {
         p.alpha = ph.alpha;
         p.nu = ph.nu;
         p.delta = ph.delta;
+        p.formulation = ph.formulation.formulation();
         p.cfl = ph.cfl;
         p.rho0 = ph.rho0;
         p.gravity = ph.gravity;

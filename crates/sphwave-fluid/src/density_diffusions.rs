@@ -1,13 +1,18 @@
 //! Delta-SPH density diffusion terms added to the continuity equation.
 //!
-//! sphwave applies them to fluid-fluid pairs only, as DualSPHysics's "full" variant
-//! (its other variants switch the term off near walls); the loop driver enforces that.
+//! sphwave applies them to fluid-fluid pairs only, and by default not at all to a fluid
+//! particle within reach of a wall (see [`crate::DiffusionScope`]); the loop driver
+//! enforces that.
 
 use crate::{EquationOfState, PairState, Tait};
 use sphwave_core::{Real, Result, require_non_negative, require_positive};
 
 /// A density diffusion pair term: its contribution to drho_i/dt from neighbour j.
 pub trait DensityDiffusion: Copy + Send + Sync + std::fmt::Debug {
+    /// Whether the term can be non-zero (false only for [`NoDiffusion`]), so that a loop
+    /// can skip its bookkeeping.
+    const ACTIVE: bool = true;
+
     /// The diffusive density rate of i due to j; `dz = z_i - z_j` is the pair's vertical
     /// separation (the last component of r).
     fn density_rate<const D: usize>(&self, pair: &PairState<D>, dz: Real) -> Real;
@@ -33,6 +38,8 @@ pub trait DensityDiffusion: Copy + Send + Sync + std::fmt::Debug {
 pub struct NoDiffusion;
 
 impl DensityDiffusion for NoDiffusion {
+    const ACTIVE: bool = false;
+
     #[inline]
     fn density_rate<const D: usize>(&self, _pair: &PairState<D>, _dz: Real) -> Real {
         0.0

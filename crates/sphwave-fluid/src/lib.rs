@@ -4,6 +4,8 @@
 //! - [`EquationOfState`]: pressure from density ([`Tait`], paper eq. 9; [`LinearEos`]).
 //! - [`pressure_acceleration`] and [`density_rate`]: the momentum (eq. 4) and continuity
 //!   (eq. 3) pair terms.
+//! - [`Formulation`]: the discrete forms of eq. 3-4 ([`PressureForm`],
+//!   [`ContinuityForm`]) and where the diffusion acts next to walls ([`DiffusionScope`]).
 //! - [`Viscosity`]: [`MonaghanArtificial`] (eq. 7-8), [`Laminar`] (Lo & Shao 2002),
 //!   [`Inviscid`].
 //! - [`DensityDiffusion`]: [`MolteniColagrossi2009`] (eq. 5), [`Fourtakas2019`],
@@ -25,13 +27,17 @@
 
 mod density_diffusions;
 mod equations_of_state;
+mod formulations;
 mod pairs;
 mod viscosities;
 
 pub use density_diffusions::{DensityDiffusion, Fourtakas2019, MolteniColagrossi2009, NoDiffusion};
 pub use equations_of_state::{EquationOfState, LinearEos, Tait};
+pub use formulations::{
+    ContinuityForm, DiffusionScope, Formulation, PressureForm, UnknownFormulation,
+};
 pub use pairs::{
-    PairState, convective_rate, density_rate, density_rate_per_mass, pressure_acceleration,
-    pressure_acceleration_per_mass,
+    PairState, convective_rate, density_rate, density_rate_per_mass, density_rates_volume_form,
+    pressure_acceleration, pressure_acceleration_per_mass, pressure_acceleration_per_mass_product,
 };
 pub use viscosities::{Inviscid, Laminar, MonaghanArtificial, Viscosity};

@@ -114,6 +114,36 @@ pub fn pressure_acceleration_per_mass<const D: usize>(
     pair.r * (-(p_over_rho2_i + p_over_rho2_j) * pair.grad_factor)
 }
 
+/// The pressure pair term in DualSPHysics's form ([`crate::PressureForm::OverDensityProduct`])
+/// per unit mass of the neighbour: G_ij = -(P_i + P_j) / (rho_i rho_j) grad_i W_ij, from
+/// the pressures and the inverse densities, computed once per particle and stage.
+///
+/// Symmetric in (i, j) but for the gradient, so G_ji = -G_ij as for eq. 4 and a loop
+/// that visits each pair once conserves linear momentum exactly.
+#[inline]
+pub fn pressure_acceleration_per_mass_product<const D: usize>(
+    pair: &PairState<D>,
+    p_i: Real,
+    p_j: Real,
+    inv_rho_i: Real,
+    inv_rho_j: Real,
+) -> Vector<D> {
+    pair.r * (-(p_i + p_j) * inv_rho_i * inv_rho_j * pair.grad_factor)
+}
+
+/// The continuity rates of one pair visit in DualSPHysics's form
+/// ([`crate::ContinuityForm::Volume`]): drho_i/dt gains rho_i V_j v_ij . grad_i W_ij
+/// and drho_j/dt gains rho_j V_i v_ij . grad_i W_ij (v and the gradient both change
+/// sign from j); `volume_i` = m_i / rho_i. Returns (the rate of i, the rate of j).
+#[inline]
+pub fn density_rates_volume_form<const D: usize>(
+    pair: &PairState<D>,
+    volume_i: Real,
+) -> (Real, Real) {
+    let c = density_rate_per_mass(pair);
+    (c * pair.rho_i * pair.volume_j, c * pair.rho_j * volume_i)
+}
+
 /// The continuity equation's pair term.
 ///
 /// Lin et al. (2022), eq. 3: drho_i/dt = sum_j m_j v_ij . grad_i W_ij; m_j times

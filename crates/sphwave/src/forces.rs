@@ -6,7 +6,7 @@ use crate::slab_sweeps::{RateWindow, SlabSweep, sweep_slabs};
 use rayon::prelude::*;
 use sphwave_boundaries::{Motion, dbc_density_floor};
 use sphwave_core::{BodyId, ParticleKind, Real, Result, Vector};
-use sphwave_fluid::{DensityDiffusion, EquationOfState, Viscosity};
+use sphwave_fluid::{DensityDiffusion, DiffusionScope, EquationOfState, Formulation, Viscosity};
 use sphwave_integrators::{Rates, State, System};
 use sphwave_kernels::Kernel;
 use sphwave_neighbours::{CellGrid, NeighbourList};
@@ -50,8 +50,12 @@ pub struct WcsphForces<const D: usize, K, E, V, Df> {
     pub(crate) grid: CellGrid<D>,
     list: NeighbourList,
     pub(crate) motions: Vec<BodyMotion<D>>,
+    pub(crate) formulation: Formulation,
     p_over_rho2: Vec<Real>,
     volume: Vec<Real>,
+    inv_rho: Vec<Real>,
+    diffusion_rate: Vec<Real>,
+    walled: Vec<bool>,
     rebuilds: u64,
 }
 
@@ -71,6 +75,7 @@ where
         gravity: Vector<D>,
         grid: CellGrid<D>,
         motions: Vec<BodyMotion<D>>,
+        formulation: Formulation,
     ) -> Self {
         let h = kernel.smoothing_length();
         Self {
@@ -84,8 +89,12 @@ where
             grid,
             list: NeighbourList::new(),
             motions,
+            formulation,
             p_over_rho2: Vec::new(),
             volume: Vec::new(),
+            inv_rho: Vec::new(),
+            diffusion_rate: Vec::new(),
+            walled: Vec::new(),
             rebuilds: 0,
         }
     }
@@ -113,6 +122,17 @@ where
     /// The density diffusion model (applied to fluid-fluid pairs).
     pub fn diffusion(&self) -> &Df {
         &self.diffusion
+    }
+
+    /// The discrete forms of the equations and the diffusion's scope.
+    pub fn formulation(&self) -> Formulation {
+        self.formulation
+    }
+
+    /// Whether the diffusion rates are summed apart, to be dropped at fluid particles
+    /// next to walls ([`DiffusionScope::AwayFromWalls`]).
+    fn diffusion_apart(&self) -> bool {
+        Df::ACTIVE && self.formulation.diffusion_scope == DiffusionScope::AwayFromWalls
     }
 
     /// The gravity vector (m/s^2).
@@ -197,19 +217,26 @@ where
         let eos = self.eos;
         self.p_over_rho2.resize(n, 0.0);
         self.volume.resize(n, 0.0);
+        self.inv_rho.resize(n, 0.0);
+        let apart = self.diffusion_apart();
+        if apart {
+            self.diffusion_rate.resize(n, 0.0);
+            self.walled.resize(n, false);
+        }
         {
-            // Per particle, once per stage: P, P / rho^2 and V = m / rho.
+            // Per particle, once per stage: P, P / rho^2, V = m / rho and 1 / rho.
             let p = &mut state.particles;
             p.pressure
                 .par_iter_mut()
                 .zip(self.p_over_rho2.par_iter_mut())
-                .zip(self.volume.par_iter_mut())
+                .zip(self.volume.par_iter_mut().zip(self.inv_rho.par_iter_mut()))
                 .zip(p.density.par_iter().zip(p.mass.par_iter()))
                 .with_min_len(CHUNK)
-                .for_each(|(((pressure, p2), vol), (&rho, &m))| {
+                .for_each(|(((pressure, p2), (vol, inv)), (&rho, &m))| {
                     *pressure = eos.pressure(rho);
-                    *p2 = *pressure / (rho * rho);
-                    *vol = m / rho;
+                    *inv = 1.0 / rho;
+                    *p2 = *pressure * *inv * *inv;
+                    *vol = m * *inv;
                 });
         }
 
@@ -222,8 +249,12 @@ where
             rho: &particles.density,
             mass: &particles.mass,
             kind,
+            pressure: &particles.pressure,
             p_over_rho2: &self.p_over_rho2,
             volume: &self.volume,
+            inv_rho: &self.inv_rho,
+            formulation: self.formulation,
+            diffusion_apart: apart,
             grid: &self.grid,
             list: &self.list,
             kernel: self.kernel,
@@ -239,6 +270,9 @@ where
         // boundary particles keep the fluid's force per unit mass.
         let parts = SlabSweep {
             start: |range: Range<usize>, window: &mut RateWindow<'_, D>| {
+                let (diffusion, walled, _) = window.diffusion_mut(range.clone());
+                diffusion.fill(0.0);
+                walled.fill(false);
                 let (acc, drho) = window.rates_mut(range);
                 acc.fill(Vector::zeros());
                 drho.fill(0.0);
@@ -246,6 +280,16 @@ where
             sweep,
             finish: |range: Range<usize>, window: &mut RateWindow<'_, D>| {
                 let kinds = &kind[range.clone()];
+                if apart {
+                    // The diffusion counts only where no wall cuts the kernel.
+                    let (diffusion, walled, drho) = window.diffusion_mut(range.clone());
+                    for ((d, &w), &rate) in drho.iter_mut().zip(walled.iter()).zip(diffusion.iter())
+                    {
+                        if !w {
+                            *d += rate;
+                        }
+                    }
+                }
                 let (acc, _) = window.rates_mut(range);
                 let mut largest: Real = 0.0;
                 for (a, k) in acc.iter_mut().zip(kinds) {
@@ -257,11 +301,17 @@ where
                 largest
             },
         };
-        let [max_acceleration, max_convective] = sweep_slabs(
-            grid,
-            RateWindow::new(&mut state.acceleration, &mut state.density_rate),
-            &parts,
-        );
+        let window = if apart {
+            RateWindow::with_diffusion(
+                &mut state.acceleration,
+                &mut state.density_rate,
+                &mut self.diffusion_rate,
+                &mut self.walled,
+            )
+        } else {
+            RateWindow::new(&mut state.acceleration, &mut state.density_rate)
+        };
+        let [max_acceleration, max_convective] = sweep_slabs(grid, window, &parts);
         Ok(Rates {
             max_acceleration,
             max_convective,

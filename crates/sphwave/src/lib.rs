@@ -33,7 +33,9 @@ pub use fields::{cross_2d, speeds, vorticity_2d, vorticity_term};
 pub use files::{temporary_path, write_atomic};
 pub use forces::WcsphForces;
 pub use gauges::{FreeSurfaceGauge, GaugeRecorder};
-pub use loads::{LoadProbe, LoadRecorder, body_force, load_coefficients, series_range};
+pub use loads::{
+    LoadProbe, LoadRecorder, body_force, load_coefficients, moving_average, series_range,
+};
 pub use models::{EosFromParameters, FromParameters};
 pub use observers::{NoObserver, Observer, StepReport};
 pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};

@@ -172,3 +172,50 @@ pub fn series_range(series: &[(Real, Real)], from: Real) -> Option<Real> {
     let (lo, hi) = it.fold((first, first), |(lo, hi), v| (lo.min(v), hi.max(v)));
     Some(hi - lo)
 }
+
+/// A centred moving average of a sampled series over a window `window` seconds wide:
+/// each sample becomes the mean of the samples within +-window/2 of it (fewer at the
+/// ends of the series). A zero-phase low-pass filter: its response to a sinusoid of
+/// frequency f is sinc(pi f window), so it keeps a signal slower than 1/(4 window)
+/// within 10 % and removes one at f = 1/window and its multiples (for samples dense
+/// against the window). A `window` of zero or less returns the series as it is.
+///
+/// The load series of SPH are spiky: particles striking a body give pulses much
+/// shorter than the wave's time scale, which a sampled series picks up at random
+/// instants. Their max - min (Lin et al. 2022's Delta C) then measures noise; that of
+/// the filtered series measures the wave (see `docs/solitary-box.md`).
+///
+/// ```
+/// use sphwave::moving_average;
+/// // A slow ramp with a spike on every other sample: the average keeps the ramp.
+/// let series: Vec<(f64, f64)> = (0..101)
+///     .map(|k| (k as f64 * 0.01, k as f64 * 0.01 + if k % 2 == 0 { 0.5 } else { -0.5 }))
+///     .collect();
+/// let smooth = moving_average(&series, 0.1);
+/// assert_eq!(smooth.len(), series.len());
+/// // Eleven samples per window (0.45 to 0.55 s): five spikes up, six down.
+/// assert!((smooth[50].1 - (0.5 - 0.5 / 11.0)).abs() < 1e-12);
+/// ```
+pub fn moving_average(series: &[(Real, Real)], window: Real) -> Vec<(Real, Real)> {
+    if !(window > 0.0) {
+        return series.to_vec();
+    }
+    let half = 0.5 * window;
+    // The window [lo, hi) slides with the sample; the times ascend. A small tolerance
+    // keeps samples on the window's edge despite the rounding of their times.
+    let slack = 1e-9 * window;
+    let (mut lo, mut hi, mut sum) = (0usize, 0usize, 0.0);
+    let mut out = Vec::with_capacity(series.len());
+    for &(t, _) in series {
+        while hi < series.len() && series[hi].0 <= t + half + slack {
+            sum += series[hi].1;
+            hi += 1;
+        }
+        while series[lo].0 < t - half - slack {
+            sum -= series[lo].1;
+            lo += 1;
+        }
+        out.push((t, sum / (hi - lo) as Real));
+    }
+    out
+}

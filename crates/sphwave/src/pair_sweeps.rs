@@ -4,8 +4,9 @@
 use crate::slab_sweeps::RateWindow;
 use sphwave_core::{ParticleKind, Real, Vector};
 use sphwave_fluid::{
-    DensityDiffusion, PairState, Viscosity, convective_rate, density_rate_per_mass,
-    pressure_acceleration_per_mass,
+    ContinuityForm, DensityDiffusion, Formulation, PairState, PressureForm, Viscosity,
+    convective_rate, density_rate_per_mass, density_rates_volume_form,
+    pressure_acceleration_per_mass, pressure_acceleration_per_mass_product,
 };
 use sphwave_kernels::Kernel;
 use sphwave_neighbours::{CellGrid, NeighbourList};
@@ -23,10 +24,19 @@ pub(crate) struct PairSweep<'a, const D: usize, K, V, Df> {
     pub mass: &'a [Real],
     /// Kinds (fluid or boundary).
     pub kind: &'a [ParticleKind],
+    /// P.
+    pub pressure: &'a [Real],
     /// P / rho^2.
     pub p_over_rho2: &'a [Real],
     /// V = m / rho.
     pub volume: &'a [Real],
+    /// 1 / rho.
+    pub inv_rho: &'a [Real],
+    /// The discrete forms of eq. 3-4 and the diffusion's scope.
+    pub formulation: Formulation,
+    /// Whether the diffusion rates go to the window's separate sums and wall marks (to
+    /// be dropped next to walls) rather than straight into the density rates.
+    pub diffusion_apart: bool,
     /// The grid the lists were built on (its slabs).
     pub grid: &'a CellGrid<D>,
     /// The half Verlet lists.
@@ -84,11 +94,14 @@ where
     /// entry point, it is compiled again there).
     ///
     /// For each row i of the slab and each listed j within the radius: G_ij, the
-    /// pressure (paper eq. 4) and viscous (eq. 7-8) acceleration per unit mass of j, goes
-    /// to i as m_j G_ij and to j as -m_i G_ij; the continuity term (eq. 3) to i as m_j
-    /// times it and to j as m_i times it; the density diffusion (eq. 5) between fluid
-    /// particles only, each side its own term. i's sums are added after its row, so a
-    /// particle receives its contributions in an order fixed by the lists alone.
+    /// pressure (paper eq. 4, in the [`PressureForm`] chosen) and viscous (eq. 7-8)
+    /// acceleration per unit mass of j, goes to i as m_j G_ij and to j as -m_i G_ij; the
+    /// continuity term (eq. 3, in the [`ContinuityForm`] chosen) to both; the density
+    /// diffusion (eq. 5) between fluid particles only, each side its own term, either
+    /// into the density rates or, with `diffusion_apart`, into separate sums, with a
+    /// mark on every fluid particle that meets a boundary particle. i's sums are added
+    /// after its row, so a particle receives its contributions in an order fixed by the
+    /// lists alone.
     #[inline(always)]
     pub(crate) fn sweep_slab_portable(&self, s: usize, window: &mut RateWindow<'_, D>) {
         let Self {
@@ -97,8 +110,12 @@ where
             rho,
             mass,
             kind,
+            pressure,
             p_over_rho2,
             volume,
+            inv_rho,
+            formulation,
+            diffusion_apart,
             grid,
             list,
             kernel,
@@ -111,8 +128,11 @@ where
         for i in grid.slab_particles(s) {
             let fluid_i = kind[i] == ParticleKind::Fluid;
             let (vi, rho_i, p2_i, m_i, vol_i) = (v[i], rho[i], p_over_rho2[i], mass[i], volume[i]);
+            let (p_i, inv_rho_i) = (pressure[i], inv_rho[i]);
             let mut a = Vector::<D>::zeros();
             let mut d = 0.0;
+            let mut d_diffusion = 0.0;
+            let mut walled = false;
             let mut c: Real = 0.0;
             let xi = x[i];
             // The loop over the list is written out here, not taken from
@@ -143,14 +163,42 @@ where
                     inv_rho_mean: 2.0 / (rho_i + rho_j),
                 };
                 // G_ij, antisymmetric: i gains m_j G_ij, j gains -m_i G_ij.
-                let g = pressure_acceleration_per_mass(&pair, p2_i, p_over_rho2[j])
-                    + viscosity.acceleration_per_mass(&pair);
-                let continuity = density_rate_per_mass(&pair);
-                let (mut d_i, mut d_j) = (continuity * pair.mass_j, continuity * m_i);
+                let g_pressure = match formulation.pressure {
+                    PressureForm::OverDensitySquared => {
+                        pressure_acceleration_per_mass(&pair, p2_i, p_over_rho2[j])
+                    }
+                    PressureForm::OverDensityProduct => pressure_acceleration_per_mass_product(
+                        &pair,
+                        p_i,
+                        pressure[j],
+                        inv_rho_i,
+                        inv_rho[j],
+                    ),
+                };
+                let g = g_pressure + viscosity.acceleration_per_mass(&pair);
+                let (mut d_i, mut d_j) = match formulation.continuity {
+                    ContinuityForm::Mass => {
+                        let continuity = density_rate_per_mass(&pair);
+                        (continuity * pair.mass_j, continuity * m_i)
+                    }
+                    ContinuityForm::Volume => density_rates_volume_form(&pair, vol_i),
+                };
                 if fluid_i && fluid_j {
                     let (di, dj) = diffusion.density_rates(&pair, r[D - 1], vol_i);
-                    d_i += di;
-                    d_j += dj;
+                    if diffusion_apart {
+                        d_diffusion += di;
+                        window.add_diffusion(j, dj);
+                    } else {
+                        d_i += di;
+                        d_j += dj;
+                    }
+                } else if diffusion_apart {
+                    // A fluid particle that meets a boundary particle gets no diffusion.
+                    if fluid_i {
+                        walled = true;
+                    } else {
+                        window.mark_walled(j);
+                    }
                 }
                 a += g * pair.mass_j;
                 d += d_i;
@@ -158,6 +206,12 @@ where
                 window.add(j, g * -m_i, d_j);
             }
             window.add(i, a, d);
+            if diffusion_apart {
+                window.add_diffusion(i, d_diffusion);
+                if walled {
+                    window.mark_walled(i);
+                }
+            }
             window.raise(c);
         }
     }
@@ -218,8 +272,14 @@ mod tests {
             .collect();
         let rho: Vec<Real> = (0..n).map(|k| 1000.0 + (k as Real * 0.7).sin()).collect();
         let mass = vec![0.1; n];
-        let p_over_rho2: Vec<Real> = rho.iter().map(|&r| eos.pressure(r) / (r * r)).collect();
+        let pressure: Vec<Real> = rho.iter().map(|&r| eos.pressure(r)).collect();
+        let p_over_rho2: Vec<Real> = rho
+            .iter()
+            .zip(&pressure)
+            .map(|(&r, &p)| p / (r * r))
+            .collect();
         let volume: Vec<Real> = rho.iter().zip(&mass).map(|(r, m)| m / r).collect();
+        let inv_rho: Vec<Real> = rho.iter().map(|&r| 1.0 / r).collect();
         let mut list = NeighbourList::new();
         list.rebuild_half_with(&grid, |k, j| {
             kind[k] == ParticleKind::Fluid || kind[j] == ParticleKind::Fluid
@@ -230,8 +290,12 @@ mod tests {
             rho: &rho,
             mass: &mass,
             kind: &kind,
+            pressure: &pressure,
             p_over_rho2: &p_over_rho2,
             volume: &volume,
+            inv_rho: &inv_rho,
+            formulation: Formulation::paper(),
+            diffusion_apart: false,
             grid: &grid,
             list: &list,
             kernel: WendlandC2::<2>::new(h).unwrap(),

@@ -1,6 +1,7 @@
 //! The physical and numerical parameters of a run.
 
 use sphwave_core::{Error, Real, Result, require_non_negative, require_positive};
+use sphwave_fluid::Formulation;
 
 /// How the smoothing length h follows from the particle spacing dp.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,12 +57,16 @@ pub struct Parameters {
     /// The neighbour-grid skin as a fraction of the support radius 2h: the grid is
     /// rebuilt only when a particle has moved half the skin.
     pub skin_fraction: Real,
+    /// The discrete forms of the momentum and continuity equations and where the
+    /// density diffusion acts ([`Formulation::default`]: the paper's eq. 3-4, no
+    /// diffusion next to walls; [`Formulation::dualsphysics`] reproduces DualSPHysics).
+    pub formulation: Formulation,
 }
 
 impl Parameters {
     /// Parameters for spacing `dp`: rho0 = 1000, g = 9.81, coefh = 1, coefsound = 20 on
     /// the fluid's own depth, CFL 0.2, alpha = 0.01, nu = 1e-6, delta = 0.1, density
-    /// limits 700 and 1300, skin 10 % of 2h.
+    /// limits 700 and 1300, skin 10 % of 2h, sphwave's default [`Formulation`].
     pub fn new(dp: Real) -> Self {
         Self {
             dp,
@@ -78,6 +83,7 @@ impl Parameters {
             delta: 0.1,
             density_limits: (700.0, 1300.0),
             skin_fraction: 0.1,
+            formulation: Formulation::default(),
         }
     }
 

@@ -526,6 +526,7 @@ where
             gravity,
             grid,
             self.motions,
+            parameters.formulation,
         );
         let mut state = State::new(particles);
         forces.prescribe(&mut state, 0.0);

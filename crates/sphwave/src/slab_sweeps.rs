@@ -18,16 +18,62 @@ pub(crate) struct RateWindow<'a, const D: usize> {
     offset: usize,
     acceleration: &'a mut [Vector<D>],
     density_rate: &'a mut [Real],
+    /// The density diffusion rates, kept apart from `density_rate` until the particle is
+    /// complete, for a loop that drops them next to walls (empty if not kept).
+    diffusion: &'a mut [Real],
+    /// Whether the particle has a boundary particle within its support (empty if not
+    /// kept).
+    walled: &'a mut [bool],
     largest: Real,
 }
 
+/// Splits a slice at `w`, or gives two empty ones if it is empty (an unused rate).
+fn split_or_empty<T>(s: &mut [T], w: usize) -> (&mut [T], &mut [T]) {
+    if s.is_empty() {
+        (&mut [], &mut [])
+    } else {
+        s.split_at_mut(w)
+    }
+}
+
+/// `range` of a slice, or the slice itself if it is empty (an unused rate).
+fn range_or_empty<T>(s: &mut [T], range: Range<usize>) -> &mut [T] {
+    if s.is_empty() { s } else { &mut s[range] }
+}
+
 impl<'a, const D: usize> RateWindow<'a, D> {
-    /// The window over all particles.
+    /// The window over all particles, with no separate diffusion rates.
     pub(crate) fn new(acceleration: &'a mut [Vector<D>], density_rate: &'a mut [Real]) -> Self {
+        Self::with_diffusion(acceleration, density_rate, &mut [], &mut [])
+    }
+
+    /// The window over all particles, with the diffusion rates and wall marks kept
+    /// apart (slices as long as the others).
+    pub(crate) fn with_diffusion(
+        acceleration: &'a mut [Vector<D>],
+        density_rate: &'a mut [Real],
+        diffusion: &'a mut [Real],
+        walled: &'a mut [bool],
+    ) -> Self {
         Self {
             offset: 0,
             acceleration,
             density_rate,
+            diffusion,
+            walled,
+            largest: 0.0,
+        }
+    }
+
+    /// The same window, borrowed again (a whole window, offset 0, only).
+    fn reborrow(&mut self) -> RateWindow<'_, D> {
+        debug_assert_eq!(self.offset, 0);
+        RateWindow {
+            offset: 0,
+            acceleration: &mut self.acceleration[..],
+            density_rate: &mut self.density_rate[..],
+            diffusion: &mut self.diffusion[..],
+            walled: &mut self.walled[..],
             largest: 0.0,
         }
     }
@@ -39,6 +85,19 @@ impl<'a, const D: usize> RateWindow<'a, D> {
         let w = k - self.offset;
         self.acceleration[w] += a;
         self.density_rate[w] += drho;
+    }
+
+    /// Adds a pair's density diffusion rate to particle `k` (kept apart; see
+    /// [`RateWindow::with_diffusion`]).
+    #[inline]
+    pub(crate) fn add_diffusion(&mut self, k: usize, drho: Real) {
+        self.diffusion[k - self.offset] += drho;
+    }
+
+    /// Marks particle `k` as having a boundary particle within its support.
+    #[inline]
+    pub(crate) fn mark_walled(&mut self, k: usize) {
+        self.walled[k - self.offset] = true;
     }
 
     /// The largest value the window's pairs have raised.
@@ -58,17 +117,23 @@ impl<'a, const D: usize> RateWindow<'a, D> {
         let w = k - self.offset;
         let (a0, a1) = self.acceleration.split_at_mut(w);
         let (d0, d1) = self.density_rate.split_at_mut(w);
+        let (f0, f1) = split_or_empty(self.diffusion, w);
+        let (m0, m1) = split_or_empty(self.walled, w);
         (
             Self {
                 offset: self.offset,
                 acceleration: a0,
                 density_rate: d0,
+                diffusion: f0,
+                walled: m0,
                 largest: 0.0,
             },
             Self {
                 offset: k,
                 acceleration: a1,
                 density_rate: d1,
+                diffusion: f1,
+                walled: m1,
                 largest: 0.0,
             },
         )
@@ -81,6 +146,21 @@ impl<'a, const D: usize> RateWindow<'a, D> {
         let local = range.start - self.offset..range.end - self.offset;
         (
             &mut self.acceleration[local.clone()],
+            &mut self.density_rate[local],
+        )
+    }
+
+    /// The separate diffusion rates, the wall marks and the density rates of the
+    /// particles `range` (the first two empty if not kept).
+    #[inline]
+    pub(crate) fn diffusion_mut(
+        &mut self,
+        range: Range<usize>,
+    ) -> (&mut [Real], &mut [bool], &mut [Real]) {
+        let local = range.start - self.offset..range.end - self.offset;
+        (
+            range_or_empty(self.diffusion, local.clone()),
+            range_or_empty(self.walled, local.clone()),
             &mut self.density_rate[local],
         )
     }
@@ -155,18 +235,15 @@ pub(crate) fn sweep_slabs<const D: usize, T: SweepParts<D>>(
     parts: &T,
 ) -> [Real; 2] {
     let slabs = grid.slab_count();
-    let RateWindow {
-        acceleration,
-        density_rate,
-        ..
-    } = window;
+    let mut window = window;
     let mut maxima: [Real; 2] = [0.0; 2];
     for parity in 0..2 {
         let units = (slabs + 1 - parity) / 2;
-        let window = RateWindow::new(&mut acceleration[..], &mut density_rate[..]);
-        maxima = combine(maxima, sweep_units(grid, parity, 0..units, window, parts));
+        maxima = combine(
+            maxima,
+            sweep_units(grid, parity, 0..units, window.reborrow(), parts),
+        );
     }
-    let mut window = RateWindow::new(acceleration, density_rate);
     let first = parts.finish(grid.slab_particles(0), &mut window);
     combine(maxima, [first, 0.0])
 }

@@ -161,3 +161,48 @@ fn frames_are_readable_paraview_files() {
         .count();
     assert_eq!(leftovers, 0);
 }
+
+/// The load filter is the moving average its doc describes: its gain on a sinusoid of
+/// frequency f, sampled densely, is sinc(pi f T) for a window T. A wave-scale signal
+/// (f T = 0.05) keeps 99.6 % of its amplitude; one at f = 1 / T vanishes; one at
+/// f T = 0.5 keeps 2 / pi. A filter that lagged, or averaged over a wrong width, fails.
+#[test]
+fn the_load_filter_has_the_gain_of_a_centred_moving_average() {
+    use sphwave::moving_average;
+    let (window, dt) = (0.2, 0.001);
+    let gain = |f_times_window: f64| {
+        let f = f_times_window / window;
+        let series: Vec<(f64, f64)> = (0..20_000)
+            .map(|k| {
+                let t = k as f64 * dt;
+                (t, (2.0 * std::f64::consts::PI * f * t).sin())
+            })
+            .collect();
+        let smooth = moving_average(&series, window);
+        // Away from the ends: the filtered amplitude (the raw one is 1).
+        let inner = &smooth[1000..19_000];
+        inner.iter().map(|p| p.1.abs()).fold(0.0, f64::max)
+    };
+    let sinc = |x: f64| x.sin() / x;
+    let pi = std::f64::consts::PI;
+    // Dense samples: 201 per window, so the discrete average is within 0.5 % of sinc.
+    assert!(
+        (gain(0.05) - sinc(pi * 0.05)).abs() < 5e-3,
+        "{}",
+        gain(0.05)
+    );
+    assert!((gain(0.5) - 2.0 / pi).abs() < 5e-3, "{}", gain(0.5));
+    assert!(gain(1.0) < 5e-3, "{}", gain(1.0));
+    // Zero phase: the filtered slow signal peaks where the raw one does.
+    let series: Vec<(f64, f64)> = (0..2001)
+        .map(|k| {
+            let t = k as f64 * dt;
+            (t, (-((t - 1.0) / 0.3).powi(2)).exp())
+        })
+        .collect();
+    let smooth = moving_average(&series, window);
+    let peak = smooth.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap().0;
+    assert!((peak - 1.0).abs() <= dt, "peak at {peak} s");
+    // No window: the series unchanged.
+    assert_eq!(moving_average(&series, 0.0), series);
+}

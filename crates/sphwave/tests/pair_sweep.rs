@@ -7,13 +7,17 @@ mod common;
 use sphwave::SimulationBuilder;
 use sphwave_core::{ParticleKind, Real, Vector};
 use sphwave_fluid::{
-    DensityDiffusion, PairState, Viscosity, convective_rate, density_rate, pressure_acceleration,
+    ContinuityForm, DensityDiffusion, DiffusionScope, Formulation, PairState, PressureForm,
+    Viscosity, convective_rate, density_rate, pressure_acceleration,
 };
 use sphwave_integrators::Rates;
 use sphwave_kernels::Kernel;
 
 /// Acceleration and density rate of every particle, by the definition (paper eq. 3-5,
-/// 7-8; DBC walls see the fluid only, diffusion acts between fluid particles only).
+/// 7-8, in the forms of `formulation`; DBC walls see the fluid only, diffusion acts
+/// between fluid particles only, and with [`DiffusionScope::AwayFromWalls`] not at all on
+/// a fluid particle with a boundary particle within its support).
+#[allow(clippy::too_many_arguments)]
 fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
     p: &sphwave_core::Particles<2>,
     kernel: &K,
@@ -21,6 +25,7 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
     diffusion: &Df,
     gravity: Vector<2>,
     p_over_rho2: &[Real],
+    formulation: Formulation,
 ) -> (Vec<Vector<2>>, Vec<Real>, Rates) {
     let h = kernel.smoothing_length();
     let support = kernel.support_radius();
@@ -33,6 +38,10 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
     };
     for i in 0..n {
         let fluid_i = p.kind[i] == ParticleKind::Fluid;
+        let walled = (0..n).any(|j| {
+            p.kind[j] != ParticleKind::Fluid && (p.position[i] - p.position[j]).norm() < support
+        });
+        let mut diffusion_i = 0.0;
         for j in 0..n {
             let fluid_j = p.kind[j] == ParticleKind::Fluid;
             let r = p.position[i] - p.position[j];
@@ -48,13 +57,30 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
                 p.density[j],
                 h,
             );
-            acc[i] += pressure_acceleration(&pair, p_over_rho2[i], p_over_rho2[j])
-                + viscosity.acceleration(&pair);
-            drho[i] += density_rate(&pair);
+            let pressure = match formulation.pressure {
+                PressureForm::OverDensitySquared => {
+                    pressure_acceleration(&pair, p_over_rho2[i], p_over_rho2[j])
+                }
+                PressureForm::OverDensityProduct => {
+                    pair.grad()
+                        * (-p.mass[j] * (p.pressure[i] + p.pressure[j])
+                            / (p.density[i] * p.density[j]))
+                }
+            };
+            acc[i] += pressure + viscosity.acceleration(&pair);
+            drho[i] += match formulation.continuity {
+                ContinuityForm::Mass => density_rate(&pair),
+                ContinuityForm::Volume => {
+                    p.density[i] * p.mass[j] / p.density[j] * pair.v.dot(&pair.grad())
+                }
+            };
             if fluid_i && fluid_j {
-                drho[i] += diffusion.density_rate(&pair, r.y);
+                diffusion_i += diffusion.density_rate(&pair, r.y);
             }
             rates.max_convective = rates.max_convective.max(convective_rate(&pair, h));
+        }
+        if !(walled && formulation.diffusion_scope == DiffusionScope::AwayFromWalls) {
+            drho[i] += diffusion_i;
         }
         if fluid_i {
             rates.max_acceleration = rates.max_acceleration.max(acc[i].norm());
@@ -65,8 +91,19 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
 }
 
 #[test]
-fn the_pair_sweep_equals_the_sum_over_all_neighbours() {
-    let (particles, parameters, lo, hi) = common::dam_break(0.01, 0.2, 0.3, 0.6);
+fn the_pair_sweep_equals_the_sum_over_all_neighbours_in_every_formulation() {
+    for formulation in [
+        Formulation::default(),
+        Formulation::paper(),
+        Formulation::dualsphysics(),
+    ] {
+        sweep_against_definition(formulation);
+    }
+}
+
+fn sweep_against_definition(formulation: Formulation) {
+    let (particles, mut parameters, lo, hi) = common::dam_break(0.01, 0.2, 0.3, 0.6);
+    parameters.formulation = formulation;
     let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
         .build()
         .unwrap();
@@ -89,6 +126,7 @@ fn the_pair_sweep_equals_the_sum_over_all_neighbours() {
         forces.diffusion(),
         forces.gravity(),
         &p_over_rho2,
+        formulation,
     );
     // The time step from the sweep's maxima against the one from the definition's.
     let (dt_reference, _) = sim.time_step_control().dt(&rates);
@@ -113,7 +151,7 @@ fn the_pair_sweep_equals_the_sum_over_all_neighbours() {
         let dd = (state.density_rate[i] - drho[i]).abs();
         assert!(
             da <= 1e-10 * acc_scale && dd <= 1e-10 * drho_scale,
-            "particle {i} ({:?}): acceleration {:?} against {:?}, density rate {} against {}",
+            "{formulation}: particle {i} ({:?}): acceleration {:?} against {:?}, density rate {} against {}",
             p.kind[i],
             state.acceleration[i],
             acc[i],

@@ -3,6 +3,7 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
+use sphwave_cli::cases::DiffusionChoice;
 use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions};
 use sphwave_cli::signals::stop_on_signals;
 use sphwave_examples::solitary_box::{
@@ -36,6 +37,21 @@ struct Args {
     /// The paper's full set: dp = 0.01 m, 100 m flume, all seven H/d, 15 s settling, 55 s.
     #[arg(long, help_heading = "Case")]
     paper: bool,
+    /// The discrete forms of the equations: "sphwave" (default), "dualsphysics" or
+    /// "paper" (sphwave::fluid::Formulation).
+    #[arg(long, default_value = "sphwave", help_heading = "Physics")]
+    formulation: sphwave::fluid::Formulation,
+    /// The density diffusion: "molteni-colagrossi", "fourtakas" or "none" (default: the
+    /// main job's, chosen from docs/validation.md).
+    #[arg(long, help_heading = "Physics")]
+    diffusion: Option<DiffusionChoice>,
+    /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default: the main job's).
+    #[arg(long, help_heading = "Physics")]
+    coefh: Option<f64>,
+    /// Move every fluid particle's initial position by up to this fraction of dp (a
+    /// fixed pseudo-random pattern), to measure the results' sensitivity to round-off.
+    #[arg(long, default_value_t = 0.0, help_heading = "Case")]
+    perturb: f64,
     /// ParaView frame interval (s).
     #[arg(long, default_value_t = 0.5, help_heading = "Output")]
     frame_interval: f64,
@@ -88,6 +104,14 @@ fn main() -> Result<()> {
                 ..BoxCase::default()
             }
         };
+        case.formulation = args.formulation;
+        case.perturbation = args.perturb;
+        if let Some(d) = args.diffusion {
+            case.diffusion = d;
+        }
+        if let Some(c) = args.coefh {
+            case.coefh = c;
+        }
         case.t_end = match args.t_end {
             Some(t) if !args.paper => t,
             _ if args.paper => case.t_end,
@@ -105,6 +129,15 @@ fn main() -> Result<()> {
             case.end_x,
             case.settle,
             case.t_end
+        );
+        println!(
+            "  model: Wendland C2 with h = {:.3} dp (coefh {}), c0 = {} sqrt(g d0), alpha {}, diffusion {:?} delta 0.1, formulation {}",
+            case.coefh * 2.0_f64.sqrt(),
+            case.coefh,
+            case.coefsound,
+            case.alpha,
+            case.diffusion,
+            case.formulation
         );
         println!(
             "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores){}",
@@ -155,6 +188,15 @@ fn main() -> Result<()> {
             result.max_speed,
             drawn
         );
+        if let Some((_, up)) = result.peaks.first() {
+            println!(
+                "  crest at 35 m {:.0} % of H; load ranges after a {:.2} s moving average (raw: Delta C_x {:.4}, Delta C_z {:.4}); resolution and convergence: docs/solitary-box.md",
+                100.0 * up / case.wave_height(),
+                result.filter_window,
+                result.delta_cx_raw,
+                result.delta_cz_raw
+            );
+        }
         results.push(result);
         write_summary(&args.out.join("summary.csv"), &results)?;
         write_figures(&args.out, &results)?;

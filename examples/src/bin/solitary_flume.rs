@@ -19,6 +19,9 @@ struct Args {
     /// Particle spacing over depth, dp/d0 (the paper's: 0.014).
     #[arg(long, default_value_t = 0.05, help_heading = "Case")]
     dp_ratio: f64,
+    /// Still depth d0 (m; the paper's 0.143).
+    #[arg(long, default_value_t = 0.143, help_heading = "Case")]
+    depth: f64,
     /// Flume length (m); 5 m keeps the reflection away from the gauge for 4 s.
     #[arg(long, default_value_t = 5.0, help_heading = "Case")]
     length: f64,
@@ -38,8 +41,16 @@ struct Args {
     #[arg(long, default_value_t = 0.1, help_heading = "Physics")]
     delta: f64,
     /// DualSPHysics's coefh (h = coefh sqrt(2) dp).
-    #[arg(long, default_value_t = 1.0, help_heading = "Physics")]
+    #[arg(long, default_value_t = sphwave_examples::solitary_box::DEFAULT_COEFH, help_heading = "Physics")]
     coefh: f64,
+    /// The discrete forms of the equations: "sphwave" (default), "dualsphysics" or
+    /// "paper" (see sphwave_fluid::Formulation).
+    #[arg(long, default_value = "sphwave", help_heading = "Physics")]
+    formulation: sphwave::fluid::Formulation,
+    /// The density diffusion: "fourtakas" (default), "molteni-colagrossi" (the paper's)
+    /// or "none".
+    #[arg(long, default_value = "fourtakas", help_heading = "Physics")]
+    diffusion: sphwave_cli::cases::DiffusionChoice,
     /// Output folder.
     #[arg(long, default_value = "out/case-a", help_heading = "Run")]
     out: PathBuf,
@@ -65,6 +76,9 @@ fn main() -> Result<()> {
         for &ratio in &args.ratios {
             let case = FlumeCase {
                 ratio,
+                depth: args.depth,
+                // The paper's 0.25 m over 0.143 m, and as high relative to any other depth.
+                wall_height: (args.depth * 1.75).max(0.25),
                 dp_ratio: args.dp_ratio,
                 length: args.length,
                 t_end: args.t_end,
@@ -73,6 +87,8 @@ fn main() -> Result<()> {
                 coefh: args.coefh,
                 alpha: args.alpha,
                 delta: args.delta,
+                formulation: args.formulation,
+                diffusion: args.diffusion,
                 ..FlumeCase::default()
             };
             println!(

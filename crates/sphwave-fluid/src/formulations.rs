@@ -1,0 +1,170 @@
+//! The discrete forms of the conservation laws and where the density diffusion acts:
+//! the choices in which SPH codes that share a nominal model differ.
+//!
+//! sphwave's default ([`Formulation::default`]) writes the paper's eq. 3 and 4 as printed
+//! and switches the density diffusion off next to walls; [`Formulation::dualsphysics`]
+//! is what DualSPHysics 5.4 does with dynamic boundary particles, so that a DualSPHysics
+//! run can be reproduced and compared. docs/validation.md ("Formulation") gives the
+//! measurements the default was chosen from.
+
+use std::fmt;
+use std::str::FromStr;
+
+/// The pressure term of the momentum equation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum PressureForm {
+    /// -sum_j m_j (P_i / rho_i^2 + P_j / rho_j^2) grad_i W_ij: Lin et al. (2022), eq. 4
+    /// (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, eq. 3.4).
+    #[default]
+    OverDensitySquared,
+    /// -sum_j m_j (P_i + P_j) / (rho_i rho_j) grad_i W_ij: the form of DualSPHysics
+    /// (Domínguez et al. 2022, "DualSPHysics: from fluid dynamics to multiphysics
+    /// problems", Comp. Part. Mech. 9:867-895, its momentum equation; and its 5.4 source).
+    OverDensityProduct,
+}
+
+/// The continuity equation's pair sum.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum ContinuityForm {
+    /// drho_i/dt = sum_j m_j v_ij . grad_i W_ij: Lin et al. (2022), eq. 3.
+    #[default]
+    Mass,
+    /// drho_i/dt = rho_i sum_j (m_j / rho_j) v_ij . grad_i W_ij: DualSPHysics
+    /// (Domínguez et al. 2022, its continuity equation; and its 5.4 source).
+    Volume,
+}
+
+/// Which fluid particles the density diffusion term acts on.
+///
+/// With dynamic boundary particles the diffusion sums over fluid neighbours only, so at
+/// a fluid particle within reach of a wall its kernel is cut by the wall. The term is a
+/// Laplacian only over a full kernel: cut, its first-order part no longer cancels, and
+/// it adds (delta h c0) grad(rho) . n times a moment of the cut kernel, a spurious
+/// source that is largest where the density gradient meets the wall: at a moving
+/// piston, whose pressure pulse it bleeds away (Antuono et al. 2010, Comput. Phys.
+/// Commun. 181, sec. 3, on the same defect at a free surface).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum DiffusionScope {
+    /// Off for every fluid particle with a boundary particle within its support; on
+    /// between the other fluid particles. DualSPHysics 5.4's Molteni and Fourtakas
+    /// variants with DBC do this.
+    #[default]
+    AwayFromWalls,
+    /// Between every two fluid particles, walls or not (DualSPHysics's "Fourtakas
+    /// full").
+    FluidPairs,
+}
+
+/// The three choices together.
+///
+/// ```
+/// use sphwave_fluid::{DiffusionScope, Formulation, PressureForm};
+/// let ours = Formulation::default();
+/// assert_eq!(ours.pressure, PressureForm::OverDensitySquared);
+/// assert_eq!(ours.diffusion_scope, DiffusionScope::AwayFromWalls);
+/// let theirs: Formulation = "dualsphysics".parse().unwrap();
+/// assert_eq!(theirs, Formulation::dualsphysics());
+/// assert_eq!(theirs.pressure, PressureForm::OverDensityProduct);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Formulation {
+    /// The momentum equation's pressure term.
+    pub pressure: PressureForm,
+    /// The continuity equation's sum.
+    pub continuity: ContinuityForm,
+    /// Where the density diffusion acts.
+    pub diffusion_scope: DiffusionScope,
+}
+
+impl Formulation {
+    /// DualSPHysics 5.4 with dynamic boundary particles: (P_i + P_j) / (rho_i rho_j),
+    /// rho_i sum_j V_j v_ij . grad W_ij, and no diffusion next to walls.
+    pub const fn dualsphysics() -> Self {
+        Self {
+            pressure: PressureForm::OverDensityProduct,
+            continuity: ContinuityForm::Volume,
+            diffusion_scope: DiffusionScope::AwayFromWalls,
+        }
+    }
+
+    /// The paper's eq. 3-5 as printed, the diffusion between every two fluid particles
+    /// (sphwave's formulation before the measurements in docs/validation.md).
+    pub const fn paper() -> Self {
+        Self {
+            pressure: PressureForm::OverDensitySquared,
+            continuity: ContinuityForm::Mass,
+            diffusion_scope: DiffusionScope::FluidPairs,
+        }
+    }
+
+    /// The preset's name, as [`FromStr`] reads it, if this is one of the presets.
+    pub fn preset_name(&self) -> Option<&'static str> {
+        [
+            ("sphwave", Self::default()),
+            ("dualsphysics", Self::dualsphysics()),
+            ("paper", Self::paper()),
+        ]
+        .into_iter()
+        .find(|(_, f)| f == self)
+        .map(|(name, _)| name)
+    }
+}
+
+impl fmt::Display for Formulation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let pressure = match self.pressure {
+            PressureForm::OverDensitySquared => "P/rho^2",
+            PressureForm::OverDensityProduct => "(Pi+Pj)/(rhoi rhoj)",
+        };
+        let continuity = match self.continuity {
+            ContinuityForm::Mass => "sum m_j",
+            ContinuityForm::Volume => "rho_i sum V_j",
+        };
+        let scope = match self.diffusion_scope {
+            DiffusionScope::AwayFromWalls => "diffusion off next to walls",
+            DiffusionScope::FluidPairs => "diffusion on every fluid pair",
+        };
+        match self.preset_name() {
+            Some(name) => write!(f, "{name} ({pressure}, {continuity}, {scope})"),
+            None => write!(f, "{pressure}, {continuity}, {scope}"),
+        }
+    }
+}
+
+/// An unknown preset name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown formulation `{0}` (expected \"sphwave\", \"dualsphysics\" or \"paper\")")]
+pub struct UnknownFormulation(pub String);
+
+impl FromStr for Formulation {
+    type Err = UnknownFormulation;
+
+    /// `"sphwave"` (the default), `"dualsphysics"` or `"paper"`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "sphwave" => Ok(Self::default()),
+            "dualsphysics" => Ok(Self::dualsphysics()),
+            "paper" => Ok(Self::paper()),
+            other => Err(UnknownFormulation(other.to_string())),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_reads_back_from_its_name() {
+        for f in [
+            Formulation::default(),
+            Formulation::dualsphysics(),
+            Formulation::paper(),
+        ] {
+            let name = f.preset_name().unwrap();
+            assert_eq!(name.parse::<Formulation>().unwrap(), f);
+            assert!(f.to_string().starts_with(name));
+        }
+        assert!("dsph".parse::<Formulation>().is_err());
+    }
+}

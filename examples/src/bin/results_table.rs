@@ -1,0 +1,244 @@
+//! Markdown tables for the docs, made from the runs' own CSV output, so that no number in
+//! docs/validation.md or docs/solitary-box.md is typed by hand.
+//!
+//! - `results-table crests H DIR...`: for each run folder, the crest of every gauge
+//!   series (`*_gauges.csv`) above the gauge's first reading, over the wave height H (m),
+//!   and the gauge's level drift before the wave, over H: the mean reading from 0.8 s
+//!   to 0.6 s before the elevation first exceeds H / 4, minus the first reading (the
+//!   solitary waves of the flume study rise from 0.3 % to 25 % of H in 0.4 s, so the
+//!   drift is read on still water).
+//! - `results-table box SUMMARY.csv...`: the main job's summary rows (`solitary-box`'s
+//!   `summary.csv`), one table row each.
+//! - `results-table convergence SUMMARY.csv...`: one run per file at H/d = 0.3 and
+//!   different dp, refined by a constant ratio, with Richardson's estimate of the
+//!   converged value of each quantity from the three finest (see `richardson`).
+
+use anyhow::{Context, Result, bail};
+use std::path::{Path, PathBuf};
+
+fn main() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("crests") if args.len() >= 3 => {
+            let h: f64 = args[1].parse().context("H: a wave height in metres")?;
+            crests(h, &args[2..].iter().map(PathBuf::from).collect::<Vec<_>>())
+        }
+        Some("box") if args.len() >= 2 => box_rows(&args[1..]),
+        Some("convergence") if args.len() >= 4 => convergence(&args[1..]),
+        _ => bail!(
+            "usage: results-table crests H DIR... | box SUMMARY.csv... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv..."
+        ),
+    }
+}
+
+/// The gauge table of `crests`.
+fn crests(h: f64, dirs: &[PathBuf]) -> Result<()> {
+    println!("| run | gauge | crest / H | level drift before the wave / H |");
+    println!("| --- | --- | --- | --- |");
+    for dir in dirs {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+            .with_context(|| format!("reading {}", dir.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.to_string_lossy().ends_with("_gauges.csv"))
+            .collect();
+        files.sort();
+        if files.is_empty() {
+            bail!("{}: no *_gauges.csv", dir.display());
+        }
+        for file in files {
+            let (names, rows) = sphwave::read_csv_series(&file)?;
+            for (c, name) in names.iter().enumerate() {
+                let values: Vec<f64> = rows.iter().filter_map(|r| r.1[c]).collect();
+                let Some(&first) = values.first() else {
+                    continue;
+                };
+                let crest = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                let series: Vec<(f64, f64)> = rows
+                    .iter()
+                    .filter_map(|r| r.1[c].map(|v| (r.0, v)))
+                    .collect();
+                let drift =
+                    series
+                        .iter()
+                        .find(|(_, v)| v - first > 0.25 * h)
+                        .map(|&(arrival, _)| {
+                            let still: Vec<f64> = series
+                                .iter()
+                                .filter(|(t, _)| *t >= arrival - 0.8 && *t <= arrival - 0.6)
+                                .map(|(_, v)| v - first)
+                                .collect();
+                            still.iter().sum::<f64>() / still.len().max(1) as f64
+                        });
+                println!(
+                    "| {} | {name} | {:.3} | {} |",
+                    label(dir),
+                    (crest - first) / h,
+                    drift.map_or(String::from("-"), |d| format!("{:+.3}", d / h))
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn label(dir: &Path) -> String {
+    dir.file_name()
+        .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into())
+}
+
+/// The rows of `solitary-box`'s summary.csv files, by column name.
+fn summary_rows(files: &[String]) -> Result<Vec<std::collections::HashMap<String, String>>> {
+    let mut out = Vec::new();
+    for file in files {
+        let text = std::fs::read_to_string(file).with_context(|| format!("reading {file}"))?;
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines
+            .next()
+            .with_context(|| format!("{file}: empty"))?
+            .split(',')
+            .collect();
+        for (k, line) in lines.enumerate() {
+            let fields: Vec<&str> = line.split(',').collect();
+            if fields.len() != header.len() {
+                bail!(
+                    "{file}, line {}: {} fields, the header has {}",
+                    k + 2,
+                    fields.len(),
+                    header.len()
+                );
+            }
+            out.push(
+                header
+                    .iter()
+                    .zip(fields)
+                    .map(|(h, f)| (h.to_string(), f.to_string()))
+                    .collect(),
+            );
+        }
+    }
+    Ok(out)
+}
+
+fn field<'a>(row: &'a std::collections::HashMap<String, String>, name: &str) -> Result<&'a str> {
+    row.get(name)
+        .map(String::as_str)
+        .with_context(|| format!("no column {name} (a summary.csv of an older version?)"))
+}
+
+fn number(row: &std::collections::HashMap<String, String>, name: &str) -> Result<f64> {
+    field(row, name)?
+        .parse()
+        .with_context(|| format!("column {name}: not a number"))
+}
+
+/// The table of `box`.
+fn box_rows(files: &[String]) -> Result<()> {
+    println!(
+        "| H/d | d0/dp | Delta C_x | Delta C_z | raw Delta C_x | raw Delta C_z | peak at 35 m (m) | water at 52.5 m (m) | peak at 60 m (m) | overtopping | largest speed (m/s) | particles | steps | wall time (s) |"
+    );
+    println!(
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    );
+    let rows = summary_rows(files)?;
+    for r in &rows {
+        println!(
+            "| {} | {:.0} | {:.4} | {:.4} | {:.4} | {:.4} | {:+.3} | {:.3} | {:+.3} | {} | {:.2} | {} | {} | {:.0} |",
+            field(r, "H/d")?,
+            1.0 / number(r, "dp_m")?,
+            number(r, "delta_Cx")?,
+            number(r, "delta_Cz")?,
+            number(r, "delta_Cx_raw")?,
+            number(r, "delta_Cz_raw")?,
+            number(r, "peak_x35_m")?,
+            1.0 + number(r, "peak_x52.5_m")?,
+            number(r, "peak_x60_m")?,
+            field(r, "overtopping")?,
+            number(r, "max_speed_m_s")?,
+            field(r, "particles")?,
+            field(r, "steps")?,
+            number(r, "wall_time_s")?,
+        );
+    }
+    let mut configurations: Vec<&str> = rows
+        .iter()
+        .filter_map(|r| field(r, "configuration").ok())
+        .collect();
+    configurations.dedup();
+    for c in configurations {
+        println!("\nModel: {c}.");
+    }
+    Ok(())
+}
+
+/// Richardson's extrapolation from three values on grids refined by the ratio `r`
+/// (coarse to fine `f1`, `f2`, `f3`): the observed order p = ln((f1 - f2) / (f2 - f3)) /
+/// ln r and the converged estimate f3 + (f3 - f2) / (r^p - 1) (Roache 1998, Verification
+/// and Validation in Computational Science and Engineering, sec. 5.4). `None` where the
+/// differences change sign (no monotone convergence: no estimate).
+fn richardson(f1: f64, f2: f64, f3: f64, r: f64) -> Option<(f64, f64)> {
+    let (d12, d23) = (f1 - f2, f2 - f3);
+    if d12 == 0.0 || d23 == 0.0 || (d12 > 0.0) != (d23 > 0.0) {
+        return None;
+    }
+    let p = (d12 / d23).ln() / r.ln();
+    Some((f3 + (f3 - f2) / (r.powf(p) - 1.0), p))
+}
+
+/// The table of `convergence`.
+fn convergence(files: &[String]) -> Result<()> {
+    let mut rows = summary_rows(files)?;
+    rows.sort_by(|a, b| {
+        let dp = |r: &std::collections::HashMap<String, String>| number(r, "dp_m").unwrap_or(0.0);
+        dp(b).total_cmp(&dp(a))
+    });
+    let quantities = [
+        ("Delta C_x", "delta_Cx"),
+        ("Delta C_z", "delta_Cz"),
+        ("peak at 35 m (m)", "peak_x35_m"),
+        ("water at 52.5 m above d0 (m)", "peak_x52.5_m"),
+    ];
+    let dps: Vec<f64> = rows
+        .iter()
+        .map(|r| number(r, "dp_m"))
+        .collect::<Result<_>>()?;
+    print!("| quantity |");
+    for dp in &dps {
+        print!(" d0/dp = {:.0} |", 1.0 / dp);
+    }
+    println!(" converged (Richardson) | observed order | finest from converged |");
+    println!("|{}", " --- |".repeat(dps.len() + 4));
+    let n = rows.len();
+    let r = dps[n - 2] / dps[n - 1];
+    for (title, column) in quantities {
+        let values: Vec<f64> = rows
+            .iter()
+            .map(|row| number(row, column))
+            .collect::<Result<_>>()?;
+        print!("| {title} |");
+        for v in &values {
+            print!(" {v:.4} |");
+        }
+        match richardson(values[n - 3], values[n - 2], values[n - 1], r) {
+            Some((converged, p)) => println!(
+                " {converged:.4} | {p:.2} | {:+.1} % |",
+                100.0 * (values[n - 1] / converged - 1.0)
+            ),
+            None => println!(" (not monotone) | - | - |"),
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::richardson;
+
+    #[test]
+    fn richardson_recovers_a_second_order_limit() {
+        // f(dp) = 2 + 3 dp^2 on dp = 0.4, 0.2, 0.1.
+        let f = |dp: f64| 2.0 + 3.0 * dp * dp;
+        let (limit, p) = richardson(f(0.4), f(0.2), f(0.1), 2.0).unwrap();
+        assert!((limit - 2.0).abs() < 1e-12 && (p - 2.0).abs() < 1e-12);
+        assert!(richardson(1.0, 2.0, 1.5, 2.0).is_none());
+    }
+}
