@@ -8,9 +8,20 @@ use sphwave_examples::solitary_box::{BoxCase, BoxResult};
 
 /// A short flume (paddle at 30 m, far wall at 65 m) at d0/dp = 10, run until the crest
 /// has passed the box.
+///
+/// In the paper's model (its eq. 3-5 as printed, Molteni-Colagrossi diffusion on every
+/// fluid pair, h = 1.41 dp), not the main job's defaults: at d0/dp = 10 the freeboard
+/// is two particles and the water that overtops the box one particle deep, and whether
+/// the gauge on the box's top sees that layer depends on the model (with the defaults
+/// it reads the box's bottom, measured 2026-12-16; issue 13 found the same margin with
+/// the flume's length). The default model's overtopping is the main job's, at
+/// d0/dp = 20 (0.156 m of water on the box's top; docs/solitary-box.md).
 fn short_case(ratio: Real) -> BoxCase {
     let mut case = BoxCase {
         ratio,
+        coefh: 1.0,
+        diffusion: sphwave_cli::cases::DiffusionChoice::MolteniColagrossi,
+        formulation: sphwave::fluid::Formulation::paper(),
         dp: 0.1,
         paddle_x: 30.0,
         end_x: 65.0,

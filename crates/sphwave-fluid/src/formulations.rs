@@ -48,6 +48,12 @@ pub enum DiffusionScope {
     /// Off for every fluid particle with a boundary particle within its support; on
     /// between the other fluid particles. DualSPHysics 5.4's Molteni and Fourtakas
     /// variants with DBC do this.
+    ///
+    /// Pair it with the Fourtakas et al. (2019) term. With Molteni & Colagrossi's, the
+    /// cut kernel at the free surface (which at hydrostatic rest raises the top layer's
+    /// density) is no longer balanced by the cut kernel at the bed, and the still water
+    /// level creeps up (by 2 % of a wave's height in a second in the study of
+    /// docs/validation.md).
     #[default]
     AwayFromWalls,
     /// Between every two fluid particles, walls or not (DualSPHysics's "Fourtakas

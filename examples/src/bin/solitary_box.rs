@@ -4,8 +4,8 @@
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use sphwave_cli::cases::DiffusionChoice;
-use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions};
-use sphwave_cli::signals::stop_on_signals;
+use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions, checkpoint_path};
+use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use sphwave_examples::solitary_box::{
     BoxCase, BoxResult, PAPER_RATIOS, write_figures, write_pictures, write_summary,
 };
@@ -64,13 +64,23 @@ struct Args {
     /// Number of threads (0: all cores).
     #[arg(long, default_value_t = 0, help_heading = "Run")]
     threads: usize,
+    /// Go on from the checkpoints in the output folder (a long run split across
+    /// sittings; a finished height restores at its end and is summarised again).
+    #[arg(long, help_heading = "Checkpoints")]
+    resume: bool,
+    #[command(flatten)]
+    checkpoints: CheckpointArgs,
 }
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    if args.out.exists() && std::fs::read_dir(&args.out)?.next().is_some() && !args.force {
+    if args.out.exists()
+        && std::fs::read_dir(&args.out)?.next().is_some()
+        && !args.force
+        && !args.resume
+    {
         bail!(
-            "the output folder {} already holds files; pass --force to write over them, or --out to choose another",
+            "the output folder {} already holds files; pass --force to write over them, --resume to go on from its checkpoints, or --out to choose another",
             args.out.display()
         );
     }
@@ -85,10 +95,6 @@ fn main() -> Result<()> {
         args.ratios.clone()
     };
     let interrupt = stop_on_signals()?;
-    let options = RunOptions {
-        interrupt: Some(interrupt),
-        ..RunOptions::default()
-    };
     let mut results = Vec::new();
     for &ratio in &ratios {
         let mut case = if args.paper {
@@ -150,6 +156,14 @@ fn main() -> Result<()> {
                 "; finer: --dp 0.025 (4x the particles, 8x the time), the paper's --paper"
             }
         );
+        let options = RunOptions {
+            checkpoint_steps: args.checkpoints.checkpoint_steps,
+            checkpoint_seconds: args.checkpoints.checkpoint_seconds,
+            stop_after_steps: args.checkpoints.stop_after_steps,
+            resume: args.resume && checkpoint_path(&args.out, &built).exists(),
+            interrupt: Some(interrupt.clone()),
+            ..RunOptions::default()
+        };
         let tag = built.name.clone();
         let pictures = case.picture_times();
         let out = args.out.clone();
@@ -170,6 +184,13 @@ fn main() -> Result<()> {
             pool.install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
         bar.finish();
         let summary = summary.with_context(|| format!("running H/d = {ratio}"))?;
+        if !summary.complete {
+            println!(
+                "  stopped after {} steps with a checkpoint; go on with --resume",
+                summary.steps
+            );
+            continue;
+        }
         let result = BoxResult::new(&case, summary);
         println!(
             "  {} steps in {:.0} s ({:.2e} particle-steps/s): Delta C_x = {:.4}, Delta C_z = {:.4}, peaks {}, overtopping {}, max speed {:.2} m/s, {} pictures",
