@@ -13,13 +13,15 @@
 //! t = start + t_paper - paddle_x / c, c = sqrt(g (d + H)).
 
 use crate::plots::{Curve, ParticlePicture, line_chart, particle_picture};
-use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::boundaries::{BodyShape, BoundaryShape, Lattice, TankFaces, set_hydrostatic_density};
 use sphwave::core::{BodyId, ParticleKind, Real, Result, Vector2};
 use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{LoadProbe, Parameters, SmoothingLength, SoundSpeed};
 use sphwave_cli::RunSummary;
-use sphwave_cli::cases::{Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec};
+use sphwave_cli::cases::{
+    BoundaryChoice, Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec,
+};
 use sphwave_cli::runs::Frame;
 use sphwave_cli::scenarios::{FIRST_BODY, FLUID, PADDLE, WALLS};
 use std::path::Path;
@@ -66,6 +68,8 @@ pub struct BoxCase {
     pub diffusion: DiffusionChoice,
     /// The discrete forms of the equations and the diffusion's scope.
     pub formulation: Formulation,
+    /// The boundary model (DBC or mDBC; the walls, paddle and box all follow it).
+    pub boundary: BoundaryChoice,
     /// Wall and paddle layers.
     pub layers: usize,
     /// Every fluid particle's initial position is moved by up to this fraction of dp
@@ -96,6 +100,7 @@ impl Default for BoxCase {
             coefh: DEFAULT_COEFH,
             diffusion: DEFAULT_DIFFUSION,
             formulation: Formulation::default(),
+            boundary: DEFAULT_BOUNDARY,
             layers: 2,
             perturbation: 0.0,
             sample_interval: 0.02,
@@ -110,6 +115,9 @@ pub const DEFAULT_COEFH: Real = sphwave_cli::scenarios::DEFAULT_COEFH;
 
 /// The main job's density diffusion, chosen from the same study.
 pub const DEFAULT_DIFFUSION: DiffusionChoice = DiffusionChoice::Fourtakas;
+
+/// The main job's boundary model.
+pub const DEFAULT_BOUNDARY: BoundaryChoice = BoundaryChoice::Dbc;
 
 /// The gauges: upstream, at the box centre, downstream (m).
 pub const GAUGES: [(&str, Real); 3] = [("x35", 35.0), ("x52.5", 52.5), ("x60", 60.0)];
@@ -151,15 +159,17 @@ impl BoxCase {
         Ok(self.settle + 0.5 * law.duration() + (60.0 - self.paddle_x) / self.celerity() + 4.0)
     }
 
-    /// The model in one line (no commas, for CSV): h, c0, alpha, diffusion, formulation.
+    /// The model in one line (no commas, for CSV): h, c0, alpha, diffusion, formulation,
+    /// boundary model.
     pub fn configuration(&self) -> String {
         format!(
-            "h = {:.3} dp; c0 = {} sqrt(g d0); alpha {}; {:?} delta 0.1; {}",
+            "h = {:.3} dp; c0 = {} sqrt(g d0); alpha {}; {:?} delta 0.1; {}; {}",
             self.coefh * 2.0_f64.sqrt(),
             self.coefsound,
             self.alpha,
             self.diffusion,
-            self.formulation
+            self.formulation,
+            self.boundary
         )
         .replace(',', ";")
     }
@@ -266,8 +276,10 @@ impl BoxCase {
             domain: self.domain(),
             physics: Physics {
                 diffusion: self.diffusion,
+                boundary: self.boundary,
                 ..Physics::default()
             },
+            shapes: self.shapes(),
             pistons: vec![PistonSpec {
                 body: PADDLE,
                 law: WaveLaw::Rayleigh(self.law()?),
@@ -296,6 +308,38 @@ impl BoxCase {
                 ranges_from: self.settle,
             },
         })
+    }
+}
+
+impl BoxCase {
+    /// The shapes of the walls (the tank's inside, from behind the paddle to the far
+    /// wall), the paddle (its face) and the box, which give their particles their mDBC
+    /// ghost nodes.
+    pub fn shapes(&self) -> Vec<BodyShape<2>> {
+        let thickness = self.layers as Real * self.dp;
+        vec![
+            BodyShape {
+                body: WALLS,
+                shape: BoundaryShape::Container {
+                    min: Vector2::new(self.paddle_x - thickness, 0.0),
+                    max: Vector2::new(self.end_x, self.height),
+                },
+            },
+            BodyShape {
+                body: PADDLE,
+                shape: BoundaryShape::HalfSpace {
+                    point: Vector2::new(self.paddle_x, 0.0),
+                    normal: Vector2::new(1.0, 0.0),
+                },
+            },
+            BodyShape {
+                body: BOX,
+                shape: BoundaryShape::Solid {
+                    min: self.box_min,
+                    max: self.box_max,
+                },
+            },
+        ]
     }
 }
 

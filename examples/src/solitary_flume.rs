@@ -13,14 +13,16 @@
 //! height changes nothing else.
 
 use crate::plots::{Curve, line_chart};
-use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::boundaries::{BodyShape, BoundaryShape, Lattice, TankFaces, set_hydrostatic_density};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Result, Vector2};
 use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::wavemakers::theory::{crest_time, law_elevation};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{Parameters, SmoothingLength, SoundSpeed};
 use sphwave_cli::CliError;
-use sphwave_cli::cases::{Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec};
+use sphwave_cli::cases::{
+    BoundaryChoice, Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec,
+};
 use sphwave_cli::runs::{NoHook, Progress, Quiet, RunOptions};
 use std::path::Path;
 
@@ -62,6 +64,8 @@ pub struct FlumeCase {
     /// The density diffusion model (the paper's: Molteni & Colagrossi; the default:
     /// Fourtakas et al. 2019, from the study in docs/validation.md).
     pub diffusion: DiffusionChoice,
+    /// The boundary model (DBC or mDBC).
+    pub boundary: BoundaryChoice,
 }
 
 impl Default for FlumeCase {
@@ -82,6 +86,7 @@ impl Default for FlumeCase {
             wall_layers: 2,
             formulation: Formulation::default(),
             diffusion: crate::solitary_box::DEFAULT_DIFFUSION,
+            boundary: crate::solitary_box::DEFAULT_BOUNDARY,
         }
     }
 }
@@ -214,6 +219,27 @@ impl FlumeCase {
         ))
     }
 
+    /// The walls' and the paddle's shapes (their mDBC ghost nodes).
+    pub fn shapes(&self) -> Vec<BodyShape<2>> {
+        let thickness = self.wall_layers as Real * self.dp();
+        vec![
+            BodyShape {
+                body: BodyId(1),
+                shape: BoundaryShape::Container {
+                    min: Vector2::new(-thickness, 0.0),
+                    max: Vector2::new(self.length, self.wall_height),
+                },
+            },
+            BodyShape {
+                body: PADDLE,
+                shape: BoundaryShape::HalfSpace {
+                    point: Vector2::zeros(),
+                    normal: Vector2::new(1.0, 0.0),
+                },
+            },
+        ]
+    }
+
     /// The gauges' names: at `gauge_x`, and 1 m upstream (for the celerity).
     pub fn gauge_names(&self) -> [String; 2] {
         [
@@ -244,8 +270,10 @@ impl FlumeCase {
             domain: (lo, hi),
             physics: Physics {
                 diffusion: self.diffusion,
+                boundary: self.boundary,
                 ..Physics::default()
             },
+            shapes: self.shapes(),
             pistons: vec![PistonSpec {
                 body: PADDLE,
                 law: WaveLaw::Rayleigh(self.law()?),

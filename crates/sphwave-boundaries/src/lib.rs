@@ -1,5 +1,6 @@
-//! Boundaries for sphwave: dynamic boundary particles (DBC), their prescribed motions,
-//! and helpers that place fluid and wall particles on the dp lattice.
+//! Boundaries for sphwave: dynamic boundary particles (DBC), the ghost nodes and
+//! corrected interpolation of modified dynamic boundary particles (mDBC), prescribed
+//! motions, and helpers that place fluid and wall particles on the dp lattice.
 //!
 //! Dynamic boundary particles (Crespo, Gómez-Gesteira & Dalrymple 2007, CMC 5(3)) are
 //! wall particles that obey the same continuity equation and equation of state as the
@@ -7,6 +8,12 @@
 //! is pushed back by their pressure; they feel no force themselves, and keep fixed
 //! positions or follow a prescribed [`Motion`]. Their density is never allowed below
 //! rho0 ([`dbc_density_floor`]), as in DualSPHysics.
+//!
+//! Modified dynamic boundary particles (English et al. 2022, Comp. Part. Mech. 9:1-15)
+//! take their density instead from a ghost node mirrored into the fluid
+//! ([`GhostNodes`], from each body's [`BoundaryShape`]), interpolated with a first-order
+//! correction ([`GhostInterpolation`]) and extrapolated back to the particle, so that
+//! the wall's pressure is the fluid's own, hydrostatic in still water, and no gap opens.
 //!
 //! ```
 //! use sphwave_boundaries::{Lattice, TankFaces};
@@ -28,9 +35,15 @@
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod ghost_interpolations;
+mod ghost_nodes;
 mod lattices;
 mod motions;
 
+pub use ghost_interpolations::{
+    CORRECTION_DETERMINANT_THRESHOLD, GhostEstimate, GhostInterpolation,
+};
+pub use ghost_nodes::{BodyShape, BoundaryShape, GhostNodes};
 pub use lattices::{Lattice, TankFaces, set_hydrostatic_density};
 pub use motions::{ConstantVelocity, Motion, Stationary};
 

@@ -1,6 +1,7 @@
 //! A case: everything a run needs, whether assembled in Rust or read from a scenario
 //! file, in one plain value that can be compared, checked and run.
 
+use sphwave::boundaries::BodyShape;
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
 use sphwave::wavemakers::WaveLaw;
 use sphwave::{LoadProbe, Parameters};
@@ -58,6 +59,67 @@ impl std::str::FromStr for DiffusionChoice {
     }
 }
 
+/// The boundary model (`sphwave::BoundaryModel`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BoundaryChoice {
+    /// Dynamic boundary conditions (`sphwave::Crespo2007Dbc`), the paper's.
+    #[default]
+    Dbc,
+    /// Modified dynamic boundary conditions (`sphwave::English2022Mdbc`): boundary
+    /// densities from ghost nodes mirrored into the fluid, for the bodies with a shape
+    /// (`Case::shapes`).
+    Mdbc,
+}
+
+impl std::str::FromStr for BoundaryChoice {
+    type Err = String;
+
+    /// The names of the scenario files: `"dbc"`, `"mdbc"`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "dbc" => Ok(Self::Dbc),
+            "mdbc" => Ok(Self::Mdbc),
+            other => Err(format!(
+                "unknown boundary `{other}` (expected \"dbc\" or \"mdbc\")"
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for BoundaryChoice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Dbc => "dbc",
+            Self::Mdbc => "mdbc",
+        })
+    }
+}
+
+/// The velocity mDBC particles show the fluid (`sphwave::BoundaryVelocity`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BoundaryVelocityChoice {
+    /// The wall's own velocity.
+    #[default]
+    Wall,
+    /// No slip: 2 v_wall - v_ghost.
+    NoSlip,
+    /// Free slip: the ghost velocity, its normal part relative to the wall mirrored.
+    FreeSlip,
+}
+
+impl BoundaryVelocityChoice {
+    /// The solver's rule.
+    pub fn velocity(self) -> sphwave::BoundaryVelocity {
+        match self {
+            Self::Wall => sphwave::BoundaryVelocity::Wall,
+            Self::NoSlip => sphwave::BoundaryVelocity::NoSlip,
+            Self::FreeSlip => sphwave::BoundaryVelocity::FreeSlip,
+        }
+    }
+}
+
 /// The time integrator (`sphwave::integrators`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -80,6 +142,10 @@ pub struct Physics {
     pub diffusion: DiffusionChoice,
     /// The integrator.
     pub integrator: IntegratorChoice,
+    /// The boundary model.
+    pub boundary: BoundaryChoice,
+    /// The velocity mDBC particles show the fluid (unused with DBC).
+    pub boundary_velocity: BoundaryVelocityChoice,
 }
 
 /// A piston wave maker driving the moving boundary particles of `body`.
@@ -137,6 +203,10 @@ pub struct Case {
     pub domain: (Vector2, Vector2),
     /// The models.
     pub physics: Physics,
+    /// The geometry each boundary body was placed from, which gives its particles their
+    /// mDBC ghost nodes (`sphwave::boundaries::GhostNodes`); a body without one stays
+    /// DBC under mDBC.
+    pub shapes: Vec<BodyShape<2>>,
     /// The wave makers.
     pub pistons: Vec<PistonSpec>,
     /// The free-surface gauges.

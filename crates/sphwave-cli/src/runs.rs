@@ -3,9 +3,11 @@
 //! progress report, and a summary.
 
 use crate::cases::{
-    Case, DiffusionChoice, IntegratorChoice, KernelChoice, ParticleCounts, ViscosityChoice,
+    BoundaryChoice, Case, DiffusionChoice, IntegratorChoice, KernelChoice, ParticleCounts,
+    ViscosityChoice,
 };
 use crate::errors::CliError;
+use sphwave::boundaries::GhostNodes;
 use sphwave::core::ParticleKind;
 use sphwave::core::{Particles, Real, Vector2};
 use sphwave::fluid::{
@@ -18,8 +20,9 @@ use sphwave::integrators::{
 use sphwave::kernels::{CubicSpline, Kernel, WendlandC2};
 use sphwave::wavemakers::Piston;
 use sphwave::{
-    Checkpoint, Decoder, Encoder, FreeSurfaceGauge, FromParameters, GaugeRecorder, LoadRecorder,
-    Observer, RecorderState, ScalarField, SeriesRow, SimulationBuilder, StepReport, VtkFrames,
+    Checkpoint, Decoder, Encoder, English2022Mdbc, FreeSurfaceGauge, FromParameters, GaugeRecorder,
+    LoadRecorder, Observer, RecorderState, ScalarField, SeriesRow, SimulationBuilder, StepReport,
+    VtkFrames,
 };
 use std::path::Path;
 use std::sync::Arc;
@@ -126,6 +129,18 @@ where
         .integrator(AnyIntegrator::from(case.physics.integrator));
     for p in &case.pistons {
         builder = builder.motion(p.body, Box::new(Piston::new(p.law, p.start)));
+    }
+    if case.physics.boundary == BoundaryChoice::Mdbc {
+        let ghosts = GhostNodes::from_shapes(&case.particles, &case.shapes)?;
+        if ghosts.count() == 0 {
+            return Err(sphwave::core::Error::InvalidParameter {
+                name: "boundary",
+                value: case.shapes.len() as Real,
+                reason: "mdbc needs the shape of at least one boundary body (no particle has a ghost node)",
+            });
+        }
+        let velocity = case.physics.boundary_velocity.velocity();
+        builder = builder.boundary_model(English2022Mdbc::new(ghosts, velocity));
     }
     builder.build()
 }
@@ -407,11 +422,12 @@ fn frame_schedule(case: &Case) -> Result<Vec<Real>, CliError> {
 pub fn fingerprint(case: &Case) -> u32 {
     let mut h = crc32fast::Hasher::new();
     let description = format!(
-        "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
+        "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
         case.name,
         case.parameters,
         case.domain,
         case.physics,
+        case.shapes,
         case.pistons,
         case.gauges,
         case.probes,

@@ -8,12 +8,12 @@
 //! lists every field.
 
 use crate::cases::{
-    Case, DiffusionChoice, GaugeSpec, IntegratorChoice, KernelChoice, OutputSpec, Physics,
-    PistonSpec, ViscosityChoice,
+    BoundaryChoice, BoundaryVelocityChoice, Case, DiffusionChoice, GaugeSpec, IntegratorChoice,
+    KernelChoice, OutputSpec, Physics, PistonSpec, ViscosityChoice,
 };
 use crate::errors::CliError;
 use serde::{Deserialize, Serialize};
-use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::boundaries::{BodyShape, BoundaryShape, Lattice, TankFaces, set_hydrostatic_density};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
@@ -147,6 +147,16 @@ pub struct PhysicsSection {
     /// (`sphwave::fluid::Formulation`).
     #[serde(default)]
     pub formulation: FormulationChoice,
+    /// The boundary model: `"dbc"` (default; dynamic boundary particles) or `"mdbc"`
+    /// (modified dynamic boundary particles, English et al. 2022: densities from ghost
+    /// nodes mirrored into the fluid across the tank's faces, the bodies' faces and the
+    /// paddle's face).
+    #[serde(default)]
+    pub boundary: BoundaryChoice,
+    /// The velocity mDBC particles show the fluid: `"wall"` (default, the wall's own),
+    /// `"no-slip"` or `"free-slip"`.
+    #[serde(default)]
+    pub boundary_velocity: BoundaryVelocityChoice,
     /// `"symplectic"` (default) or `"verlet"`.
     #[serde(default)]
     pub integrator: IntegratorChoice,
@@ -785,8 +795,16 @@ impl Scenario {
             }
         }
         let mut particles = fluid;
+        let mut shapes = Vec::new();
         let rho0 = eos.reference_density();
         if let Some(t) = &self.tank {
+            shapes.push(BodyShape {
+                body: WALLS,
+                shape: BoundaryShape::Container {
+                    min: v2(t.min),
+                    max: v2(t.max),
+                },
+            });
             let open = |f: Face| t.open.contains(&f);
             let faces = TankFaces {
                 lower: [!open(Face::Left), !open(Face::Bottom), !open(Face::Bottom)],
@@ -812,6 +830,13 @@ impl Scenario {
             );
             set_hydrostatic_density(&mut paddle, &eos, g, level)?;
             particles.append(&paddle);
+            shapes.push(BodyShape {
+                body: PADDLE,
+                shape: BoundaryShape::HalfSpace {
+                    point: Vector2::new(w.x, bottom),
+                    normal: Vector2::new(1.0, 0.0),
+                },
+            });
             pistons.push(PistonSpec {
                 body: PADDLE,
                 law: self.law(w)?,
@@ -820,13 +845,16 @@ impl Scenario {
             });
         }
         for (k, b) in self.body.iter().enumerate() {
-            let mut body = lattice.solid_box(
-                v2(b.min),
-                v2(b.max),
-                ParticleKind::FixedBoundary,
-                rho0,
-                BodyId(FIRST_BODY + k as u32),
-            );
+            let id = BodyId(FIRST_BODY + k as u32);
+            let mut body =
+                lattice.solid_box(v2(b.min), v2(b.max), ParticleKind::FixedBoundary, rho0, id);
+            shapes.push(BodyShape {
+                body: id,
+                shape: BoundaryShape::Solid {
+                    min: v2(b.min),
+                    max: v2(b.max),
+                },
+            });
             set_hydrostatic_density(&mut body, &eos, g, level)?;
             particles.append(&body);
         }
@@ -869,7 +897,10 @@ impl Scenario {
                 viscosity: self.physics.viscosity,
                 diffusion: self.physics.diffusion,
                 integrator: self.physics.integrator,
+                boundary: self.physics.boundary,
+                boundary_velocity: self.physics.boundary_velocity,
             },
+            shapes,
             pistons,
             gauges,
             probes,

@@ -120,3 +120,36 @@ fn a_scenario_survives_a_round_trip_through_toml() {
     let again = Scenario::parse(&s.to_toml().unwrap(), "again.toml").unwrap();
     assert_eq!(s, again);
 }
+
+/// `boundary = "mdbc"` gives every wall, paddle and box particle a ghost node in the
+/// fluid: the tank's inside, in front of the paddle, outside the box.
+#[test]
+fn an_mdbc_scenario_mirrors_every_boundary_particle_into_the_fluid() {
+    use sphwave_cli::cases::BoundaryChoice;
+    let text = replace("boundary = \"dbc\"", "boundary = \"mdbc\"");
+    let case = build(&text).unwrap();
+    assert_eq!(case.physics.boundary, BoundaryChoice::Mdbc);
+    assert_eq!(case.shapes.len(), 3);
+    let ghosts =
+        sphwave::boundaries::GhostNodes::from_shapes(&case.particles, &case.shapes).unwrap();
+    let p = &case.particles;
+    let boundary = (0..p.len()).filter(|&i| p.kind[i].is_boundary()).count();
+    assert_eq!(ghosts.count(), boundary);
+    for i in (0..p.len()).filter(|&i| p.kind[i].is_boundary()) {
+        let g = p.position[i] + ghosts.offset(p.id[i]).unwrap();
+        // Every ghost node lies in the flume (right of the paddle's face at 20 m, above
+        // the bed, left of the far wall) and outside the box.
+        let in_box = g.x > 50.0 && g.x < 55.0 && g.y > 0.6 && g.y < 1.2;
+        let behind_paddle = p.body[i] == sphwave_cli::scenarios::PADDLE && g.x < 20.0;
+        assert!(
+            g.y > 0.0 && g.x < 80.0 && !in_box && !behind_paddle,
+            "{g:?}"
+        );
+    }
+    let text = replace("boundary = \"dbc\"", "boundary = \"mbdc\"");
+    let err = Scenario::parse(&text, "case.toml").unwrap_err().to_string();
+    assert!(
+        err.contains("mbdc") && err.contains(&format!(":{}:", line_of(&text, "mbdc"))),
+        "{err}"
+    );
+}

@@ -49,6 +49,13 @@ pub enum DiffusionScope {
     /// between the other fluid particles. DualSPHysics 5.4's Molteni and Fourtakas
     /// variants with DBC do this.
     ///
+    /// It concerns DBC walls only, whose density is not the fluid's: with modified
+    /// dynamic boundary particles (`sphwave::English2022Mdbc`), whose density is the
+    /// fluid's own extrapolated, the diffusion acts on every fluid pair. Switched off
+    /// next to mDBC walls it lets an acoustic mode under a fixed box grow without bound
+    /// (measured 2026-12-16: the still box's C_z oscillating by 100 % of its buoyancy
+    /// within 3 s).
+    ///
     /// Pair it with the Fourtakas et al. (2019) term. With Molteni & Colagrossi's, the
     /// cut kernel at the free surface (which at hydrostatic rest raises the top layer's
     /// density) is no longer balanced by the cut kernel at the bed, and the still water

@@ -1,6 +1,7 @@
 //! The weakly compressible SPH right-hand side: the loop that drives the pair terms of
 //! `sphwave-fluid` over the neighbours of every particle.
 
+use crate::boundary_models::{BoundaryInput, BoundaryModel};
 use crate::pair_sweeps::PairSweep;
 use crate::slab_sweeps::{RateWindow, SlabSweep, sweep_slabs};
 use rayon::prelude::*;
@@ -31,7 +32,9 @@ pub(crate) struct BodyMotion<const D: usize> {
 /// For a boundary particle i (DBC, Crespo et al. 2007), over fluid neighbours only: the
 /// same continuity equation (no diffusion), and the force per unit mass of the fluid on
 /// it (pressure and viscosity, no gravity), which is stored for load probes and never
-/// applied.
+/// applied. The [`BoundaryModel`] may instead set the boundary particles' density (and
+/// the velocity they show the fluid) before the sweep: mDBC extrapolates it from a ghost
+/// node in the fluid ([`crate::English2022Mdbc`]).
 ///
 /// Each pair is evaluated once, from its particle of lower sorted index (a half Verlet
 /// list built with the grid), and its terms are added to both particles: m_j G_ij to i
@@ -51,6 +54,9 @@ pub struct WcsphForces<const D: usize, K, E, V, Df> {
     list: NeighbourList,
     pub(crate) motions: Vec<BodyMotion<D>>,
     pub(crate) formulation: Formulation,
+    boundaries: Box<dyn BoundaryModel<D>>,
+    boundary_density: Vec<Real>,
+    shown_velocity: Vec<Vector<D>>,
     p_over_rho2: Vec<Real>,
     volume: Vec<Real>,
     inv_rho: Vec<Real>,
@@ -76,6 +82,7 @@ where
         grid: CellGrid<D>,
         motions: Vec<BodyMotion<D>>,
         formulation: Formulation,
+        boundaries: Box<dyn BoundaryModel<D>>,
     ) -> Self {
         let h = kernel.smoothing_length();
         Self {
@@ -90,6 +97,9 @@ where
             list: NeighbourList::new(),
             motions,
             formulation,
+            boundaries,
+            boundary_density: Vec::new(),
+            shown_velocity: Vec::new(),
             p_over_rho2: Vec::new(),
             volume: Vec::new(),
             inv_rho: Vec::new(),
@@ -129,10 +139,49 @@ where
         self.formulation
     }
 
+    /// The boundary model (DBC or mDBC).
+    pub fn boundary_model(&self) -> &dyn BoundaryModel<D> {
+        self.boundaries.as_ref()
+    }
+
+    /// Lets the boundary model set the boundary particles' densities (in the state) and
+    /// the velocities they show the fluid (in `shown_velocity`), for the current grid.
+    fn set_boundary_values(&mut self, state: &mut State<D>) {
+        if !self.boundaries.sets_densities() {
+            return;
+        }
+        let kernel = self.kernel;
+        let at = move |r: Real| (kernel.value(r), kernel.gradient_factor(r));
+        let particles = &state.particles;
+        let input = BoundaryInput {
+            particles,
+            grid: &self.grid,
+            support: kernel.support_radius(),
+            kernel: &at,
+            rho0: self.eos.reference_density(),
+        };
+        self.boundary_density.clear();
+        self.boundary_density.extend_from_slice(&particles.density);
+        self.shown_velocity.clear();
+        self.shown_velocity.extend_from_slice(&particles.velocity);
+        self.boundaries.set_boundary_values(
+            &input,
+            &mut self.boundary_density,
+            &mut self.shown_velocity,
+        );
+        state
+            .particles
+            .density
+            .copy_from_slice(&self.boundary_density);
+    }
+
     /// Whether the diffusion rates are summed apart, to be dropped at fluid particles
-    /// next to walls ([`DiffusionScope::AwayFromWalls`]).
+    /// next to walls ([`DiffusionScope::AwayFromWalls`]): with DBC walls only; next to
+    /// mDBC walls, whose density is the fluid's own, the diffusion stays on.
     fn diffusion_apart(&self) -> bool {
-        Df::ACTIVE && self.formulation.diffusion_scope == DiffusionScope::AwayFromWalls
+        Df::ACTIVE
+            && self.formulation.diffusion_scope == DiffusionScope::AwayFromWalls
+            && !self.boundaries.sets_densities()
     }
 
     /// The gravity vector (m/s^2).
@@ -213,6 +262,7 @@ where
 {
     fn evaluate(&mut self, state: &mut State<D>) -> Result<Rates> {
         self.update_grid(state)?;
+        self.set_boundary_values(state);
         let n = state.len();
         let eos = self.eos;
         self.p_over_rho2.resize(n, 0.0);
@@ -243,9 +293,14 @@ where
         let particles = &state.particles;
         let kind = &particles.kind[..];
         let (gravity, h, eta2) = (self.gravity, self.h, self.eta2);
+        let velocity = if self.boundaries.sets_velocities() {
+            &self.shown_velocity
+        } else {
+            &particles.velocity
+        };
         let pairs = PairSweep {
             x: &particles.position,
-            v: &particles.velocity,
+            v: velocity,
             rho: &particles.density,
             mass: &particles.mass,
             kind,

@@ -13,6 +13,7 @@
 //! Each is re-exported under its short name ([`core`], [`kernels`], ...).
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod boundary_models;
 mod checkpoints;
 mod fields;
 mod files;
@@ -28,6 +29,9 @@ mod simulation;
 mod slab_sweeps;
 mod vtk;
 
+pub use boundary_models::{
+    BoundaryInput, BoundaryModel, BoundaryVelocity, Crespo2007Dbc, English2022Mdbc,
+};
 pub use checkpoints::{CHECKPOINT_MAGIC, CHECKPOINT_VERSION, Checkpoint, Decoder, Encoder};
 pub use fields::{cross_2d, speeds, vorticity_2d, vorticity_term};
 pub use files::{temporary_path, write_atomic};

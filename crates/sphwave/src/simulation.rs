@@ -2,7 +2,9 @@
 
 use crate::forces::{BodyMotion, WcsphForces};
 use crate::models::{EosFromParameters, FromParameters};
-use crate::{Checkpoint, Derived, NoObserver, Observer, Parameters, StepReport};
+use crate::{
+    BoundaryModel, Checkpoint, Crespo2007Dbc, Derived, NoObserver, Observer, Parameters, StepReport,
+};
 use rayon::prelude::*;
 use sphwave_boundaries::Motion;
 use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
@@ -343,6 +345,7 @@ pub struct SimulationBuilder<
     integrator: I,
     motions: Vec<BodyMotion<D>>,
     fixed_dt: Option<Real>,
+    boundary_model: Box<dyn BoundaryModel<D>>,
     models: PhantomData<(K, E, V, Df)>,
 }
 
@@ -362,6 +365,7 @@ impl<const D: usize> SimulationBuilder<D> {
             integrator: Symplectic,
             motions: Vec::new(),
             fixed_dt: None,
+            boundary_model: Box::new(Crespo2007Dbc),
             models: PhantomData,
         }
     }
@@ -376,6 +380,7 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             integrator: self.integrator,
             motions: self.motions,
             fixed_dt: self.fixed_dt,
+            boundary_model: self.boundary_model,
             models: PhantomData,
         }
     }
@@ -409,6 +414,7 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             integrator,
             motions: self.motions,
             fixed_dt: self.fixed_dt,
+            boundary_model: self.boundary_model,
             models: PhantomData,
         }
     }
@@ -416,6 +422,13 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     /// Prescribes the motion of the moving boundary particles of `body`.
     pub fn motion(mut self, body: BodyId, motion: Box<dyn Motion<D>>) -> Self {
         self.motions.push(BodyMotion { body, motion });
+        self
+    }
+
+    /// Chooses the boundary model: [`Crespo2007Dbc`] (DBC, the default) or
+    /// [`crate::English2022Mdbc`] (mDBC), or one of the user's own.
+    pub fn boundary_model(mut self, model: impl BoundaryModel<D> + 'static) -> Self {
+        self.boundary_model = Box::new(model);
         self
     }
 
@@ -527,6 +540,7 @@ where
             grid,
             self.motions,
             parameters.formulation,
+            self.boundary_model,
         );
         let mut state = State::new(particles);
         forces.prescribe(&mut state, 0.0);

@@ -1,13 +1,26 @@
 //! A piston of moving boundary particles follows its prescribed motion exactly and
-//! pushes the water ahead of it without letting any through.
+//! pushes the water ahead of it without letting any through, with DBC and with mDBC.
 
-use sphwave::{Parameters, SimulationBuilder, SoundSpeed};
-use sphwave_boundaries::{ConstantVelocity, Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::{BoundaryVelocity, English2022Mdbc, Parameters, SimulationBuilder, SoundSpeed};
+use sphwave_boundaries::{
+    BodyShape, BoundaryShape, ConstantVelocity, GhostNodes, Lattice, TankFaces,
+    set_hydrostatic_density,
+};
 use sphwave_core::{BodyId, ParticleKind, Real, Vector2};
 use sphwave_fluid::Tait;
 
 #[test]
 fn piston_follows_its_motion_and_pushes_the_water() {
+    piston_pushes(false);
+}
+
+/// mDBC's paddle (its ghost nodes mirrored across its face) holds the water as DBC's.
+#[test]
+fn an_mdbc_piston_passes_no_fluid() {
+    piston_pushes(true);
+}
+
+fn piston_pushes(mdbc: bool) {
     let (dp, depth, length) = (0.02, 0.2, 1.0);
     let lattice = Lattice::new(dp).unwrap();
     let mut parameters = Parameters::new(dp);
@@ -58,15 +71,36 @@ fn piston_follows_its_motion_and_pushes_the_water() {
         start: 0.05,
         stop: 0.55,
     };
-    let mut sim = SimulationBuilder::new(
-        particles,
+    let mut builder = SimulationBuilder::new(
+        particles.clone(),
         parameters,
         Vector2::new(-0.3, -0.2),
         Vector2::new(1.3, 0.6),
     )
-    .motion(paddle, Box::new(motion))
-    .build()
-    .unwrap();
+    .motion(paddle, Box::new(motion));
+    if mdbc {
+        let shapes = [
+            BodyShape {
+                body: BodyId(1),
+                shape: BoundaryShape::Container {
+                    min: Vector2::new(-0.1, 0.0),
+                    max: Vector2::new(length, 0.4),
+                },
+            },
+            BodyShape {
+                body: paddle,
+                shape: BoundaryShape::HalfSpace {
+                    point: Vector2::zeros(),
+                    normal: Vector2::new(1.0, 0.0),
+                },
+            },
+        ];
+        let ghosts = GhostNodes::from_shapes(&particles, &shapes).unwrap();
+        let walls = particles.kind.iter().filter(|k| k.is_boundary()).count();
+        assert_eq!(ghosts.count(), walls);
+        builder = builder.boundary_model(English2022Mdbc::new(ghosts, BoundaryVelocity::Wall));
+    }
+    let mut sim = builder.build().unwrap();
     let origins: std::collections::HashMap<u32, Vector2> = (0..sim.state().len())
         .filter(|&i| sim.state().particles.kind[i] == ParticleKind::MovingBoundary)
         .map(|i| {

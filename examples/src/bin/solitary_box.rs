@@ -45,6 +45,9 @@ struct Args {
     /// main job's, chosen from docs/validation.md).
     #[arg(long, help_heading = "Physics")]
     diffusion: Option<DiffusionChoice>,
+    /// The boundary model: "dbc" or "mdbc" (default: the main job's).
+    #[arg(long, help_heading = "Physics")]
+    boundary: Option<sphwave_cli::cases::BoundaryChoice>,
     /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default: the main job's).
     #[arg(long, help_heading = "Physics")]
     coefh: Option<f64>,
@@ -117,6 +120,9 @@ fn main() -> Result<()> {
         }
         if let Some(c) = args.coefh {
             case.coefh = c;
+        }
+        if let Some(b) = args.boundary {
+            case.boundary = b;
         }
         case.t_end = match args.t_end {
             Some(t) if !args.paper => t,

@@ -51,6 +51,9 @@ struct Args {
     /// or "none".
     #[arg(long, default_value = "fourtakas", help_heading = "Physics")]
     diffusion: sphwave_cli::cases::DiffusionChoice,
+    /// The boundary model: "dbc" or "mdbc" (default: the main job's).
+    #[arg(long, default_value_t = sphwave_examples::solitary_box::DEFAULT_BOUNDARY, help_heading = "Physics")]
+    boundary: sphwave_cli::cases::BoundaryChoice,
     /// Output folder.
     #[arg(long, default_value = "out/case-a", help_heading = "Run")]
     out: PathBuf,
@@ -89,6 +92,7 @@ fn main() -> Result<()> {
                 delta: args.delta,
                 formulation: args.formulation,
                 diffusion: args.diffusion,
+                boundary: args.boundary,
                 ..FlumeCase::default()
             };
             println!(
