@@ -70,6 +70,8 @@ pub struct BoxCase {
     pub formulation: Formulation,
     /// The boundary model (DBC or mDBC; the walls, paddle and box all follow it).
     pub boundary: BoundaryChoice,
+    /// Particle shifting (Lind et al. 2012 with DualSPHysics's defaults), or none.
+    pub shifting: bool,
     /// Wall and paddle layers.
     pub layers: usize,
     /// Every fluid particle's initial position is moved by up to this fraction of dp
@@ -101,6 +103,7 @@ impl Default for BoxCase {
             diffusion: DEFAULT_DIFFUSION,
             formulation: Formulation::default(),
             boundary: DEFAULT_BOUNDARY,
+            shifting: false,
             layers: 2,
             perturbation: 0.0,
             sample_interval: 0.02,
@@ -163,13 +166,14 @@ impl BoxCase {
     /// boundary model.
     pub fn configuration(&self) -> String {
         format!(
-            "h = {:.3} dp; c0 = {} sqrt(g d0); alpha {}; {:?} delta 0.1; {}; {}",
+            "h = {:.3} dp; c0 = {} sqrt(g d0); alpha {}; {:?} delta 0.1; {}; {}{}",
             self.coefh * 2.0_f64.sqrt(),
             self.coefsound,
             self.alpha,
             self.diffusion,
             self.formulation,
-            self.boundary
+            self.boundary,
+            if self.shifting { "; shifting" } else { "" }
         )
         .replace(',', ";")
     }
@@ -205,6 +209,9 @@ impl BoxCase {
         };
         p.alpha = self.alpha;
         p.delta = 0.1;
+        p.shifting = self
+            .shifting
+            .then(sphwave::fluid::Lind2012Shifting::for_dimension::<2>);
         p
     }
 

@@ -66,6 +66,8 @@ pub struct FlumeCase {
     pub diffusion: DiffusionChoice,
     /// The boundary model (DBC or mDBC).
     pub boundary: BoundaryChoice,
+    /// Particle shifting (Lind et al. 2012 with DualSPHysics's defaults), or none.
+    pub shifting: bool,
 }
 
 impl Default for FlumeCase {
@@ -87,6 +89,7 @@ impl Default for FlumeCase {
             formulation: Formulation::default(),
             diffusion: crate::solitary_box::DEFAULT_DIFFUSION,
             boundary: crate::solitary_box::DEFAULT_BOUNDARY,
+            shifting: false,
         }
     }
 }
@@ -164,6 +167,9 @@ impl FlumeCase {
         p.alpha = self.alpha;
         p.delta = self.delta;
         p.formulation = self.formulation;
+        p.shifting = self
+            .shifting
+            .then(sphwave::fluid::Lind2012Shifting::for_dimension::<2>);
         p
     }
 

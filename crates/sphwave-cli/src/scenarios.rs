@@ -157,6 +157,17 @@ pub struct PhysicsSection {
     /// `"no-slip"` or `"free-slip"`.
     #[serde(default)]
     pub boundary_velocity: BoundaryVelocityChoice,
+    /// Particle shifting: `"none"` (default) or `"lind2012"` (Lind et al. 2012, with
+    /// the free-surface treatment; `sphwave::fluid::Lind2012Shifting`).
+    #[serde(default)]
+    pub shifting: ShiftingChoice,
+    /// The shifting coefficient A of D = A h |v| dt (default 2).
+    #[serde(default = "defaults::shifting_coefficient")]
+    pub shifting_coefficient: Real,
+    /// The divergence of position below which a particle is at the free surface
+    /// (default 1.5, for 2D).
+    #[serde(default = "defaults::shifting_threshold")]
+    pub shifting_threshold: Real,
     /// `"symplectic"` (default) or `"verlet"`.
     #[serde(default)]
     pub integrator: IntegratorChoice,
@@ -171,8 +182,25 @@ pub struct PhysicsSection {
     pub gravity: Real,
 }
 
+/// A particle-shifting model, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShiftingChoice {
+    /// No shifting.
+    #[default]
+    None,
+    /// `sphwave::fluid::Lind2012Shifting`.
+    Lind2012,
+}
+
 mod defaults {
     use sphwave::core::Real;
+    pub fn shifting_coefficient() -> Real {
+        2.0
+    }
+    pub fn shifting_threshold() -> Real {
+        1.5
+    }
     pub fn alpha() -> Real {
         0.01
     }
@@ -504,6 +532,13 @@ impl Scenario {
         p.nu = ph.nu;
         p.delta = ph.delta;
         p.formulation = ph.formulation.formulation();
+        p.shifting = match ph.shifting {
+            ShiftingChoice::None => None,
+            ShiftingChoice::Lind2012 => Some(sphwave::fluid::Lind2012Shifting {
+                coefficient: ph.shifting_coefficient,
+                free_surface_threshold: ph.shifting_threshold,
+            }),
+        };
         p.cfl = ph.cfl;
         p.rho0 = ph.rho0;
         p.gravity = ph.gravity;
@@ -557,6 +592,14 @@ impl Scenario {
         c.non_negative("physics.alpha", ph.alpha)?;
         c.non_negative("physics.nu", ph.nu)?;
         c.non_negative("physics.delta", ph.delta)?;
+        c.positive("physics.shifting_coefficient", ph.shifting_coefficient)?;
+        if !(ph.shifting_threshold.is_finite() && (0.0..=3.0).contains(&ph.shifting_threshold)) {
+            return Err(c.fail(
+                "physics.shifting_threshold",
+                ph.shifting_threshold,
+                "the divergence-of-position threshold must be in [0, 3] (1.5 in 2D)",
+            ));
+        }
         c.positive("physics.rho0", ph.rho0)?;
         c.positive("physics.gravity", ph.gravity)?;
         if !(ph.cfl.is_finite() && ph.cfl > 0.0 && ph.cfl <= 1.0) {

@@ -153,3 +153,23 @@ fn an_mdbc_scenario_mirrors_every_boundary_particle_into_the_fluid() {
         "{err}"
     );
 }
+
+/// `shifting = "lind2012"` reaches the parameters; an impossible threshold is refused
+/// with its field and line.
+#[test]
+fn shifting_is_read_and_checked() {
+    let text = replace(
+        "shifting = \"none\"",
+        "shifting = \"lind2012\"\nshifting_coefficient = 3.0",
+    );
+    let case = build(&text).unwrap();
+    let s = case.parameters.shifting.unwrap();
+    assert_eq!((s.coefficient, s.free_surface_threshold), (3.0, 1.5));
+    assert!(build(CASE_B).unwrap().parameters.shifting.is_none());
+    let text = replace(
+        "shifting = \"none\"",
+        "shifting = \"lind2012\"\nshifting_threshold = 7.0",
+    );
+    let err = build(&text).unwrap_err().to_string();
+    assert!(err.contains("shifting_threshold"), "{err}");
+}

@@ -29,6 +29,7 @@ mod density_diffusions;
 mod equations_of_state;
 mod formulations;
 mod pairs;
+mod shiftings;
 mod viscosities;
 
 pub use density_diffusions::{DensityDiffusion, Fourtakas2019, MolteniColagrossi2009, NoDiffusion};
@@ -40,4 +41,5 @@ pub use pairs::{
     PairState, convective_rate, density_rate, density_rate_per_mass, density_rates_volume_form,
     pressure_acceleration, pressure_acceleration_per_mass, pressure_acceleration_per_mass_product,
 };
+pub use shiftings::Lind2012Shifting;
 pub use viscosities::{Inviscid, Laminar, MonaghanArtificial, Viscosity};

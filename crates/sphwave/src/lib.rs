@@ -24,6 +24,7 @@ mod models;
 mod observers;
 mod pair_sweeps;
 mod parameters;
+mod particle_shifts;
 mod series;
 mod simulation;
 mod slab_sweeps;
@@ -43,6 +44,7 @@ pub use loads::{
 pub use models::{EosFromParameters, FromParameters};
 pub use observers::{NoObserver, Observer, StepReport};
 pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};
+pub use particle_shifts::{ParticleShifter, concentration_gradient, shift_particles};
 pub use series::{CsvSeries, RecorderState, SampledSeries, SeriesRow, read_csv_series};
 pub use simulation::{ExclusionCounts, Simulation, SimulationBuilder};
 pub use vtk::{ScalarField, VtkFrames, vtu_bytes};

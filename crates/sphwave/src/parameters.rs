@@ -1,7 +1,7 @@
 //! The physical and numerical parameters of a run.
 
 use sphwave_core::{Error, Real, Result, require_non_negative, require_positive};
-use sphwave_fluid::Formulation;
+use sphwave_fluid::{Formulation, Lind2012Shifting};
 
 /// How the smoothing length h follows from the particle spacing dp.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,6 +61,9 @@ pub struct Parameters {
     /// density diffusion acts ([`Formulation::default`]: the paper's eq. 3-4, no
     /// diffusion next to walls; [`Formulation::dualsphysics`] reproduces DualSPHysics).
     pub formulation: Formulation,
+    /// Particle shifting after every step ([`Lind2012Shifting`]; `None`, the default:
+    /// none).
+    pub shifting: Option<Lind2012Shifting>,
 }
 
 impl Parameters {
@@ -84,6 +87,7 @@ impl Parameters {
             density_limits: (700.0, 1300.0),
             skin_fraction: 0.1,
             formulation: Formulation::default(),
+            shifting: None,
         }
     }
 
@@ -125,6 +129,9 @@ impl Parameters {
         require_non_negative("nu", self.nu)?;
         require_non_negative("delta", self.delta)?;
         require_non_negative("skin_fraction", self.skin_fraction)?;
+        if let Some(s) = &self.shifting {
+            s.validate()?;
+        }
         let (lo, hi) = self.density_limits;
         if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo < self.rho0 && hi > self.rho0) {
             return Err(Error::InvalidParameter {

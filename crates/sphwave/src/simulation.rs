@@ -2,6 +2,7 @@
 
 use crate::forces::{BodyMotion, WcsphForces};
 use crate::models::{EosFromParameters, FromParameters};
+use crate::particle_shifts::ParticleShifter;
 use crate::{
     BoundaryModel, Checkpoint, Crespo2007Dbc, Derived, NoObserver, Observer, Parameters, StepReport,
 };
@@ -53,6 +54,7 @@ pub struct Simulation<const D: usize, K, E, V, Df, I> {
     fluid_depth: Real,
     mask: Vec<bool>,
     verdicts: Vec<Verdict>,
+    shifter: ParticleShifter<D>,
 }
 
 /// Why a particle fails the checks after a step.
@@ -72,7 +74,8 @@ where
     Df: DensityDiffusion,
     I: Integrator<D>,
 {
-    /// Advances the run by one time step.
+    /// Advances the run by one time step, then (with `Parameters::shifting`) shifts the
+    /// fluid particles ([`crate::ParticleShifter`]).
     ///
     /// After the step, a fluid particle that has left the domain, holds a non-finite
     /// value or whose density left the limits is excluded from the computation and
@@ -84,6 +87,17 @@ where
             .step(&mut self.state, &mut self.forces, &self.control)?;
         if info.clamped {
             self.clamped_steps += 1;
+        }
+        if let Some(shifting) = self.derived.parameters.shifting {
+            // The shift's sums need a grid exact for the corrected positions.
+            self.forces.update_grid(&mut self.state)?;
+            self.shifter.shift(
+                &mut self.state.particles,
+                &self.forces.grid,
+                &self.forces.kernel,
+                &shifting,
+                info.dt,
+            );
         }
         let newly_excluded = self.exclude_failed()?;
         Ok(StepReport {
@@ -558,6 +572,7 @@ where
             fluid_depth,
             mask: Vec::new(),
             verdicts: Vec::new(),
+            shifter: ParticleShifter::new(),
         })
     }
 }

@@ -48,6 +48,9 @@ struct Args {
     /// The boundary model: "dbc" or "mdbc" (default: the main job's).
     #[arg(long, help_heading = "Physics")]
     boundary: Option<sphwave_cli::cases::BoundaryChoice>,
+    /// Particle shifting (Lind et al. 2012, DualSPHysics's defaults).
+    #[arg(long, help_heading = "Physics")]
+    shifting: bool,
     /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default: the main job's).
     #[arg(long, help_heading = "Physics")]
     coefh: Option<f64>,
@@ -124,6 +127,7 @@ fn main() -> Result<()> {
         if let Some(b) = args.boundary {
             case.boundary = b;
         }
+        case.shifting = args.shifting;
         case.t_end = match args.t_end {
             Some(t) if !args.paper => t,
             _ if args.paper => case.t_end,

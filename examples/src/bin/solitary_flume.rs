@@ -54,6 +54,9 @@ struct Args {
     /// The boundary model: "dbc" or "mdbc" (default: the main job's).
     #[arg(long, default_value_t = sphwave_examples::solitary_box::DEFAULT_BOUNDARY, help_heading = "Physics")]
     boundary: sphwave_cli::cases::BoundaryChoice,
+    /// Particle shifting (Lind et al. 2012, DualSPHysics's defaults).
+    #[arg(long, help_heading = "Physics")]
+    shifting: bool,
     /// Output folder.
     #[arg(long, default_value = "out/case-a", help_heading = "Run")]
     out: PathBuf,
@@ -93,6 +96,7 @@ fn main() -> Result<()> {
                 formulation: args.formulation,
                 diffusion: args.diffusion,
                 boundary: args.boundary,
+                shifting: args.shifting,
                 ..FlumeCase::default()
             };
             println!(
