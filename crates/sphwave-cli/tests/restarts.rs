@@ -87,7 +87,26 @@ fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>) {
 /// output file (series, frames, collection, final checkpoint) is the same, byte for byte.
 #[test]
 fn a_resumed_run_writes_the_same_bytes_as_an_uninterrupted_one() {
-    let case = small();
+    resumes_exactly(small());
+}
+
+/// The same with mDBC (no-slip) and particle shifting, whose per-stage and per-step
+/// passes must resume exactly too.
+#[test]
+fn a_resumed_mdbc_run_with_shifting_writes_the_same_bytes() {
+    let text = SMALL.replace(
+        "coefsound = 10.0",
+        "coefsound = 10.0\nboundary = \"mdbc\"\nboundary_velocity = \"no-slip\"\nshifting = \"lind2012\"",
+    );
+    let case = Scenario::parse(&text, "small.toml")
+        .unwrap()
+        .build("small.toml", &text)
+        .unwrap();
+    assert!(case.parameters.shifting.is_some());
+    resumes_exactly(case);
+}
+
+fn resumes_exactly(case: Case) {
     let straight = tempfile::tempdir().unwrap();
     let s = run_in(&case, straight.path(), &RunOptions::default()).unwrap();
     assert!(s.complete && s.steps > 200);
