@@ -57,8 +57,9 @@ fn window_errors(boundary: BoundaryChoice, window: Real) -> Vec<Real> {
 /// 0.4 s from 0.2 s on, and the load does not grow in time.
 ///
 /// Averaged over 0.2 s (issue 13's window) it swings by +-3 % (measured 2026-12-16, DBC
-/// alike): an acoustic mode trapped under the box, of period 0.4 s = 2 x 6.2 m / c0
-/// (a gravity mode of these lengths would take seconds), excited as the weakly
+/// alike): an acoustic mode trapped under the box, of period 0.4 s, the time sound
+/// (c0 = 31 m/s) takes to cross the box's 5 m and back, with end corrections (a gravity
+/// mode of these lengths would take seconds), excited as the weakly
 /// compressible fluid leaves the exact hydrostatic start for its own discrete
 /// equilibrium. Over whole periods it averages out; the 0.2 s target stays open.
 /// With the diffusion switched off next to mDBC walls the same mode grows, to 100 % of
