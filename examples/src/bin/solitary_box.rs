@@ -147,13 +147,15 @@ fn main() -> Result<()> {
             case.t_end
         );
         println!(
-            "  model: Wendland C2 with h = {:.3} dp (coefh {}), c0 = {} sqrt(g d0), alpha {}, diffusion {:?} delta 0.1, formulation {}",
+            "  model: Wendland C2 with h = {:.3} dp (coefh {}), c0 = {} sqrt(g d0), alpha {}, diffusion {:?} delta 0.1, formulation {}, boundaries {}, {}",
             case.coefh * 2.0_f64.sqrt(),
             case.coefh,
             case.coefsound,
             case.alpha,
             case.diffusion,
-            case.formulation
+            case.formulation,
+            case.boundary,
+            if case.shifting { "shifting" } else { "no shifting" }
         );
         println!(
             "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores){}",
