@@ -54,7 +54,7 @@ fn neighbours(c: &mut Criterion) {
 /// DualSPHysics's dam break (CaseDambreakVal2D geometry) at about 2 x 10^4 and 10^5
 /// particles, and of its 3D extrusion: the solver's cost per particle-step.
 fn steps(c: &mut Criterion) {
-    use sphwave_examples::dam_break::DamBreakCase;
+    use sphwave_examples::dam_break::{BoundaryChoice, DamBreakCase};
     let mut group = c.benchmark_group("step");
     group.sample_size(10);
     for dp in [0.01, 0.0045] {
@@ -70,6 +70,28 @@ fn steps(c: &mut Criterion) {
         let n = sim.state().len();
         group.throughput(Throughput::Elements(n as u64));
         group.bench_function(BenchmarkId::new("dam-break-2d", n), |b| {
+            b.iter(|| black_box(sim.step().unwrap()))
+        });
+    }
+    // The same 2D case at 2 x 10^4 particles with mDBC, and with particle shifting: the
+    // cost of each model against the DBC step above.
+    for (label, boundary, shifting) in [
+        ("dam-break-2d-mdbc", BoundaryChoice::Mdbc, false),
+        ("dam-break-2d-shifting", BoundaryChoice::Dbc, true),
+    ] {
+        let case = DamBreakCase {
+            dp: 0.01,
+            boundary,
+            shifting,
+            ..DamBreakCase::default()
+        };
+        let mut sim = case.build().unwrap();
+        for _ in 0..20 {
+            sim.step().unwrap();
+        }
+        let n = sim.state().len();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(BenchmarkId::new(label, n), |b| {
             b.iter(|| black_box(sim.step().unwrap()))
         });
     }

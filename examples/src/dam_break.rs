@@ -6,12 +6,18 @@
 //! Wendland C2, artificial viscosity alpha = 0.02, Fourtakas et al. (2019) density
 //! diffusion delta = 0.1, coefsound 20, CFL 0.2, symplectic, 0.5 s simulated.
 
-use sphwave::boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::boundaries::{
+    BodyShape, BoundaryShape, GhostNodes, Lattice, TankFaces, set_hydrostatic_density,
+};
 use sphwave::core::{BodyId, Real, Result, Vector};
-use sphwave::fluid::{EquationOfState, Fourtakas2019, MonaghanArtificial, Tait};
+use sphwave::fluid::{EquationOfState, Fourtakas2019, Lind2012Shifting, MonaghanArtificial, Tait};
 use sphwave::integrators::Symplectic;
 use sphwave::kernels::WendlandC2;
-use sphwave::{Parameters, Simulation, SimulationBuilder, SmoothingLength, SoundSpeed};
+use sphwave::{
+    BoundaryVelocity, English2022Mdbc, Parameters, Simulation, SimulationBuilder, SmoothingLength,
+    SoundSpeed,
+};
+pub use sphwave_cli::cases::BoundaryChoice;
 
 /// The dam-break simulation type: Wendland C2, Tait, artificial viscosity, Fourtakas
 /// diffusion, symplectic.
@@ -35,6 +41,10 @@ pub struct DamBreakCase {
     pub wall_layers: usize,
     /// The neighbour-grid skin as a fraction of 2h.
     pub skin_fraction: Real,
+    /// The boundary model (DBC, DualSPHysics's case's; or mDBC).
+    pub boundary: BoundaryChoice,
+    /// Particle shifting (Lind et al. 2012), or none (DualSPHysics's case has none).
+    pub shifting: bool,
 }
 
 impl Default for DamBreakCase {
@@ -47,6 +57,8 @@ impl Default for DamBreakCase {
             tank_height: 3.0,
             wall_layers: 1,
             skin_fraction: 0.1,
+            boundary: BoundaryChoice::Dbc,
+            shifting: false,
         }
     }
 }
@@ -64,6 +76,7 @@ impl DamBreakCase {
         p.delta = 0.1;
         p.cfl = 0.2;
         p.skin_fraction = self.skin_fraction;
+        p.shifting = self.shifting.then(Lind2012Shifting::for_dimension::<2>);
         p
     }
 
@@ -75,7 +88,8 @@ impl DamBreakCase {
     /// Builds the case in `D` dimensions; in 3D the column and the tank are `span` metres
     /// wide along y (with walls on both sides).
     pub fn build_in<const D: usize>(&self, span: Real) -> Result<DamBreak<D>> {
-        let parameters = self.parameters();
+        let mut parameters = self.parameters();
+        parameters.shifting = self.shifting.then(Lind2012Shifting::for_dimension::<D>);
         let lattice = Lattice::new(self.dp)?;
         let c0 = parameters.reference_sound_speed(self.column_height)?;
         let eos = Tait::new(parameters.rho0, c0)?;
@@ -98,8 +112,19 @@ impl DamBreakCase {
         );
         set_hydrostatic_density(&mut walls, &eos, g, self.column_height)?;
         particles.append(&walls);
+        let shapes = [BodyShape {
+            body: BodyId(1),
+            shape: BoundaryShape::Container {
+                min: corner::<D>(0.0, 0.0, 0.0),
+                max: corner::<D>(self.tank_length, span, self.tank_height),
+            },
+        }];
+        let ghosts = match self.boundary {
+            BoundaryChoice::Dbc => None,
+            BoundaryChoice::Mdbc => Some(GhostNodes::from_shapes(&particles, &shapes)?),
+        };
         let margin = (self.wall_layers as Real + 1.0) * self.dp;
-        SimulationBuilder::new(
+        let builder = SimulationBuilder::new(
             particles,
             parameters,
             corner::<D>(-margin, -margin, -margin),
@@ -108,8 +133,13 @@ impl DamBreakCase {
                 span + margin,
                 self.tank_height + 1.0,
             ),
-        )
-        .build()
+        );
+        match ghosts {
+            Some(g) => builder
+                .boundary_model(English2022Mdbc::new(g, BoundaryVelocity::Wall))
+                .build(),
+            None => builder.build(),
+        }
     }
 }
 

@@ -35,6 +35,12 @@ struct Args {
     /// The 3D case's width along y (m).
     #[arg(long, default_value_t = 0.2, help_heading = "Case")]
     span: f64,
+    /// The boundary model: "dbc" (DualSPHysics's case's) or "mdbc".
+    #[arg(long, default_value = "dbc", help_heading = "Physics")]
+    boundary: sphwave_cli::cases::BoundaryChoice,
+    /// Particle shifting (Lind et al. 2012).
+    #[arg(long, help_heading = "Physics")]
+    shifting: bool,
     /// Number of threads (0: all cores).
     #[arg(long, default_value_t = 0, help_heading = "Run")]
     threads: usize,
@@ -55,6 +61,8 @@ fn main() -> Result<()> {
             dp: args.dp,
             wall_layers: args.layers,
             skin_fraction: args.skin,
+            boundary: args.boundary,
+            shifting: args.shifting,
             ..DamBreakCase::default()
         };
         match args.dim {

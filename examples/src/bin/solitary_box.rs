@@ -155,7 +155,11 @@ fn main() -> Result<()> {
             case.diffusion,
             case.formulation,
             case.boundary,
-            if case.shifting { "shifting" } else { "no shifting" }
+            if case.shifting {
+                "shifting"
+            } else {
+                "no shifting"
+            }
         );
         println!(
             "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores){}",
