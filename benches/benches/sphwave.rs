@@ -52,63 +52,55 @@ fn neighbours(c: &mut Criterion) {
 
 /// One symplectic step (two rate evaluations, the updates and the exclusion check) of
 /// DualSPHysics's dam break (CaseDambreakVal2D geometry) at about 2 x 10^4 and 10^5
-/// particles, and of its 3D extrusion: the solver's cost per particle-step.
+/// particles, at 2 x 10^4 with mDBC and with particle shifting (each model's cost
+/// against the DBC step), and of its 3D extrusion: the solver's cost per particle-step.
 fn steps(c: &mut Criterion) {
     use sphwave_examples::dam_break::{BoundaryChoice, DamBreakCase};
     let mut group = c.benchmark_group("step");
     group.sample_size(10);
-    for dp in [0.01, 0.0045] {
-        let case = DamBreakCase {
-            dp,
-            ..DamBreakCase::default()
-        };
-        let mut sim = case.build().unwrap();
-        // Start from a flowing state rather than from rest.
-        for _ in 0..20 {
-            sim.step().unwrap();
-        }
-        let n = sim.state().len();
-        group.throughput(Throughput::Elements(n as u64));
-        group.bench_function(BenchmarkId::new("dam-break-2d", n), |b| {
-            b.iter(|| black_box(sim.step().unwrap()))
-        });
-    }
-    // The same 2D case at 2 x 10^4 particles with mDBC, and with particle shifting: the
-    // cost of each model against the DBC step above.
-    for (label, boundary, shifting) in [
-        ("dam-break-2d-mdbc", BoundaryChoice::Mdbc, false),
-        ("dam-break-2d-shifting", BoundaryChoice::Dbc, true),
-    ] {
-        let case = DamBreakCase {
-            dp: 0.01,
-            boundary,
-            shifting,
-            ..DamBreakCase::default()
-        };
-        let mut sim = case.build().unwrap();
-        for _ in 0..20 {
-            sim.step().unwrap();
-        }
-        let n = sim.state().len();
-        group.throughput(Throughput::Elements(n as u64));
-        group.bench_function(BenchmarkId::new(label, n), |b| {
-            b.iter(|| black_box(sim.step().unwrap()))
-        });
-    }
-    let case = DamBreakCase {
-        dp: 0.02,
+    let case = |dp, boundary, shifting| DamBreakCase {
+        dp,
+        boundary,
+        shifting,
         ..DamBreakCase::default()
     };
-    let mut sim = case.build_in::<3>(0.4).unwrap();
+    let runs = [
+        ("dam-break-2d", case(0.01, BoundaryChoice::Dbc, false)),
+        ("dam-break-2d", case(0.0045, BoundaryChoice::Dbc, false)),
+        ("dam-break-2d-mdbc", case(0.01, BoundaryChoice::Mdbc, false)),
+        (
+            "dam-break-2d-shifting",
+            case(0.01, BoundaryChoice::Dbc, true),
+        ),
+    ];
+    for (label, case) in runs {
+        bench_steps(&mut group, label, case.build().unwrap());
+    }
+    bench_steps(
+        &mut group,
+        "dam-break-3d",
+        case(0.02, BoundaryChoice::Dbc, false)
+            .build_in::<3>(0.4)
+            .unwrap(),
+    );
+    group.finish();
+}
+
+/// Steps `sim` 20 times (to start from a flowing state rather than from rest), then
+/// times its steps.
+fn bench_steps<const D: usize>(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    label: &str,
+    mut sim: sphwave_examples::dam_break::DamBreak<D>,
+) {
     for _ in 0..20 {
         sim.step().unwrap();
     }
     let n = sim.state().len();
     group.throughput(Throughput::Elements(n as u64));
-    group.bench_function(BenchmarkId::new("dam-break-3d", n), |b| {
+    group.bench_function(BenchmarkId::new(label, n), |b| {
         b.iter(|| black_box(sim.step().unwrap()))
     });
-    group.finish();
 }
 
 criterion_group! {
