@@ -172,7 +172,10 @@ impl BoxCase {
             self.alpha,
             self.diffusion,
             self.formulation,
-            self.boundary,
+            match self.boundary {
+                BoundaryChoice::Dbc => "dbc",
+                BoundaryChoice::Mdbc => "mdbc (diffusion on next to its walls)",
+            },
             if self.shifting { "; shifting" } else { "" }
         )
         .replace(',', ";")
