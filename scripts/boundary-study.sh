@@ -2,7 +2,8 @@
 # The boundary study of docs/validation.md ("Boundaries: DBC and mDBC"): DBC against
 # mDBC (English et al. 2022) in
 #   flume:  issue 13's side-by-side flume (d = 0.2 m, H/d = 0.3, d/dp = 20, 6 m, gauges
-#           at 1 and 2 m), with the default model and with coefh 1 (about 4 min a run);
+#           at 1 and 2 m), with the default model, with coefh 1, and with particle
+#           shifting (about 4 min a run);
 #   case-b: the main job (d0/dp = 20) with mDBC, and again with every initial position
 #           moved by 1e-6 dp (about 20 min a run on 2 cores).
 # Then the tables, from the runs' own CSV files. A part can be run alone, to split the
@@ -29,6 +30,8 @@ if [[ $part == all || $part == flume ]]; then
     flume mdbc-coefh1.2 --boundary mdbc --coefh 1.2
     flume dbc-coefh1 --boundary dbc --coefh 1.0
     flume mdbc-coefh1 --boundary mdbc --coefh 1.0
+    flume dbc-coefh1.2-shifting --boundary dbc --coefh 1.2 --shifting
+    flume mdbc-coefh1.2-shifting --boundary mdbc --coefh 1.2 --shifting
 fi
 if [[ $part == all || $part == case-b ]]; then
     for run in mdbc mdbc-perturbed; do
