@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The convergence and sensitivity study of the main job (docs/solitary-box.md,
 # "Convergence" and "Sensitivity to round-off"): H/d = 0.3 at d0/dp = 10, 20 and 40,
-# and d0/dp = 20 again with every initial position moved by 1e-6 dp. About 5 min,
-# 20 min, 20 min and 3 h on 2 cores (more when shared). Each run checkpoints every
-# 5 minutes; run the script again to go on where it stopped (a finished run is skipped),
-# so the study can be split across sittings. Then the tables, from the runs' summaries:
+# d0/dp = 20 again with every initial position moved by 1e-6 dp, and that pair with
+# mDBC. About 5 min, 4 x 20 min and 3 h on 2 cores (more when shared). Each run
+# checkpoints every 5 minutes; run the script again to go on where it stopped (a
+# finished run is skipped), so the study can be split across sittings. Then the tables, from the runs' summaries:
 #   scripts/convergence-study.sh OUT_DIR [runs|tables]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,6 +31,8 @@ if [[ $part == all || $part == runs ]]; then
     run dp0.1 --dp 0.1
     run dp0.05 --dp 0.05
     run dp0.05-perturbed --dp 0.05 --perturb 1e-6
+    run dp0.05-mdbc --dp 0.05 --boundary mdbc
+    run dp0.05-mdbc-perturbed --dp 0.05 --boundary mdbc --perturb 1e-6
     run dp0.025 --dp 0.025
 fi
 if [[ $part == all || $part == tables ]]; then

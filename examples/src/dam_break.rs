@@ -6,9 +6,7 @@
 //! Wendland C2, artificial viscosity alpha = 0.02, Fourtakas et al. (2019) density
 //! diffusion delta = 0.1, coefsound 20, CFL 0.2, symplectic, 0.5 s simulated.
 
-use sphwave::boundaries::{
-    BodyShape, BoundaryShape, GhostNodes, Lattice, TankFaces, set_hydrostatic_density,
-};
+use sphwave::boundaries::{BodyShape, BoundaryShape, GhostNodes, TankFaces};
 use sphwave::core::{BodyId, Real, Result, Vector};
 use sphwave::fluid::{EquationOfState, Fourtakas2019, Lind2012Shifting, MonaghanArtificial, Tait};
 use sphwave::integrators::Symplectic;
@@ -18,6 +16,7 @@ use sphwave::{
     SoundSpeed,
 };
 pub use sphwave_cli::cases::BoundaryChoice;
+use sphwave_cli::cases::{KernelChoice, start_lattice};
 
 /// The dam-break simulation type: Wendland C2, Tait, artificial viscosity, Fourtakas
 /// diffusion, symplectic.
@@ -90,7 +89,7 @@ impl DamBreakCase {
     pub fn build_in<const D: usize>(&self, span: Real) -> Result<DamBreak<D>> {
         let mut parameters = self.parameters();
         parameters.shifting = self.shifting.then(Lind2012Shifting::for_dimension::<D>);
-        let lattice = Lattice::new(self.dp)?;
+        let lattice = start_lattice::<D>(&parameters, KernelChoice::WendlandC2)?;
         let c0 = parameters.reference_sound_speed(self.column_height)?;
         let eos = Tait::new(parameters.rho0, c0)?;
         let g = parameters.gravity;
@@ -110,7 +109,7 @@ impl DamBreakCase {
             eos.reference_density(),
             BodyId(1),
         );
-        set_hydrostatic_density(&mut walls, &eos, g, self.column_height)?;
+        lattice.set_hydrostatic(&mut walls, &eos, g, self.column_height)?;
         particles.append(&walls);
         let shapes = [BodyShape {
             body: BodyId(1),

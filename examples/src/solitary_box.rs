@@ -13,7 +13,7 @@
 //! t = start + t_paper - paddle_x / c, c = sqrt(g (d + H)).
 
 use crate::plots::{Curve, ParticlePicture, line_chart, particle_picture};
-use sphwave::boundaries::{BodyShape, BoundaryShape, Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::boundaries::{BodyShape, BoundaryShape, TankFaces};
 use sphwave::core::{BodyId, ParticleKind, Real, Result, Vector2};
 use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
@@ -21,6 +21,7 @@ use sphwave::{LoadProbe, Parameters, SmoothingLength, SoundSpeed};
 use sphwave_cli::RunSummary;
 use sphwave_cli::cases::{
     BoundaryChoice, Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec,
+    start_lattice,
 };
 use sphwave_cli::runs::Frame;
 use sphwave_cli::scenarios::{FIRST_BODY, FLUID, PADDLE, WALLS};
@@ -54,7 +55,9 @@ pub struct BoxCase {
     pub box_min: Vector2,
     /// The box's upper corner (m): (55, 1.2).
     pub box_max: Vector2,
-    /// When the paddle starts (s).
+    /// When the paddle starts (s): 0 by default, since the balanced start leaves the
+    /// still box within 0.3 % of its buoyancy from the first step (docs/solitary-box.md,
+    /// "Settling"); the paper waited 15 s.
     pub settle: Real,
     /// The end time (s).
     pub t_end: Real,
@@ -96,8 +99,8 @@ impl Default for BoxCase {
             height: 2.0,
             box_min: Vector2::new(50.0, 0.6),
             box_max: Vector2::new(55.0, 1.2),
-            settle: 1.0,
-            t_end: 18.0,
+            settle: 0.0,
+            t_end: 17.0,
             coefsound: 10.0,
             alpha: 0.01,
             coefh: DEFAULT_COEFH,
@@ -261,7 +264,7 @@ impl BoxCase {
         let parameters = self.parameters();
         let dp = self.dp;
         let g = parameters.gravity;
-        let lattice = Lattice::new(dp)?;
+        let lattice = start_lattice::<2>(&parameters, Physics::default().kernel)?;
         let eos = Tait::new(
             parameters.rho0,
             parameters.reference_sound_speed(self.depth)?,
@@ -294,7 +297,7 @@ impl BoxCase {
             rho0,
             WALLS,
         );
-        set_hydrostatic_density(&mut walls, &eos, g, self.depth)?;
+        lattice.set_hydrostatic(&mut walls, &eos, g, self.depth)?;
         particles.append(&walls);
         let mut paddle = lattice.solid_box(
             Vector2::new(self.paddle_x - thickness, 0.0),
@@ -303,10 +306,10 @@ impl BoxCase {
             rho0,
             PADDLE,
         );
-        set_hydrostatic_density(&mut paddle, &eos, g, self.depth)?;
+        lattice.set_hydrostatic(&mut paddle, &eos, g, self.depth)?;
         particles.append(&paddle);
         let mut body = lattice.solid_box(bmin, bmax, ParticleKind::FixedBoundary, rho0, BOX);
-        set_hydrostatic_density(&mut body, &eos, g, self.depth)?;
+        lattice.set_hydrostatic(&mut body, &eos, g, self.depth)?;
         particles.append(&body);
         let area = (bmax[0] - bmin[0]) * (bmax[1] - bmin[1]);
         Ok(Case {

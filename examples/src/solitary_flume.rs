@@ -13,7 +13,7 @@
 //! height changes nothing else.
 
 use crate::plots::{Curve, line_chart};
-use sphwave::boundaries::{BodyShape, BoundaryShape, Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::boundaries::{BodyShape, BoundaryShape, TankFaces};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Result, Vector2};
 use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::wavemakers::theory::{crest_time, law_elevation};
@@ -22,6 +22,7 @@ use sphwave::{Parameters, SmoothingLength, SoundSpeed};
 use sphwave_cli::CliError;
 use sphwave_cli::cases::{
     BoundaryChoice, Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec,
+    start_lattice,
 };
 use sphwave_cli::runs::{NoHook, Progress, Quiet, RunOptions};
 use std::path::Path;
@@ -186,7 +187,7 @@ impl FlumeCase {
     fn assemble(&self) -> Result<(Particles<2>, Vector2, Vector2)> {
         let parameters = self.parameters();
         let dp = self.dp();
-        let lattice = Lattice::new(dp)?;
+        let lattice = start_lattice::<2>(&parameters, Physics::default().kernel)?;
         let eos = Tait::new(
             parameters.rho0,
             parameters.reference_sound_speed(self.depth)?,
@@ -215,7 +216,7 @@ impl FlumeCase {
             eos.reference_density(),
             BodyId(1),
         );
-        set_hydrostatic_density(&mut walls, &eos, g, self.depth)?;
+        lattice.set_hydrostatic(&mut walls, &eos, g, self.depth)?;
         let mut paddle = lattice.solid_box(
             Vector2::new(-thickness, 0.0),
             Vector2::new(0.0, self.wall_height),
@@ -223,7 +224,7 @@ impl FlumeCase {
             eos.reference_density(),
             PADDLE,
         );
-        set_hydrostatic_density(&mut paddle, &eos, g, self.depth)?;
+        lattice.set_hydrostatic(&mut paddle, &eos, g, self.depth)?;
         particles.append(&walls);
         particles.append(&paddle);
         let margin = thickness + 2.0 * dp;

@@ -46,25 +46,26 @@ fn window_errors(boundary: BoundaryChoice, window: Real) -> Vec<Real> {
 }
 
 /// With mDBC the box carries its buoyancy within 1 % from the start, averaged over each
-/// 0.4 s from 0.2 s on, and the load does not grow in time.
+/// 0.2 s from 0.2 s on (issue 13's target), with no settling.
 ///
-/// Averaged over 0.2 s (issue 13's window) it swings by +-3 % (measured 2026-12-16, DBC
-/// alike): an acoustic mode trapped under the box, of period 0.4 s, the time sound
-/// (c0 = 31 m/s) takes to cross the box's 5 m and back, with end corrections (a gravity
-/// mode of these lengths would take seconds), excited as the weakly
-/// compressible fluid leaves the exact hydrostatic start for its own discrete
-/// equilibrium. Over whole periods it averages out; the 0.2 s target stays open.
-/// With the diffusion switched off next to mDBC walls the same mode grows, to 100 % of
-/// the buoyancy by 3 s, and this test fails (0.4 s windows: +0.2 %, +0.3 %, -1.1 %).
+/// It needs the balanced start (`HydrostaticStart::Balanced`): from GenCase's (masses
+/// rho0 dp^D under hydrostatic densities) the water column starts 1 % to 4 % of g out
+/// of balance, falls, and rings in an acoustic mode trapped under the box, of period
+/// 0.4 s (sound at c0 = 31 m/s crossing the box's 5 m and back, with end corrections),
+/// which swings C_z by 3.6 % and puts 0.2 s windows up to 1.8 % off (measured
+/// 2026-12-16; this test then fails). From the balanced start the swing is 1.2 % and
+/// the worst window 0.4 % (docs/validation.md, "A start in balance"). With the
+/// diffusion switched off next to mDBC walls the same mode grows, to 100 % of the
+/// buoyancy by 3 s, and this test fails too.
 #[test]
 fn the_still_box_feels_its_buoyancy_from_the_start() {
-    let periods = window_errors(BoundaryChoice::Mdbc, 0.4);
-    eprintln!("mdbc: C_z over 0.4 s windows / buoyancy - 1: {periods:+.4?}");
-    assert_eq!(periods.len(), 3);
-    for e in &periods {
+    let windows = window_errors(BoundaryChoice::Mdbc, 0.2);
+    eprintln!("mdbc: C_z over 0.2 s windows / buoyancy - 1: {windows:+.4?}");
+    assert_eq!(windows.len(), 6);
+    for e in &windows {
         assert!(
             e.abs() < 0.01,
-            "C_z off its buoyancy by {:.2} %: {periods:?}",
+            "C_z off its buoyancy by {:.2} %: {windows:?}",
             100.0 * e
         );
     }

@@ -4,7 +4,8 @@ use sphwave_core::{
     BodyId, Error, ParticleKind, Particles, Real, Result, Vector, require_non_negative,
     require_positive,
 };
-use sphwave_fluid::EquationOfState;
+use sphwave_fluid::{EquationOfState, HydrostaticStart};
+use sphwave_kernels::{Kernel, lattice_gradient_factor};
 
 /// The faces of a tank that carry walls, per axis (x, then y in 3D, then z last).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -44,11 +45,17 @@ impl TankFaces {
 
 /// A regular lattice of spacing dp: the points origin + (i + 1/2) dp on every axis, for
 /// integer i. Fluid blocks, walls and bodies placed on one lattice fit together with the
-/// particle spacing dp everywhere.
+/// particle spacing dp everywhere. Still water is put on it as its
+/// [`HydrostaticStart`] says (default [`HydrostaticStart::Balanced`]), for the kernel
+/// given by [`Lattice::with_kernel`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Lattice {
     dp: Real,
     origin: Real,
+    start: HydrostaticStart,
+    /// The kernel's [`lattice_gradient_factor`] on this lattice (1 until a kernel is
+    /// given).
+    gradient_factor: Real,
 }
 
 impl Lattice {
@@ -67,7 +74,43 @@ impl Lattice {
                 reason: "the lattice origin must be finite",
             });
         }
-        Ok(Self { dp, origin })
+        Ok(Self {
+            dp,
+            origin,
+            start: HydrostaticStart::default(),
+            gradient_factor: 1.0,
+        })
+    }
+
+    /// This lattice, for the kernel the run will use: a balanced start then puts still
+    /// water in the discrete balance of that kernel on this lattice, with the pressure
+    /// gradient g / kappa (kappa = [`lattice_gradient_factor`], 0.9938 for Wendland C2
+    /// with h = 1.70 dp), so that the SPH pressure gradient inside the water is rho g
+    /// exactly. Without it the water starts (1 - kappa) g out of balance, which rings
+    /// the paper's still box by about 1 % of its buoyancy (docs/validation.md, "A start
+    /// in balance").
+    pub fn with_kernel<const D: usize, K: Kernel<D>>(self, kernel: &K) -> Self {
+        Self {
+            gradient_factor: lattice_gradient_factor(kernel, self.dp),
+            ..self
+        }
+    }
+
+    /// The kernel's lattice gradient factor kappa ([`Lattice::with_kernel`]; 1 if no
+    /// kernel was given).
+    pub fn gradient_factor(&self) -> Real {
+        self.gradient_factor
+    }
+
+    /// This lattice, putting still water on it as `start` says (a case takes it from its
+    /// `Formulation`, so that the DualSPHysics preset starts as GenCase does).
+    pub fn with_start(self, start: HydrostaticStart) -> Self {
+        Self { start, ..self }
+    }
+
+    /// How still water is put on this lattice.
+    pub fn start(&self) -> HydrostaticStart {
+        self.start
     }
 
     /// The particle spacing.
@@ -142,10 +185,10 @@ impl Lattice {
         }
     }
 
-    /// A block of fluid filling `min ..= max`, at rest, with the hydrostatic density of
-    /// a free surface at height `level` under gravity `g` (> 0) for the equation of state
-    /// `eos` (see `EquationOfState::hydrostatic_density`), and mass rho0 dp^D per
-    /// particle (DualSPHysics's convention). Points above `level` get rho0.
+    /// A block of fluid filling `min ..= max`, at rest, with the hydrostatic state of a
+    /// free surface at height `level` under gravity `g` (>= 0) for the equation of state
+    /// `eos` ([`Lattice::set_hydrostatic`]). Points above `level` get rho0 and mass
+    /// rho0 dp^D.
     pub fn fluid_block<const D: usize, E: EquationOfState>(
         &self,
         min: Vector<D>,
@@ -162,8 +205,92 @@ impl Lattice {
         for x in points {
             particles.push(x, Vector::zeros(), rho0, mass, ParticleKind::Fluid, body);
         }
-        set_hydrostatic_density(&mut particles, eos, g, level)?;
+        self.set_hydrostatic(&mut particles, eos, g, level)?;
         Ok(particles)
+    }
+
+    /// Puts every particle of `particles` below `level` in the hydrostatic state of a
+    /// free surface at `level` (gravity `g` >= 0) for `eos`, as this lattice's
+    /// [`HydrostaticStart`] says, and every other particle at rho0 with mass rho0 dp^D;
+    /// the pressures to match. Used for fluid blocks and, where wanted, for the walls
+    /// below the water, so that the run starts at rest in balance.
+    ///
+    /// - [`HydrostaticStart::Balanced`]: rho from
+    ///   `EquationOfState::balanced_hydrostatic_density` (dP/dz = -rho g / kappa, kappa
+    ///   from [`Lattice::with_kernel`]) and mass rho dp^D, so that the lattice's mass per
+    ///   volume is the density it carries and the SPH pressure gradient balances gravity
+    ///   away from walls and surface.
+    /// - [`HydrostaticStart::ReferenceMass`]: rho from
+    ///   `EquationOfState::hydrostatic_density` (P = rho0 g (level - z)) and mass
+    ///   rho0 dp^D (DualSPHysics's GenCase).
+    ///
+    /// ```
+    /// use sphwave_boundaries::Lattice;
+    /// use sphwave_core::{BodyId, Vector2};
+    /// use sphwave_fluid::{EquationOfState, HydrostaticStart, Tait};
+    ///
+    /// let (dp, depth, g): (f64, f64, f64) = (0.1, 1.0, 9.81);
+    /// let eos = Tait::new(1000.0, 10.0 * (g * depth).sqrt()).unwrap();
+    /// let top = Vector2::new(1.0, depth);
+    /// let water = Lattice::new(dp).unwrap()
+    ///     .fluid_block(Vector2::zeros(), top, depth, g, &eos, BodyId(0)).unwrap();
+    /// // Balanced: each particle's volume m / rho is the lattice's dp^2, and the
+    /// // pressure at the bed is the column's weight, above rho0 g d by about 0.5 %.
+    /// for i in 0..water.len() {
+    ///     assert!((water.mass[i] / water.density[i] - dp * dp).abs() < 1e-15);
+    /// }
+    /// let bed = (0..water.len()).min_by(|&a, &b| {
+    ///     water.position[a].y.total_cmp(&water.position[b].y)
+    /// }).unwrap();
+    /// let excess = water.pressure[bed] / (1000.0 * g * (depth - water.position[bed].y)) - 1.0;
+    /// assert!(excess > 0.004 && excess < 0.006);
+    /// // GenCase's start: masses rho0 dp^2, pressure rho0 g (d - z).
+    /// let gencase = Lattice::new(dp).unwrap().with_start(HydrostaticStart::ReferenceMass)
+    ///     .fluid_block(Vector2::zeros(), top, depth, g, &eos, BodyId(0)).unwrap();
+    /// assert!((gencase.mass[bed] - 1000.0 * dp * dp).abs() < 1e-12);
+    /// ```
+    pub fn set_hydrostatic<const D: usize, E: EquationOfState>(
+        &self,
+        particles: &mut Particles<D>,
+        eos: &E,
+        g: Real,
+        level: Real,
+    ) -> Result<()> {
+        for i in 0..particles.len() {
+            let (rho, mass) =
+                self.hydrostatic_state::<D, E>(eos, g, level, particles.position[i][D - 1])?;
+            particles.density[i] = rho;
+            particles.mass[i] = mass;
+            particles.pressure[i] = eos.pressure(rho);
+        }
+        Ok(())
+    }
+
+    /// The density and the mass of one particle at height `z` in still water under a
+    /// free surface at `level` ([`Lattice::set_hydrostatic`]).
+    pub fn hydrostatic_state<const D: usize, E: EquationOfState>(
+        &self,
+        eos: &E,
+        g: Real,
+        level: Real,
+        z: Real,
+    ) -> Result<(Real, Real)> {
+        require_non_negative("g", g)?;
+        let rho0 = eos.reference_density();
+        let volume = self.dp.powi(D as i32);
+        if z >= level {
+            return Ok((rho0, rho0 * volume));
+        }
+        Ok(match self.start {
+            HydrostaticStart::Balanced => {
+                let g = g / self.gradient_factor;
+                let rho = eos.balanced_hydrostatic_density(g, level, z)?;
+                (rho, rho * volume)
+            }
+            HydrostaticStart::ReferenceMass => {
+                (eos.hydrostatic_density(g, level, z)?, rho0 * volume)
+            }
+        })
     }
 
     /// The walls of a tank whose inside is `min ..= max`: `layers` lattice layers on each
@@ -229,29 +356,4 @@ impl Lattice {
         }
         solid
     }
-}
-
-/// Sets the density of every particle below `level` to the hydrostatic density of a free
-/// surface at `level` (gravity `g` > 0) and of every other particle to rho0, and the
-/// pressures to match. Used for fluid blocks and, where wanted, for the walls below the
-/// water, so that the run starts in hydrostatic balance.
-pub fn set_hydrostatic_density<const D: usize, E: EquationOfState>(
-    particles: &mut Particles<D>,
-    eos: &E,
-    g: Real,
-    level: Real,
-) -> Result<()> {
-    require_non_negative("g", g)?;
-    let rho0 = eos.reference_density();
-    for i in 0..particles.len() {
-        let z = particles.position[i][D - 1];
-        let rho = if z < level {
-            eos.hydrostatic_density(g, level, z)?
-        } else {
-            rho0
-        };
-        particles.density[i] = rho;
-        particles.pressure[i] = eos.pressure(rho);
-    }
-    Ok(())
 }

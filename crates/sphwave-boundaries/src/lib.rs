@@ -44,7 +44,7 @@ pub use ghost_interpolations::{
     CORRECTION_DETERMINANT_THRESHOLD, GhostEstimate, GhostInterpolation,
 };
 pub use ghost_nodes::{BodyShape, BoundaryShape, GhostNodes};
-pub use lattices::{Lattice, TankFaces, set_hydrostatic_density};
+pub use lattices::{Lattice, TankFaces};
 pub use motions::{ConstantVelocity, Motion, Stationary};
 
 use sphwave_core::Real;

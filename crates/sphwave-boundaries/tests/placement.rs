@@ -2,14 +2,13 @@
 
 use sphwave_boundaries::{Lattice, TankFaces, dbc_density_floor};
 use sphwave_core::{BodyId, ParticleKind, Real, Vector2, Vector3};
-use sphwave_fluid::{EquationOfState, Tait};
+use sphwave_fluid::{EquationOfState, HydrostaticStart, Tait};
 
-#[test]
-fn fluid_block_is_hydrostatic_and_weighs_rho0_dp2_per_particle() {
-    let dp = 0.05;
-    let lattice = Lattice::new(dp).unwrap();
+fn block(start: HydrostaticStart) -> sphwave_core::Particles<2> {
     let eos = Tait::new(1000.0, 30.0).unwrap();
-    let block = lattice
+    Lattice::new(0.05)
+        .unwrap()
+        .with_start(start)
         .fluid_block(
             Vector2::new(0.0, 0.0),
             Vector2::new(2.0, 1.0),
@@ -18,9 +17,59 @@ fn fluid_block_is_hydrostatic_and_weighs_rho0_dp2_per_particle() {
             &eos,
             BodyId(3),
         )
-        .unwrap();
+        .unwrap()
+}
+
+/// The balanced start: each particle's volume m / rho is dp^2, the pressure falls by
+/// rho g dp from layer to layer (dP/dz = -rho g), and the water weighs what the
+/// pressure at the bed carries.
+#[test]
+fn a_balanced_fluid_block_is_in_balance_and_fills_its_lattice() {
+    let dp = 0.05;
+    let eos = Tait::new(1000.0, 30.0).unwrap();
+    let block = block(HydrostaticStart::Balanced);
     assert_eq!(block.len(), 40 * 20);
-    // Total mass = rho0 * area (2 m x 1 m), the mass of the water the block represents.
+    for i in 0..block.len() {
+        approx::assert_relative_eq!(
+            block.mass[i] / block.density[i],
+            dp * dp,
+            max_relative = 1e-12
+        );
+        assert_eq!(eos.pressure(block.density[i]), block.pressure[i]);
+        assert_eq!(block.body[i], BodyId(3));
+    }
+    // Two particles a layer apart in one column: P_lower - P_upper = rho_mean g dp.
+    let at = |z: Real| {
+        (0..block.len())
+            .find(|&i| block.position[i].x < dp && (block.position[i].y - z).abs() < 1e-9)
+            .unwrap()
+    };
+    for k in 0..19 {
+        let (lower, upper) = (at((k as Real + 0.5) * dp), at((k as Real + 1.5) * dp));
+        let rho_mean = 0.5 * (block.density[lower] + block.density[upper]);
+        approx::assert_relative_eq!(
+            block.pressure[lower] - block.pressure[upper],
+            rho_mean * 9.81 * dp,
+            max_relative = 1e-4
+        );
+    }
+    // The weight over the 2 m width is the pressure at the bed, above rho0 g d.
+    let bed = eos.pressure(eos.balanced_hydrostatic_density(9.81, 1.0, 0.0).unwrap());
+    approx::assert_relative_eq!(block.total_mass() * 9.81 / 2.0, bed, max_relative = 1e-4);
+    assert!(bed > 1000.0 * 9.81 * 1.004);
+    let zmin = block
+        .position
+        .iter()
+        .map(|x| x.y)
+        .fold(Real::INFINITY, Real::min);
+    approx::assert_relative_eq!(zmin, dp / 2.0, max_relative = 1e-12);
+}
+
+/// DualSPHysics's GenCase start: rho0 dp^2 per particle, pressure rho0 g (d - z).
+#[test]
+fn a_reference_mass_fluid_block_weighs_rho0_dp2_per_particle() {
+    let eos = Tait::new(1000.0, 30.0).unwrap();
+    let block = block(HydrostaticStart::ReferenceMass);
     approx::assert_relative_eq!(block.total_mass(), 1000.0 * 2.0, max_relative = 1e-12);
     for i in 0..block.len() {
         let z = block.position[i].y;
@@ -30,14 +79,7 @@ fn fluid_block_is_hydrostatic_and_weighs_rho0_dp2_per_particle() {
             max_relative = 1e-9
         );
         assert_eq!(eos.pressure(block.density[i]), block.pressure[i]);
-        assert_eq!(block.body[i], BodyId(3));
     }
-    let zmin = block
-        .position
-        .iter()
-        .map(|x| x.y)
-        .fold(Real::INFINITY, Real::min);
-    approx::assert_relative_eq!(zmin, dp / 2.0, max_relative = 1e-12);
 }
 
 #[test]

@@ -259,3 +259,20 @@ pub fn covering_wall_layers(parameters: &Parameters) -> usize {
     let support = 2.0 * parameters.smoothing_length::<2>().unwrap_or(dp);
     sphwave::boundaries::Lattice::new(dp).map_or(2, |lattice| lattice.layers_covering(support))
 }
+
+/// The lattice of spacing dp on which a case puts its particles, starting still water as
+/// the parameters' formulation says (`Formulation::start`), in the discrete balance of
+/// the run's kernel (`Lattice::with_kernel`).
+pub fn start_lattice<const D: usize>(
+    parameters: &Parameters,
+    kernel: KernelChoice,
+) -> sphwave::core::Result<sphwave::boundaries::Lattice> {
+    use sphwave::kernels::{CubicSpline, WendlandC2};
+    let lattice =
+        sphwave::boundaries::Lattice::new(parameters.dp)?.with_start(parameters.formulation.start);
+    let h = parameters.smoothing_length::<D>()?;
+    Ok(match kernel {
+        KernelChoice::WendlandC2 => lattice.with_kernel(&WendlandC2::<D>::new(h)?),
+        KernelChoice::CubicSpline => lattice.with_kernel(&CubicSpline::<D>::new(h)?),
+    })
+}

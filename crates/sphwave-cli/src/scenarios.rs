@@ -9,11 +9,11 @@
 
 use crate::cases::{
     BoundaryChoice, BoundaryVelocityChoice, Case, DiffusionChoice, GaugeSpec, IntegratorChoice,
-    KernelChoice, OutputSpec, Physics, PistonSpec, ViscosityChoice,
+    KernelChoice, OutputSpec, Physics, PistonSpec, ViscosityChoice, start_lattice,
 };
 use crate::errors::CliError;
 use serde::{Deserialize, Serialize};
-use sphwave::boundaries::{BodyShape, BoundaryShape, Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::boundaries::{BodyShape, BoundaryShape, TankFaces};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
@@ -105,6 +105,27 @@ impl FormulationChoice {
     }
 }
 
+/// `[physics] start`: how still water is put on the lattice (`sphwave::fluid::HydrostaticStart`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StartChoice {
+    /// In the discrete balance of the kernel on the lattice, masses rho dp^D.
+    Balanced,
+    /// DualSPHysics's GenCase: pressure rho0 g (d - z), masses rho0 dp^D.
+    ReferenceMass,
+}
+
+impl StartChoice {
+    /// The start.
+    pub fn start(self) -> sphwave::fluid::HydrostaticStart {
+        use sphwave::fluid::HydrostaticStart;
+        match self {
+            Self::Balanced => HydrostaticStart::Balanced,
+            Self::ReferenceMass => HydrostaticStart::ReferenceMass,
+        }
+    }
+}
+
 /// `[physics]`.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -147,6 +168,10 @@ pub struct PhysicsSection {
     /// (`sphwave::fluid::Formulation`).
     #[serde(default)]
     pub formulation: FormulationChoice,
+    /// How still water starts: `"balanced"` (in the discrete balance of the kernel on
+    /// the lattice, masses rho dp^D) or `"reference-mass"` (DualSPHysics's GenCase,
+    /// masses rho0 dp^D); default: the formulation's (balanced for `"sphwave"`).
+    pub start: Option<StartChoice>,
     /// The boundary model: `"dbc"` (default; dynamic boundary particles) or `"mdbc"`
     /// (modified dynamic boundary particles, English et al. 2022: densities from ghost
     /// nodes mirrored into the fluid across the tank's faces, the bodies' faces and the
@@ -536,6 +561,9 @@ impl Scenario {
         p.nu = ph.nu;
         p.delta = ph.delta;
         p.formulation = ph.formulation.formulation();
+        if let Some(start) = ph.start {
+            p.formulation.start = start.start();
+        }
         p.shifting = match ph.shifting {
             ShiftingChoice::None => None,
             ShiftingChoice::Lind2012 => Some(sphwave::fluid::Lind2012Shifting {
@@ -793,7 +821,7 @@ impl Scenario {
         let parameters = self.parameters();
         let dp = parameters.dp;
         let g = parameters.gravity;
-        let lattice = Lattice::new(dp)?;
+        let lattice = start_lattice::<2>(&parameters, self.physics.kernel)?;
         let levels: Vec<Real> = self
             .fluid
             .iter()
@@ -834,13 +862,10 @@ impl Scenario {
                     [lo[0] - 1e-12, lo[1] - 1e-12],
                     [hi[0] + 1e-12, hi[1] + 1e-12],
                 ) {
-                    let z = fluid.position[i][1];
-                    let rho = if z < *l {
-                        eos.hydrostatic_density(g, *l, z)?
-                    } else {
-                        eos.reference_density()
-                    };
+                    let (rho, mass) =
+                        lattice.hydrostatic_state::<2, _>(&eos, g, *l, fluid.position[i][1])?;
                     fluid.density[i] = rho;
+                    fluid.mass[i] = mass;
                     fluid.pressure[i] = eos.pressure(rho);
                 }
             }
@@ -863,7 +888,7 @@ impl Scenario {
             };
             let layers = self.wall_layers(t.layers);
             let mut walls = lattice.tank_walls(v2(t.min), v2(t.max), layers, faces, rho0, WALLS);
-            set_hydrostatic_density(&mut walls, &eos, g, level)?;
+            lattice.set_hydrostatic(&mut walls, &eos, g, level)?;
             particles.append(&walls);
         }
         let mut pistons = Vec::new();
@@ -880,7 +905,7 @@ impl Scenario {
                 rho0,
                 PADDLE,
             );
-            set_hydrostatic_density(&mut paddle, &eos, g, level)?;
+            lattice.set_hydrostatic(&mut paddle, &eos, g, level)?;
             particles.append(&paddle);
             shapes.push(BodyShape {
                 body: PADDLE,
@@ -907,7 +932,7 @@ impl Scenario {
                     max: v2(b.max),
                 },
             });
-            set_hydrostatic_density(&mut body, &eos, g, level)?;
+            lattice.set_hydrostatic(&mut body, &eos, g, level)?;
             particles.append(&body);
         }
         let body_id = |name: &str| {

@@ -54,7 +54,7 @@ fn an_unknown_or_missing_field_is_named() {
         err.contains("clf") && err.contains(&format!(":{}:", line_of(&text, "clf"))),
         "{err}"
     );
-    let text = replace("t_end = 18.0\n", "");
+    let text = replace("t_end = 17.0\n", "");
     let err = Scenario::parse(&text, "case.toml").unwrap_err().to_string();
     assert!(err.contains("t_end"), "{err}");
 }
@@ -111,7 +111,7 @@ fn impossible_values_are_refused_before_any_particle_is_made() {
     refused(&replace("cfl = 0.2", "cfl = 1.5"), "physics.cfl");
     refused(&replace("area = 3.0", "area = -3.0"), "load.area");
     refused(&replace("body = \"box\"", "body = \"lid\""), "load.body");
-    refused(&replace("t_end = 18.0", "t_end = 0.0"), "output.t_end");
+    refused(&replace("t_end = 17.0", "t_end = 0.0"), "output.t_end");
 }
 
 #[test]
@@ -172,4 +172,35 @@ fn shifting_is_read_and_checked() {
     );
     let err = build(&text).unwrap_err().to_string();
     assert!(err.contains("shifting_threshold"), "{err}");
+}
+
+/// `start` chooses how still water is put on the lattice: balanced by default (masses
+/// rho dp^2, so each particle's volume is dp^2 and the bed's density is above rho0),
+/// DualSPHysics's GenCase with `"reference-mass"` (masses rho0 dp^2).
+#[test]
+fn the_start_is_read_and_sets_the_masses() {
+    let dp2 = 0.05 * 0.05;
+    let balanced = build(CASE_B).unwrap();
+    let p = &balanced.particles;
+    let fluid = |i: usize| p.kind[i] == sphwave::core::ParticleKind::Fluid;
+    let deepest = (0..p.len())
+        .filter(|&i| fluid(i))
+        .min_by(|&a, &b| p.position[a][1].total_cmp(&p.position[b][1]))
+        .unwrap();
+    assert!(p.mass[deepest] > 1000.0 * dp2 * 1.005);
+    assert!((0..p.len()).all(|i| (p.mass[i] / p.density[i] - dp2).abs() < 1e-12));
+    let text = replace(
+        "formulation = \"sphwave\"",
+        "formulation = \"sphwave\"\nstart = \"reference-mass\"",
+    );
+    let gencase = build(&text).unwrap();
+    let q = &gencase.particles;
+    assert!((0..q.len()).all(|i| (q.mass[i] - 1000.0 * dp2).abs() < 1e-9));
+    assert!(q.density[deepest] > 1000.0 * 1.005);
+    let text = replace(
+        "formulation = \"sphwave\"",
+        "formulation = \"sphwave\"\nstart = \"gencase\"",
+    );
+    let err = build(&text).unwrap_err().to_string();
+    assert!(err.contains("start") || err.contains("gencase"), "{err}");
 }

@@ -1,6 +1,6 @@
 //! Equations of state: pressure as a function of density.
 
-use sphwave_core::{Error, Real, Result, require_positive};
+use sphwave_core::{Error, Real, Result, require_non_negative, require_positive};
 
 /// A barotropic equation of state P(rho) of a weakly compressible fluid.
 pub trait EquationOfState: Copy + Send + Sync + std::fmt::Debug {
@@ -29,6 +29,53 @@ pub trait EquationOfState: Copy + Send + Sync + std::fmt::Debug {
     /// Commun. 187, sec. 3).
     fn hydrostatic_density(&self, g: Real, level: Real, z: Real) -> Result<Real> {
         self.density(self.reference_density() * g * (level - z))
+    }
+
+    /// The density at height `z` in a column of this fluid at rest under a free surface
+    /// at `level` (gravity `g` >= 0), in exact balance: dP/dz = -rho g, so
+    /// dP = c(rho)^2 drho gives drho/dz = -rho g / c(rho)^2 from rho0 at the surface.
+    /// Its pressure exceeds [`Self::hydrostatic_density`]'s rho0 g (level - z) by the
+    /// weight of the compression, about rho0 g^2 (level - z)^2 / (2 c0^2) (0.5 % at the
+    /// bed with c0 = 10 sqrt(g d)). Points above `level` get rho0.
+    ///
+    /// This default integrates that equation with 64 fourth-order Runge-Kutta steps in
+    /// the pressure, dP/d(level - z) = g rho(P) ([`Self::density`]); [`Tait`] and
+    /// [`LinearEos`] give the closed forms.
+    fn balanced_hydrostatic_density(&self, g: Real, level: Real, z: Real) -> Result<Real> {
+        let depth = level - z;
+        if depth <= 0.0 {
+            return Ok(self.reference_density());
+        }
+        const STEPS: usize = 64;
+        let step = depth / STEPS as Real;
+        let rate = |p: Real| -> Result<Real> { Ok(g * self.density(p)?) };
+        let mut p: Real = 0.0;
+        for _ in 0..STEPS {
+            let k1 = rate(p)?;
+            let k2 = rate(p + 0.5 * step * k1)?;
+            let k3 = rate(p + 0.5 * step * k2)?;
+            let k4 = rate(p + step * k3)?;
+            p += step / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        }
+        self.density(p)
+    }
+}
+
+/// The closed form of [`EquationOfState::balanced_hydrostatic_density`] for a fluid
+/// whose sound speed is c(rho) = c0 (rho / rho0)^((gamma - 1) / 2) (the Tait family;
+/// gamma = 1 is the linear equation): integrating c0^2 (rho / rho0)^(gamma - 1) drho / rho
+/// = -g dz from rho0 at the surface gives
+/// rho = rho0 [1 + (gamma - 1) g (level - z) / c0^2]^(1 / (gamma - 1)) for gamma > 1 and
+/// rho = rho0 exp(g (level - z) / c0^2) for gamma = 1.
+fn balanced_power_law_density(rho0: Real, c0: Real, gamma: Real, g: Real, depth: Real) -> Real {
+    if depth <= 0.0 {
+        return rho0;
+    }
+    let x = g * depth / (c0 * c0);
+    if gamma == 1.0 {
+        rho0 * x.exp()
+    } else {
+        rho0 * (1.0 + (gamma - 1.0) * x).powf(1.0 / (gamma - 1.0))
     }
 }
 
@@ -128,6 +175,17 @@ impl EquationOfState for Tait {
         }
         Ok(self.rho0 * base.powf(1.0 / self.gamma))
     }
+
+    fn balanced_hydrostatic_density(&self, g: Real, level: Real, z: Real) -> Result<Real> {
+        require_non_negative("g", g)?;
+        Ok(balanced_power_law_density(
+            self.rho0,
+            self.c0,
+            self.gamma,
+            g,
+            level - z,
+        ))
+    }
 }
 
 /// The linear (isothermal) equation of state P = c0^2 (rho - rho0), with constant sound
@@ -180,5 +238,16 @@ impl EquationOfState for LinearEos {
                 reason: "no positive density gives this pressure: the linear equation needs p > -rho0 c0^2",
             })
         }
+    }
+
+    fn balanced_hydrostatic_density(&self, g: Real, level: Real, z: Real) -> Result<Real> {
+        require_non_negative("g", g)?;
+        Ok(balanced_power_law_density(
+            self.rho0,
+            self.c0,
+            1.0,
+            g,
+            level - z,
+        ))
     }
 }

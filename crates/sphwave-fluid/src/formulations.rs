@@ -1,5 +1,5 @@
-//! The discrete forms of the conservation laws and where the density diffusion acts:
-//! the choices in which SPH codes that share a nominal model differ.
+//! The discrete forms of the conservation laws, where the density diffusion acts and how
+//! still water starts: the choices in which SPH codes that share a nominal model differ.
 //!
 //! sphwave's default ([`Formulation::default`]) writes the paper's eq. 3 and 4 as printed
 //! and switches the density diffusion off next to walls; [`Formulation::dualsphysics`]
@@ -68,7 +68,63 @@ pub enum DiffusionScope {
     FluidPairs,
 }
 
-/// The three choices together.
+/// How a fluid at rest is put on the lattice at the start: its densities, pressures and
+/// particle masses (`sphwave_boundaries::Lattice::fluid_block` and
+/// `Lattice::set_hydrostatic`).
+///
+/// SPH sums over a lattice of spacing dp weigh the neighbours by their volumes m_j /
+/// rho_j, while the lattice holds one particle per dp^D. Where the two agree
+/// (m_j = rho_j dp^D), both pressure forms are exact for a linear pressure away from
+/// walls and the free surface: sum_j m_j (P_i / rho_i^2 + P_j / rho_j^2) grad W_ij tends
+/// to (P / rho^2) grad rho + grad(P / rho) = grad P / rho, and
+/// sum_j m_j (P_i + P_j) / (rho_i rho_j) grad W_ij to grad P / rho. Where they do not
+/// (mass rho0 dp^D and a hydrostatic density rho0 (1 + delta)), the pressure gradient
+/// reads low by about 4 delta with the first form: delta = g (d - z) / c0^2 is 1 % at the
+/// bed with c0 = 10 sqrt(g d), so the column starts 1 % to 4 % of g out of balance, and
+/// falls and rings (the acoustic mode under the paper's box, docs/validation.md,
+/// "A start in balance").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum HydrostaticStart {
+    /// Densities in exact balance with gravity for the equation of state
+    /// (`EquationOfState::balanced_hydrostatic_density`, dP/dz = -rho g) and masses
+    /// rho_i dp^D, so that the lattice's mass per volume is the density it carries.
+    #[default]
+    Balanced,
+    /// Densities whose pressure is rho0 g (d - z) and masses rho0 dp^D: DualSPHysics's
+    /// GenCase (Crespo et al. 2015, Comput. Phys. Commun. 187, sec. 3), and sphwave's
+    /// start until 2026-12-16.
+    ReferenceMass,
+}
+
+impl HydrostaticStart {
+    /// The name [`FromStr`] reads: `"balanced"` or `"reference-mass"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Balanced => "balanced",
+            Self::ReferenceMass => "reference-mass",
+        }
+    }
+}
+
+/// An unknown start name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown start `{0}` (expected \"balanced\" or \"reference-mass\")")]
+pub struct UnknownStart(pub String);
+
+impl FromStr for HydrostaticStart {
+    type Err = UnknownStart;
+
+    /// `"balanced"` (the default) or `"reference-mass"` (DualSPHysics's GenCase).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "balanced" => Ok(Self::Balanced),
+            "reference-mass" => Ok(Self::ReferenceMass),
+            other => Err(UnknownStart(other.to_string())),
+        }
+    }
+}
+
+/// The four choices together.
 ///
 /// ```
 /// use sphwave_fluid::{DiffusionScope, Formulation, PressureForm};
@@ -87,26 +143,32 @@ pub struct Formulation {
     pub continuity: ContinuityForm,
     /// Where the density diffusion acts.
     pub diffusion_scope: DiffusionScope,
+    /// How still water is put on the lattice at the start.
+    pub start: HydrostaticStart,
 }
 
 impl Formulation {
     /// DualSPHysics 5.4 with dynamic boundary particles: (P_i + P_j) / (rho_i rho_j),
-    /// rho_i sum_j V_j v_ij . grad W_ij, and no diffusion next to walls.
+    /// rho_i sum_j V_j v_ij . grad W_ij, no diffusion next to walls, and GenCase's start
+    /// (masses rho0 dp^D).
     pub const fn dualsphysics() -> Self {
         Self {
             pressure: PressureForm::OverDensityProduct,
             continuity: ContinuityForm::Volume,
             diffusion_scope: DiffusionScope::AwayFromWalls,
+            start: HydrostaticStart::ReferenceMass,
         }
     }
 
     /// The paper's eq. 3-5 as printed, the diffusion between every two fluid particles
-    /// (sphwave's formulation before the measurements in docs/validation.md).
+    /// and DualSPHysics's start, on which the paper's runs were made (sphwave's
+    /// formulation before the measurements in docs/validation.md).
     pub const fn paper() -> Self {
         Self {
             pressure: PressureForm::OverDensitySquared,
             continuity: ContinuityForm::Mass,
             diffusion_scope: DiffusionScope::FluidPairs,
+            start: HydrostaticStart::ReferenceMass,
         }
     }
 
@@ -137,9 +199,13 @@ impl fmt::Display for Formulation {
             DiffusionScope::AwayFromWalls => "diffusion off next to walls",
             DiffusionScope::FluidPairs => "diffusion on every fluid pair",
         };
+        let start = match self.start {
+            HydrostaticStart::Balanced => "balanced start",
+            HydrostaticStart::ReferenceMass => "masses rho0 dp^D",
+        };
         match self.preset_name() {
-            Some(name) => write!(f, "{name} ({pressure}, {continuity}, {scope})"),
-            None => write!(f, "{pressure}, {continuity}, {scope}"),
+            Some(name) => write!(f, "{name} ({pressure}, {continuity}, {scope}, {start})"),
+            None => write!(f, "{pressure}, {continuity}, {scope}, {start}"),
         }
     }
 }
@@ -179,5 +245,9 @@ mod tests {
             assert!(f.to_string().starts_with(name));
         }
         assert!("dsph".parse::<Formulation>().is_err());
+        for start in [HydrostaticStart::Balanced, HydrostaticStart::ReferenceMass] {
+            assert_eq!(start.name().parse::<HydrostaticStart>().unwrap(), start);
+        }
+        assert!("gencase".parse::<HydrostaticStart>().is_err());
     }
 }

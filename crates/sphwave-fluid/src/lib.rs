@@ -35,7 +35,8 @@ mod viscosities;
 pub use density_diffusions::{DensityDiffusion, Fourtakas2019, MolteniColagrossi2009, NoDiffusion};
 pub use equations_of_state::{EquationOfState, LinearEos, Tait};
 pub use formulations::{
-    ContinuityForm, DiffusionScope, Formulation, PressureForm, UnknownFormulation,
+    ContinuityForm, DiffusionScope, Formulation, HydrostaticStart, PressureForm,
+    UnknownFormulation, UnknownStart,
 };
 pub use pairs::{
     PairState, convective_rate, density_rate, density_rate_per_mass, density_rates_volume_form,

@@ -59,3 +59,55 @@ pub trait Kernel<const D: usize>: Copy + Send + Sync + std::fmt::Debug {
         r * self.gradient_factor(r.norm())
     }
 }
+
+/// The SPH gradient of a linear field on a regular lattice of spacing `dp`, relative to
+/// the exact one: kappa = sum_j dp^D (z_j - z_i)^2 (-F(r_ij)) over the lattice points
+/// j != i within the support (F = [`Kernel::gradient_factor`]), for a particle i deep
+/// inside the lattice.
+///
+/// For p linear in z, sum_j V_j p_j grad_i W_ij = kappa dp/dz (the terms in p_i cancel
+/// by symmetry): the integral of the kernel's second moment that kappa replaces is one
+/// for a normalised kernel (integration by parts), but the lattice sum is a quadrature
+/// of it and falls short by an amount that depends on h / dp only (0.78 % for Wendland C2
+/// with h = 1.41 dp, 0.62 % with 1.70 dp). Still water put on the lattice with
+/// the exact hydrostatic gradient therefore starts with every particle pulled down by
+/// (1 - kappa) g; `sphwave_boundaries::Lattice::with_kernel` starts it with the
+/// gradient g / kappa, the discrete balance.
+///
+/// ```
+/// use sphwave_kernels::{WendlandC2, lattice_gradient_factor};
+/// let dp = 0.01;
+/// let kappa = |coefh: f64| {
+///     lattice_gradient_factor(&WendlandC2::<2>::new(coefh * 2f64.sqrt() * dp).unwrap(), dp)
+/// };
+/// assert!((kappa(1.0) - 0.9922).abs() < 1e-3);
+/// assert!((kappa(1.2) - 0.9938).abs() < 1e-3);
+/// // It tends to one as the support holds more lattice points.
+/// assert!((kappa(3.0) - 1.0).abs() < 1e-4);
+/// ```
+pub fn lattice_gradient_factor<const D: usize, K: Kernel<D>>(kernel: &K, dp: Real) -> Real {
+    let reach = (kernel.support_radius() / dp).ceil() as i64;
+    let volume = dp.powi(D as i32);
+    let mut offset = [-reach; D];
+    let mut sum = 0.0;
+    loop {
+        let r = Vector::<D>::from_fn(|a, _| offset[a] as Real * dp);
+        let distance = r.norm();
+        if distance > 0.0 {
+            sum -= volume * r[D - 1] * r[D - 1] * kernel.gradient_factor(distance);
+        }
+        // The next offset, the first axis fastest.
+        let mut a = 0;
+        while a < D {
+            offset[a] += 1;
+            if offset[a] <= reach {
+                break;
+            }
+            offset[a] = -reach;
+            a += 1;
+        }
+        if a == D {
+            return sum;
+        }
+    }
+}

@@ -6,7 +6,7 @@ use common::*;
 use sphwave::{FromParameters, SimulationBuilder};
 use sphwave_core::{ParticleKind, Real, Vector2};
 use sphwave_fluid::{
-    DensityDiffusion, EquationOfState, Fourtakas2019, MolteniColagrossi2009, Tait,
+    DensityDiffusion, EquationOfState, Fourtakas2019, HydrostaticStart, MolteniColagrossi2009, Tait,
 };
 use sphwave_kernels::Kernel;
 
@@ -21,10 +21,10 @@ struct Outcome {
 
 fn settle<Df: DensityDiffusion + FromParameters<Tait>>() -> Outcome {
     let dp = DEPTH / 30.0;
-    // coefsound 20 (DualSPHysics's default): the fluid compresses by about 0.25 % at the
-    // bottom. With 10 the compression, and the pressure excess it brings through the
-    // SPH gradient's 1/rho^2 weighting, reaches 3 % and this test fails.
-    let (particles, parameters, lo, hi) = still_tank::<2>(DEPTH, 1.0, dp, 2, 20.0);
+    // coefsound 10 (the paper's cases): the fluid compresses by 1 % at the bottom. From
+    // GenCase's start (masses rho0 dp^D) the compression brings a pressure excess of 3 %
+    // and this test fails; from the balanced start it passes.
+    let (particles, parameters, lo, hi) = still_tank::<2>(DEPTH, 1.0, dp, 2, 10.0);
     let top_row: Vec<u32> = (0..particles.len())
         .filter(|&i| {
             particles.kind[i] == ParticleKind::Fluid && particles.position[i].y > DEPTH - dp
@@ -68,7 +68,8 @@ fn settle<Df: DensityDiffusion + FromParameters<Tait>>() -> Outcome {
     for k in 0..=samples {
         let z = 2.0 * h + (DEPTH - 4.0 * h) * k as Real / samples as Real;
         let measured = fluid_pressure_at(p, &kernel, &Vector2::new(0.5, z));
-        let exact = eos.reference_density() * g * (DEPTH - z);
+        // The column's own weight: rho0 g (d - z) and the compression's 0.5 % at the bed.
+        let exact = eos.pressure(eos.balanced_hydrostatic_density(g, DEPTH, z).unwrap());
         worst = worst.max((measured / exact - 1.0).abs());
     }
     let mut bottom_force = 0.0;
@@ -124,4 +125,59 @@ fn still_water_stays_hydrostatic_with_fourtakas_diffusion() {
 #[test]
 fn still_water_stays_hydrostatic_with_molteni_colagrossi_diffusion() {
     check("MolteniColagrossi2009", settle::<MolteniColagrossi2009>());
+}
+
+/// The vertical acceleration over g, at t = 0, of the fluid away from the walls and the
+/// free surface (more than a kernel support from both), by layer from the surface down:
+/// the lowest and the highest of the layers' means.
+fn initial_imbalance(start: HydrostaticStart, coefsound: Real) -> (Real, Real) {
+    let dp = DEPTH / 20.0;
+    let (particles, parameters, lo, hi) =
+        still_tank_from::<2>(DEPTH, 1.0, dp, 3, coefsound, 1.2, start);
+    let g = parameters.gravity;
+    let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
+        .build()
+        .unwrap();
+    sim.first_time_step().unwrap();
+    let support = sim.forces().kernel().support_radius();
+    let state = sim.state();
+    let p = &state.particles;
+    let mut layers: std::collections::BTreeMap<i64, (Real, usize)> = Default::default();
+    for i in 0..p.len() {
+        let x = p.position[i];
+        let inside = x.x > support && x.x < 1.0 - support;
+        let deep = x.y > support && x.y < DEPTH - support;
+        if p.kind[i] == ParticleKind::Fluid && inside && deep {
+            let e = layers.entry((x.y / dp).floor() as i64).or_default();
+            e.0 += state.acceleration[i].y / g;
+            e.1 += 1;
+        }
+    }
+    let means = layers.values().map(|(sum, n)| sum / *n as Real);
+    means.fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), m| {
+        (a.min(m), b.max(m))
+    })
+}
+
+/// The balanced start (`HydrostaticStart::Balanced`: densities in exact balance for the
+/// kernel's lattice gradient, masses rho dp^D) puts the inside of a still tank at rest
+/// in the SPH momentum equation, at every depth. GenCase's start (masses rho0 dp^D under
+/// hydrostatic densities) pulls each layer down by the lattice's quadrature error of the
+/// pressure gradient (0.6 % of g with h = 1.70 dp) and about 4 g (d - z) / c0^2 more:
+/// with c0 = 10 sqrt(g d), from 1 % of g under the surface to 4 % at the bed, which is
+/// what starts the still box's acoustic mode (docs/validation.md, "A start in balance").
+#[test]
+fn the_balanced_start_is_at_rest_at_every_depth() {
+    let (low, high) = initial_imbalance(HydrostaticStart::Balanced, 10.0);
+    eprintln!("balanced: a_z / g from {low:.6} to {high:.6}");
+    assert!(
+        low > -1e-4 && high < 1e-4,
+        "balanced start: a_z / g from {low} to {high}"
+    );
+    let (low, high) = initial_imbalance(HydrostaticStart::ReferenceMass, 10.0);
+    eprintln!("masses rho0 dp^2: a_z / g from {low:.5} to {high:.5}");
+    assert!(
+        high < -0.01 && low < -0.035,
+        "GenCase's start: a_z / g from {low} to {high}"
+    );
 }

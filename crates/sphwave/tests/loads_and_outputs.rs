@@ -4,7 +4,7 @@
 mod common;
 
 use common::still_tank;
-use sphwave::boundaries::{Lattice, set_hydrostatic_density};
+use sphwave::boundaries::Lattice;
 use sphwave::core::{BodyId, ParticleKind, Vector2};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::kernels::WendlandC2;
@@ -27,14 +27,17 @@ fn a_box_in_still_water_feels_its_buoyancy() {
     particles.retain_by_position(|x| !inside(x));
     let c0 = parameters.reference_sound_speed(depth).unwrap();
     let eos = Tait::new(parameters.rho0, c0).unwrap();
-    let mut body = Lattice::new(dp).unwrap().solid_box(
+    let lattice = Lattice::new(dp).unwrap();
+    let mut body = lattice.solid_box(
         box_lo,
         box_hi,
         ParticleKind::FixedBoundary,
         eos.reference_density(),
         BOX,
     );
-    set_hydrostatic_density(&mut body, &eos, parameters.gravity, depth).unwrap();
+    lattice
+        .set_hydrostatic(&mut body, &eos, parameters.gravity, depth)
+        .unwrap();
     particles.append(&body);
     let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
         .build()

@@ -4,7 +4,6 @@
 use sphwave::{BoundaryVelocity, English2022Mdbc, Parameters, SimulationBuilder, SoundSpeed};
 use sphwave_boundaries::{
     BodyShape, BoundaryShape, ConstantVelocity, GhostNodes, Lattice, TankFaces,
-    set_hydrostatic_density,
 };
 use sphwave_core::{BodyId, ParticleKind, Real, Vector2};
 use sphwave_fluid::Tait;
@@ -53,7 +52,7 @@ fn piston_pushes(mdbc: bool) {
         1000.0,
         BodyId(1),
     );
-    set_hydrostatic_density(&mut walls, &eos, g, depth).unwrap();
+    lattice.set_hydrostatic(&mut walls, &eos, g, depth).unwrap();
     particles.append(&walls);
     let paddle = BodyId(2);
     let mut piston = lattice.solid_box(
@@ -63,7 +62,9 @@ fn piston_pushes(mdbc: bool) {
         1000.0,
         paddle,
     );
-    set_hydrostatic_density(&mut piston, &eos, g, depth).unwrap();
+    lattice
+        .set_hydrostatic(&mut piston, &eos, g, depth)
+        .unwrap();
     particles.append(&piston);
     let speed = 0.1;
     let motion = ConstantVelocity {

@@ -25,8 +25,9 @@ struct Args {
     /// End time (s; default: the crest passes x = 60 m, plus 4 s).
     #[arg(long, help_heading = "Case")]
     t_end: Option<f64>,
-    /// Settling time before the paddle starts (s).
-    #[arg(long, default_value_t = 1.0, help_heading = "Case")]
+    /// Settling time before the paddle starts (s; none is needed from the balanced
+    /// start, docs/solitary-box.md "Settling").
+    #[arg(long, default_value_t = 0.0, help_heading = "Case")]
     settle: f64,
     /// The paddle's x at rest (m; the paper's flume: 0).
     #[arg(long, default_value_t = 20.0, help_heading = "Case")]
@@ -45,6 +46,11 @@ struct Args {
     /// "paper" (sphwave::fluid::Formulation).
     #[arg(long, default_value = "sphwave", help_heading = "Physics")]
     formulation: sphwave::fluid::Formulation,
+    /// How still water starts: "balanced" (in the discrete balance of the kernel on the
+    /// lattice, masses rho dp^2) or "reference-mass" (DualSPHysics's GenCase, masses
+    /// rho0 dp^2); default: the formulation's.
+    #[arg(long, help_heading = "Physics")]
+    start: Option<sphwave::fluid::HydrostaticStart>,
     /// The density diffusion: "molteni-colagrossi", "fourtakas" or "none" (default: the
     /// main job's, chosen from docs/validation.md).
     #[arg(long, help_heading = "Physics")]
@@ -124,6 +130,9 @@ fn main() -> Result<()> {
             }
         };
         case.formulation = args.formulation;
+        if let Some(start) = args.start {
+            case.formulation.start = start;
+        }
         case.perturbation = args.perturb;
         if let Some(d) = args.diffusion {
             case.diffusion = d;

@@ -1,17 +1,18 @@
 //! Shared set-ups for the solver tests.
 #![allow(dead_code)]
 
-use sphwave::{Parameters, SoundSpeed};
-use sphwave_boundaries::{Lattice, TankFaces, set_hydrostatic_density};
+use sphwave::{Parameters, SmoothingLength, SoundSpeed};
+use sphwave_boundaries::{Lattice, TankFaces};
 use sphwave_core::{BodyId, Particles, Real, Vector};
-use sphwave_fluid::{EquationOfState, Tait};
+use sphwave_fluid::{EquationOfState, HydrostaticStart, Tait};
+use sphwave_kernels::WendlandC2;
 
 pub const FLUID: BodyId = BodyId(0);
 pub const WALLS: BodyId = BodyId(1);
 
 /// A still tank: water of depth `depth` filling a tank `width` wide (and deep in 3D),
 /// walls `layers` thick on the bottom and sides, hydrostatic densities in water and
-/// walls. Returns particles, parameters and the domain.
+/// walls (the default [`HydrostaticStart`]). Returns particles, parameters and the domain.
 pub fn still_tank<const D: usize>(
     depth: Real,
     width: Real,
@@ -19,8 +20,35 @@ pub fn still_tank<const D: usize>(
     layers: usize,
     coefsound: Real,
 ) -> (Particles<D>, Parameters, Vector<D>, Vector<D>) {
-    let lattice = Lattice::new(dp).unwrap();
+    still_tank_from::<D>(
+        depth,
+        width,
+        dp,
+        layers,
+        coefsound,
+        1.0,
+        HydrostaticStart::default(),
+    )
+}
+
+/// [`still_tank`] with h = `coefh` sqrt(D) dp, and the water and walls put on the
+/// lattice as `start` says, in the balance of Wendland C2 with that h.
+pub fn still_tank_from<const D: usize>(
+    depth: Real,
+    width: Real,
+    dp: Real,
+    layers: usize,
+    coefsound: Real,
+    coefh: Real,
+    start: HydrostaticStart,
+) -> (Particles<D>, Parameters, Vector<D>, Vector<D>) {
     let mut parameters = Parameters::new(dp);
+    parameters.smoothing = SmoothingLength::Coefh(coefh);
+    let kernel = WendlandC2::<D>::new(parameters.smoothing_length::<D>().unwrap()).unwrap();
+    let lattice = Lattice::new(dp)
+        .unwrap()
+        .with_start(start)
+        .with_kernel(&kernel);
     parameters.sound_speed = SoundSpeed::Coefsound {
         coefsound,
         depth: Some(depth),
@@ -43,7 +71,7 @@ pub fn still_tank<const D: usize>(
         eos.reference_density(),
         WALLS,
     );
-    set_hydrostatic_density(&mut walls, &eos, g, depth).unwrap();
+    lattice.set_hydrostatic(&mut walls, &eos, g, depth).unwrap();
     particles.append(&walls);
     let margin = (layers as Real + 2.0) * dp;
     let lo = Vector::<D>::from_element(-margin);
