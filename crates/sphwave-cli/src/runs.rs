@@ -21,8 +21,8 @@ use sphwave::kernels::{CubicSpline, Kernel, WendlandC2};
 use sphwave::wavemakers::Piston;
 use sphwave::{
     Checkpoint, Decoder, Encoder, English2022Mdbc, FreeSurfaceGauge, FromParameters, GaugeRecorder,
-    LoadRecorder, Observer, RecorderState, ScalarField, SeriesRow, SimulationBuilder, StepReport,
-    VtkFrames,
+    LoadRecorder, Observer, OutputFolder, RecorderState, ScalarField, SeriesRow, SimulationBuilder,
+    StepReport, VtkFrames,
 };
 use std::path::Path;
 use std::sync::Arc;
@@ -381,7 +381,8 @@ impl Default for RunOptions {
     }
 }
 
-/// The checkpoint file of `case` in the output folder `out`: `<name>.checkpoint`.
+/// The checkpoint file of `case` in the output folder `out`: `<name>.checkpoint` (the
+/// name is not checked here; [`run`] refuses a name that is not a safe file stem).
 pub fn checkpoint_path(out: &Path, case: &Case) -> std::path::PathBuf {
     out.join(format!("{}.checkpoint", case.name))
 }
@@ -570,8 +571,15 @@ impl ModelJob for RunJob<'_> {
             .collect();
         let names: Vec<&str> = case.gauges.iter().map(|g| g.name.as_str()).collect();
         let interval = case.output.sample_interval;
+        // Every file lies inside `out`: the name is a label, each path is checked.
+        let stem = sphwave::file_stem(&case.name)?;
+        let folder = OutputFolder::open(out)?;
+        let frames_folder = folder.folder("frames")?;
+        for f in [&folder, &frames_folder] {
+            f.remove_stale_temporaries()?;
+        }
         let mut gauge_rec = GaugeRecorder::create(
-            out.join(format!("{}_gauges.csv", case.name)),
+            folder.file(format!("{stem}_gauges.csv"))?,
             &names,
             gauges,
             kernel,
@@ -579,20 +587,20 @@ impl ModelJob for RunJob<'_> {
         )?;
         let (rho0, g) = (case.parameters.rho0, case.parameters.gravity);
         let mut load_rec = LoadRecorder::create(
-            out.join(format!("{}_loads.csv", case.name)),
+            folder.file(format!("{stem}_loads.csv"))?,
             2,
             case.probes.clone(),
             rho0,
             g.max(Real::MIN_POSITIVE),
             interval,
         )?;
-        let frames_dir = out.join("frames");
-        let mut frames = VtkFrames::create(&frames_dir, &case.name)?;
+        let frames_dir = frames_folder.path().to_path_buf();
+        let mut frames = VtkFrames::create(&frames_dir, stem)?;
         let schedule = frame_schedule(case)?;
         let mut next_frame = 0usize;
         let mut max_speed: Real = 0.0;
         let fp = fingerprint(case);
-        let checkpoint_path = checkpoint_path(out, case);
+        let checkpoint_path = folder.file(format!("{stem}.checkpoint"))?;
 
         if options.resume {
             let checkpoint = Checkpoint::<2>::read(&checkpoint_path)?;
@@ -600,12 +608,20 @@ impl ModelJob for RunJob<'_> {
                 path: checkpoint_path.display().to_string(),
                 reason: reason.to_owned(),
             };
-            let runner = RunnerState::decode(&checkpoint.extra)
-                .map_err(|_| refuse("its run state does not decode"))?;
+            let runner = RunnerState::decode(&checkpoint.extra).map_err(|e| {
+                let why = match e {
+                    sphwave::core::Error::Checkpoint { reason, .. } => reason,
+                    e => e.to_string(),
+                };
+                refuse(&format!("its run state does not decode: {why}"))
+            })?;
             if runner.fingerprint != fp {
-                return Err(
-                    refuse("it belongs to another case (or another version of this one)").into(),
-                );
+                return Err(refuse(&format!(
+                    "it belongs to another case (or another version of this one): its case's \
+                     fingerprint is {:08x}, this case's {fp:08x}",
+                    runner.fingerprint
+                ))
+                .into());
             }
             sim.restore(checkpoint).map_err(|e| match e {
                 sphwave::core::Error::Checkpoint { reason, .. } => refuse(&reason),
@@ -839,7 +855,9 @@ impl ModelJob for RunJob<'_> {
 
 /// Runs `case`, writing `<name>_gauges.csv`, `<name>_loads.csv`, the ParaView frames
 /// (`frames/<name>_NNNNN.vtu`, `frames/<name>.pvd`) and checkpoints
-/// ([`checkpoint_path`]) into `out`, which must exist.
+/// ([`checkpoint_path`]) into `out`, which must exist, and nowhere else: the case's
+/// name must be a file stem ([`sphwave::file_stem`]), and a symbolic link planted inside
+/// `out` is refused ([`OutputFolder`]); stale temporary files of a killed run are removed.
 ///
 /// # Errors
 /// Any error of the build or of a step, a failed diagnosis

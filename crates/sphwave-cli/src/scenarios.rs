@@ -70,9 +70,26 @@ pub struct Scenario {
 #[serde(deny_unknown_fields)]
 pub struct Domain {
     /// The lower corner (x, z), m.
+    #[serde(deserialize_with = "vector2")]
     pub min: [Real; 2],
     /// The upper corner (x, z), m.
+    #[serde(deserialize_with = "vector2")]
     pub max: [Real; 2],
+}
+
+/// The dimension of a scenario's vectors: 2 (x, z) until 3D scenarios exist.
+pub const SCENARIO_DIMENSION: usize = 2;
+
+/// Reads a vector of [`SCENARIO_DIMENSION`] components, refusing any other length (a
+/// 3-component vector is not cut to two: the case would silently be another one).
+fn vector2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[Real; 2], D::Error> {
+    let v = Vec::<Real>::deserialize(d)?;
+    <[Real; SCENARIO_DIMENSION]>::try_from(v.as_slice()).map_err(|_| {
+        serde::de::Error::invalid_length(
+            v.len(),
+            &"2 components (x, z): scenarios are 2D, in the x-z plane",
+        )
+    })
 }
 
 /// The coefh of a scenario that gives neither `coefh` nor `h`: 1.2 (h = 1.70 dp), which
@@ -257,8 +274,10 @@ mod defaults {
 #[serde(deny_unknown_fields)]
 pub struct FluidBlock {
     /// The lower corner (m).
+    #[serde(deserialize_with = "vector2")]
     pub min: [Real; 2],
     /// The upper corner (m).
+    #[serde(deserialize_with = "vector2")]
     pub max: [Real; 2],
     /// The still-water level of the hydrostatic pressure (m; default: the block's top).
     pub level: Option<Real>,
@@ -283,8 +302,10 @@ pub enum Face {
 #[serde(deny_unknown_fields)]
 pub struct Tank {
     /// The inner lower corner (m).
+    #[serde(deserialize_with = "vector2")]
     pub min: [Real; 2],
     /// The inner upper corner (m).
+    #[serde(deserialize_with = "vector2")]
     pub max: [Real; 2],
     /// The walls' thickness in particle layers (default: as many as fill the kernel
     /// support, `Lattice::layers_covering`: 3 with h = 1.70 dp).
@@ -306,8 +327,10 @@ pub struct Body {
     /// Its name (for load probes).
     pub name: String,
     /// The lower corner (m).
+    #[serde(deserialize_with = "vector2")]
     pub min: [Real; 2],
     /// The upper corner (m).
+    #[serde(deserialize_with = "vector2")]
     pub max: [Real; 2],
 }
 
@@ -441,6 +464,18 @@ impl Checker<'_> {
             field: field.to_owned(),
             value: value.to_string(),
             reason: reason.to_owned(),
+        }
+    }
+
+    /// A name that becomes part of a file name or a CSV column: a file stem
+    /// (`sphwave::file_stem`: letters, digits, `.`, `_`, `-`).
+    fn label(&self, field: &str, name: &str) -> Result<(), CliError> {
+        match sphwave::file_stem(name) {
+            Ok(_) => Ok(()),
+            Err(sphwave::core::Error::UnsafeFileName { name, reason }) => {
+                Err(self.fail(field, format!("{name:?}"), &reason))
+            }
+            Err(e) => Err(self.fail(field, format!("{name:?}"), &e.to_string())),
         }
     }
 
@@ -605,6 +640,7 @@ impl Scenario {
     /// [`CliError::Invalid`] naming the first field at fault, its line and why.
     pub fn validate(&self, path: &str, text: &str) -> Result<(), CliError> {
         let c = Checker { path, text };
+        c.label("name", &self.name)?;
         let ph = &self.physics;
         c.positive("physics.dp", ph.dp)?;
         for (f, v) in [("physics.coefh", ph.coefh), ("physics.h", ph.h)] {
@@ -771,6 +807,7 @@ impl Scenario {
             }
         }
         for g in &self.gauge {
+            c.label("gauge.name", &g.name)?;
             c.finite("gauge.x", g.x)?;
             if !(g.x > dmin[0] && g.x < dmax[0]) {
                 return Err(c.fail("gauge.x", g.x, "the gauge lies outside the domain"));
@@ -781,6 +818,7 @@ impl Scenario {
             }
         }
         for l in &self.load {
+            c.label("load.name", &l.name)?;
             c.positive("load.area", l.area)?;
             if !self.body.iter().any(|b| b.name == l.body) {
                 return Err(c.fail("load.body", &l.body, "no [[body]] has this name"));

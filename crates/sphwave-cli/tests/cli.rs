@@ -129,3 +129,48 @@ fn sigint_checkpoints_and_resume_gives_the_same_bytes() {
         assert!(a == b, "{name} differs after the resume");
     }
 }
+
+/// A scenario whose name is a path (issue 14: `../../bad/escaped` once wrote its series
+/// two folders above the output folder) is refused at `check` and `run`, with the
+/// field and its line, and nothing is written anywhere.
+#[test]
+fn a_name_that_is_a_path_is_refused_and_nothing_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = SMALL.replace("name = \"small\"", "name = \"../../bad/escaped\"");
+    let case = write_case(dir.path(), &text);
+    let line = text.lines().position(|l| l.contains("escaped")).unwrap() + 1;
+    let out = dir.path().join("a").join("b").join("out");
+    for args in [
+        vec!["check", &case],
+        vec!["run", &case, "--out", out.to_str().unwrap()],
+    ] {
+        let r = sphwave(&args);
+        assert!(!r.status.success());
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(
+            err.contains(&format!("case.toml:{line}: `name`")) && err.contains("holds '/'"),
+            "{err}"
+        );
+    }
+    let left: Vec<_> = walk(dir.path());
+    assert_eq!(
+        left,
+        vec![dir.path().join("case.toml")],
+        "written: {left:?}"
+    );
+}
+
+/// Every file and folder under `dir`.
+fn walk(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut found = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let p = entry.unwrap().path();
+        if p.is_dir() {
+            found.extend(walk(&p));
+            found.push(p);
+        } else {
+            found.push(p);
+        }
+    }
+    found
+}

@@ -269,3 +269,21 @@ fn outputs_do_not_depend_on_the_thread_count() {
     assert!(one.len() > 5);
     assert_same(&one, &two);
 }
+
+/// A case assembled in Rust with a name that is a path: the runner refuses it before it
+/// writes anything (the scenario reader refuses it too, at `check`).
+#[test]
+fn the_runner_refuses_a_name_that_is_a_path() {
+    let mut case = small();
+    case.name = String::from("../escaped");
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("out");
+    std::fs::create_dir(&out).unwrap();
+    let err = run_in(&case, &out, &RunOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("cannot name output files"), "{err}");
+    let entries = |d: &Path| std::fs::read_dir(d).unwrap().count();
+    assert_eq!(entries(root.path()), 1);
+    assert_eq!(entries(&out), 0);
+}

@@ -1,5 +1,6 @@
 //! Mutated scenario files (random bytes, deleted lines, wrong types, huge, negative and
-//! NaN numbers) always give Ok or a clear error: never a panic, never a hang.
+//! NaN numbers, names and vectors of any kind) always give Ok or a clear error: never a
+//! panic, never a hang; an accepted name is always a safe file stem.
 
 use proptest::prelude::*;
 use sphwave_cli::Scenario;
@@ -81,5 +82,34 @@ proptest! {
         let (a, b) = spans[which % spans.len()];
         let text = format!("{}{}{}", &CASE_B[..a], value, &CASE_B[b..]);
         try_everything(&text);
+    }
+
+    /// Any string as the case's name or a gauge's: accepted only as a safe file stem.
+    #[test]
+    fn any_name_is_a_safe_stem_or_refused(name in any::<String>(), gauge in any::<bool>()) {
+        let quoted = toml::Value::String(name.clone()).to_string();
+        let from = if gauge { "name = \"x35\"" } else { "name = \"box_Hd0.300\"" };
+        let text = CASE_B.replacen(from, &format!("name = {quoted}"), 1);
+        let Ok(scenario) = Scenario::parse(&text, "fuzz.toml") else {
+            return Ok(());
+        };
+        if scenario.validate("fuzz.toml", &text).is_ok() {
+            prop_assert!(sphwave::file_stem(&name).is_ok(), "{:?} accepted", name);
+        }
+    }
+
+    /// A vector of any length in any place: only two components are accepted.
+    #[test]
+    fn vectors_of_other_lengths_are_refused(which in 0usize..16, length in 0usize..5) {
+        let at: Vec<usize> = CASE_B.match_indices("min = [").chain(CASE_B.match_indices("max = [")).map(|(i, _)| i).collect();
+        let start = at[which % at.len()] + 6;
+        let end = start + CASE_B[start..].find(']').unwrap() + 1;
+        let vector = format!("[{}]", vec!["1.0"; length].join(", "));
+        let text = format!("{}{}{}", &CASE_B[..start], vector, &CASE_B[end..]);
+        let parsed = Scenario::parse(&text, "fuzz.toml");
+        prop_assert_eq!(parsed.is_ok(), length == 2);
+        if let Err(e) = parsed {
+            prop_assert!(e.to_string().contains(&format!("invalid length {length}")), "{}", e);
+        }
     }
 }

@@ -204,3 +204,35 @@ fn the_start_is_read_and_sets_the_masses() {
     let err = build(&text).unwrap_err().to_string();
     assert!(err.contains("start") || err.contains("gencase"), "{err}");
 }
+
+/// Issue 14: case B written with 3-component vectors everywhere was once reported valid
+/// and run as a 2D case with its vectors cut to two. It is refused at one of its
+/// vectors (serde reads the tables in its own order), with that vector's line and the
+/// lengths found and expected.
+#[test]
+fn three_component_vectors_are_refused_with_their_line() {
+    let mut text = String::new();
+    for line in CASE_B.lines() {
+        let l = match (line.find("= ["), line.find(']')) {
+            (Some(a), Some(b)) if line.starts_with("min") || line.starts_with("max") => {
+                let inner = &line[a + 3..b];
+                let (x, z) = inner.split_once(',').unwrap();
+                format!("{}= [{x}, 0.0,{z}]{}", &line[..a], &line[b + 1..])
+            }
+            _ => line.to_owned(),
+        };
+        text.push_str(&l);
+        text.push('\n');
+    }
+    assert!(text.contains("min = [19.65, 0.0, -0.35]"), "{text}");
+    let err = Scenario::parse(&text, "case.toml").unwrap_err();
+    let CliError::Parse { line, message, .. } = &err else {
+        panic!("{err}")
+    };
+    let named = text.lines().nth(line - 1).unwrap();
+    assert!(named.contains(", 0.0,"), "line {line} is {named:?}: {err}");
+    assert!(
+        message.contains("invalid length 3, expected 2 components (x, z)"),
+        "{err}"
+    );
+}

@@ -83,6 +83,26 @@ pub enum Error {
         /// What the operating system said.
         message: String,
     },
+    /// A name that cannot be the stem of an output file's name (a case's name with a
+    /// path separator, `..`, a control character, ...).
+    #[error("the name {name:?} cannot name output files: {reason}")]
+    UnsafeFileName {
+        /// The name, as given.
+        name: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A file would be written outside the output folder, or through a symbolic link
+    /// planted inside it.
+    #[error("refused to write {path}: {reason} (output folder {folder})")]
+    OutsideOutputFolder {
+        /// The file or folder.
+        path: String,
+        /// The output folder.
+        folder: String,
+        /// Why it was refused.
+        reason: String,
+    },
     /// A grid would need more cells than can be addressed or stored.
     #[error("the grid would need {cells} cells, more than the limit of {limit}")]
     TooManyCells {

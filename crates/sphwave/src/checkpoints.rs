@@ -177,6 +177,17 @@ impl<'a> Decoder<'a> {
     }
 }
 
+/// `r`, its refusal prefixed with the part of the file that was being read.
+fn part<T>(name: &str, r: Result<T>) -> Result<T> {
+    r.map_err(|e| match e {
+        Error::Checkpoint { path, reason } => Error::Checkpoint {
+            path,
+            reason: format!("{name}: {reason}"),
+        },
+        e => e,
+    })
+}
+
 fn kind_code(k: ParticleKind) -> u8 {
     match k {
         ParticleKind::Fluid => 0,
@@ -200,12 +211,12 @@ fn put_particles<const D: usize>(e: &mut Encoder, p: &Particles<D>) {
 }
 
 fn get_particles<const D: usize>(d: &mut Decoder<'_>) -> Result<Particles<D>> {
-    let position = d.vectors()?;
-    let velocity = d.vectors()?;
-    let density = d.reals()?;
-    let pressure = d.reals()?;
-    let mass = d.reals()?;
-    let n = d.len(9)?;
+    let position = part("positions", d.vectors())?;
+    let velocity = part("velocities", d.vectors())?;
+    let density = part("densities", d.reals())?;
+    let pressure = part("pressures", d.reals())?;
+    let mass = part("masses", d.reals())?;
+    let n = part("kinds, bodies and ids", d.len(9))?;
     let (mut kind, mut body, mut id) = (
         Vec::with_capacity(n),
         Vec::with_capacity(n),
@@ -337,18 +348,18 @@ impl<const D: usize> Checkpoint<D> {
         };
         let mut d = Decoder::new(&body[24..]);
         let parsed = (|| -> Result<Self> {
-            let time = d.f64()?;
-            let step = d.u64()?;
-            let particles = get_particles::<D>(&mut d)?;
+            let time = part("the time", d.f64())?;
+            let step = part("the step", d.u64())?;
+            let particles = part("the particles", get_particles::<D>(&mut d))?;
             let mut state = State::new(particles);
             state.time = time;
             state.step = step;
-            state.acceleration = d.vectors()?;
-            state.density_rate = d.reals()?;
-            state.stash_position = d.vectors()?;
-            state.stash_velocity = d.vectors()?;
-            state.stash_density = d.reals()?;
-            state.origin = d.vectors()?;
+            state.acceleration = part("the accelerations", d.vectors())?;
+            state.density_rate = part("the density rates", d.reals())?;
+            state.stash_position = part("the stashed positions", d.vectors())?;
+            state.stash_velocity = part("the stashed velocities", d.vectors())?;
+            state.stash_density = part("the stashed densities", d.reals())?;
+            state.origin = part("the motions' origins", d.vectors())?;
             let n = state.particles.len();
             if [
                 state.acceleration.len(),
@@ -363,16 +374,17 @@ impl<const D: usize> Checkpoint<D> {
             {
                 return Err(refuse(String::from("the state's fields differ in length")));
             }
-            let grid_positions = d.vectors()?;
-            let rebuilds = d.u64()?;
-            let excluded = get_particles::<D>(&mut d)?;
+            let grid_positions = part("the grid's positions", d.vectors())?;
+            let rebuilds = part("the rebuild count", d.u64())?;
+            let excluded = part("the excluded particles", get_particles::<D>(&mut d))?;
+            let mut count = |name| part(name, d.u64()).map(|c| c as usize);
             let exclusions = ExclusionCounts {
-                outside: d.u64()? as usize,
-                non_finite: d.u64()? as usize,
-                density: d.u64()? as usize,
+                outside: count("the exclusion counts")?,
+                non_finite: count("the exclusion counts")?,
+                density: count("the exclusion counts")?,
             };
-            let clamped_steps = d.u64()?;
-            let extra = d.bytes()?;
+            let clamped_steps = part("the clamped steps", d.u64())?;
+            let extra = part("the run's own state", d.bytes())?;
             Ok(Self {
                 state,
                 grid_positions,

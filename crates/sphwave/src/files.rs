@@ -18,6 +18,10 @@ pub fn temporary_path(path: &Path) -> PathBuf {
 /// Writes `bytes` to `path` atomically: to a temporary file in the same folder first,
 /// flushed to disk, then renamed over `path`.
 ///
+/// The temporary file is made new (`create_new`, after removing one that a killed run
+/// left behind), so that a symbolic link planted under its name is never followed; the
+/// rename replaces a link at `path` itself rather than writing through it.
+///
 /// # Errors
 /// [`Error::Io`] naming the file on any failure (a missing folder, no permission, a
 /// full disk); the temporary file is removed and `path` is left as it was.
@@ -31,11 +35,74 @@ pub fn temporary_path(path: &Path) -> PathBuf {
 pub fn write_atomic(path: impl AsRef<Path>, bytes: &[u8]) -> Result<()> {
     let path = path.as_ref();
     let tmp = temporary_path(path);
-    let written = std::fs::File::create(&tmp)
-        .and_then(|mut f| f.write_all(bytes).and_then(|_| f.sync_all()))
+    let written = remove_if_present(&tmp)
+        .and_then(|_| {
+            std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&tmp)
+        })
+        .and_then(|mut f| {
+            let (first, rest) = bytes.split_at(bytes.len() / 2);
+            f.write_all(first)?;
+            crash_tests::pause_if_asked(path, &mut f)?;
+            f.write_all(rest).and_then(|_| f.sync_all())
+        })
         .and_then(|_| std::fs::rename(&tmp, path));
     written.map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         Error::io(path, &e)
     })
+}
+
+/// Removes `path` (a file, or a symbolic link itself) if it is there.
+fn remove_if_present(path: &Path) -> std::io::Result<()> {
+    match std::fs::remove_file(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        other => other,
+    }
+}
+
+/// Instrumentation for the crash tests (`crates/sphwave-cli/tests/crashes.rs`), which
+/// kill a run with SIGKILL in the middle of a write.
+mod crash_tests {
+    use std::io::Write;
+    use std::path::Path;
+    use std::sync::OnceLock;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// The environment variable: `PATTERN` or `PATTERN#N`.
+    pub const VARIABLE: &str = "SPHWAVE_PAUSE_IN_WRITE";
+
+    static ASKED: OnceLock<Option<(String, usize)>> = OnceLock::new();
+    static SEEN: AtomicUsize = AtomicUsize::new(0);
+
+    /// With `SPHWAVE_PAUSE_IN_WRITE=PATTERN[#N]` set, the N-th (default: first) atomic
+    /// write to a path holding PATTERN stops with its temporary file half written and
+    /// flushed, says so on stderr (`sphwave: paused writing PATH`) and waits to be
+    /// killed. Read once; unset, it does nothing.
+    pub fn pause_if_asked(path: &Path, file: &mut std::fs::File) -> std::io::Result<()> {
+        let asked = ASKED.get_or_init(|| {
+            let v = std::env::var(VARIABLE).ok()?;
+            let (pattern, n) = match v.rsplit_once('#') {
+                Some((p, n)) => (p.to_owned(), n.parse().ok()?),
+                None => (v, 1),
+            };
+            Some((pattern, n))
+        });
+        let Some((pattern, n)) = asked else {
+            return Ok(());
+        };
+        if !path.to_string_lossy().contains(pattern.as_str())
+            || SEEN.fetch_add(1, Ordering::SeqCst) + 1 != *n
+        {
+            return Ok(());
+        }
+        file.flush()?;
+        file.sync_all()?;
+        eprintln!("sphwave: paused writing {}", path.display());
+        loop {
+            std::thread::sleep(std::time::Duration::from_secs(1));
+        }
+    }
 }

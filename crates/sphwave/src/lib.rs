@@ -22,6 +22,7 @@ mod gauges;
 mod loads;
 mod models;
 mod observers;
+mod output_folders;
 mod pair_sweeps;
 mod parameters;
 mod particle_shifts;
@@ -43,6 +44,7 @@ pub use loads::{
 };
 pub use models::{EosFromParameters, FromParameters};
 pub use observers::{NoObserver, Observer, StepReport};
+pub use output_folders::{MAX_STEM_BYTES, OutputFolder, file_stem};
 pub use parameters::{Derived, Parameters, SmoothingLength, SoundSpeed};
 pub use particle_shifts::{ParticleShifter, concentration_gradient, shift_particles};
 pub use series::{CsvSeries, RecorderState, SampledSeries, SeriesRow, read_csv_series};

@@ -27,18 +27,13 @@ pub struct RecorderState {
 }
 
 impl CsvSeries {
-    /// Creates (or truncates) `path` and writes the header `time,<columns...>`.
+    /// Creates (or truncates) `path` and writes the header `time,<columns...>`
+    /// (atomically, so a symbolic link at `path` is replaced, not written through).
+    ///
+    /// # Errors
+    /// An I/O error naming the file.
     pub fn create(path: impl AsRef<Path>, columns: &[&str]) -> Result<Self> {
-        let path = path.as_ref().to_path_buf();
-        let file = File::create(&path).map_err(|e| Error::io(&path, &e))?;
-        let mut series = Self {
-            writer: BufWriter::new(file),
-            path,
-            columns: columns.len(),
-            rows: 0,
-        };
-        series.write_line(&header_line(columns))?;
-        Ok(series)
+        Self::rewrite(path, columns, &[])
     }
 
     /// Rewrites `path` from `rows` (header and rows, exactly as [`CsvSeries::push`]

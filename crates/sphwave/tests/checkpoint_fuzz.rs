@@ -1,0 +1,231 @@
+//! The checkpoint reader against hostile input (issue 14): random bytes, truncation at
+//! every length, bit flips, and payloads with a valid checksum but mangled contents
+//! (length fields set to huge values, random bytes): each is refused with an error that
+//! names the part at fault, never a panic, and no allocation larger than the file.
+
+mod common;
+
+use proptest::prelude::*;
+use sphwave::{Checkpoint, SimulationBuilder};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::OnceLock;
+
+/// The system allocator, recording the largest single allocation made on a thread
+/// while that thread is watching.
+struct Watching;
+
+thread_local! {
+    static WATCHING: Cell<bool> = const { Cell::new(false) };
+    static LARGEST: Cell<usize> = const { Cell::new(0) };
+}
+
+// A counting allocator can only be an `unsafe impl`; it is the one `unsafe` here.
+#[allow(unsafe_code)]
+// SAFETY: every call is forwarded unchanged to `System`; the bookkeeping touches only
+// `const`-initialised thread locals, which never allocate.
+unsafe impl GlobalAlloc for Watching {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        note(layout.size());
+        // SAFETY: the caller's contract for `alloc` is passed on unchanged.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: the caller's contract for `dealloc` is passed on unchanged.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        note(new_size);
+        // SAFETY: the caller's contract for `realloc` is passed on unchanged.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+fn note(size: usize) {
+    let _ = WATCHING.try_with(|w| {
+        if w.get() {
+            let _ = LARGEST.try_with(|l| l.set(l.get().max(size)));
+        }
+    });
+}
+
+#[global_allocator]
+static ALLOCATOR: Watching = Watching;
+
+/// Decodes `bytes`; the error's text (or `None`) and the largest allocation made.
+fn decode(bytes: &[u8]) -> (Option<String>, usize) {
+    LARGEST.with(|l| l.set(0));
+    WATCHING.with(|w| w.set(true));
+    let r = Checkpoint::<2>::from_bytes(bytes, "fuzz.checkpoint");
+    WATCHING.with(|w| w.set(false));
+    let err = r.err().map(|e| e.to_string());
+    (err, LARGEST.with(Cell::get))
+}
+
+/// Refused, with `bytes.len()` bounding every allocation (the decoded checkpoint holds
+/// no more than its file; 1 KiB spares the error's text).
+fn refused(bytes: &[u8]) -> String {
+    let (err, largest) = decode(bytes);
+    assert!(
+        largest <= bytes.len() + 1024,
+        "{largest} bytes allocated for a {}-byte file",
+        bytes.len()
+    );
+    err.expect("a damaged checkpoint was loaded")
+}
+
+/// A small real checkpoint (a dam break at a coarse dp, a few steps in).
+fn checkpoint() -> &'static [u8] {
+    static BYTES: OnceLock<Vec<u8>> = OnceLock::new();
+    BYTES.get_or_init(|| {
+        let (particles, parameters, lo, hi) = common::dam_break(0.05, 0.2, 0.3, 0.8);
+        let mut sim: sphwave::Simulation<
+            2,
+            sphwave::kernels::WendlandC2<2>,
+            sphwave::fluid::Tait,
+            sphwave::fluid::MonaghanArtificial,
+            sphwave::fluid::Fourtakas2019,
+            sphwave::integrators::Symplectic,
+        > = SimulationBuilder::new(particles, parameters, lo, hi)
+            .build()
+            .unwrap();
+        for _ in 0..3 {
+            sim.step().unwrap();
+        }
+        sim.checkpoint(b"the runner's state".to_vec()).to_bytes()
+    })
+}
+
+/// `bytes` with its checksum made valid again, so the payload's decoder is reached.
+fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
+    let n = bytes.len() - 4;
+    let crc = crc32fast::hash(&bytes[..n]);
+    bytes[n..].copy_from_slice(&crc.to_le_bytes());
+    bytes
+}
+
+#[test]
+fn the_real_checkpoint_decodes_within_its_size() {
+    let bytes = checkpoint();
+    assert!(bytes.len() < 100_000, "{} bytes", bytes.len());
+    let (err, largest) = decode(bytes);
+    assert_eq!(err, None);
+    assert!(
+        largest <= bytes.len(),
+        "{largest} bytes for {}",
+        bytes.len()
+    );
+    // The watch sees the decoder's arrays (each particle field is a tenth of the file).
+    assert!(
+        largest > bytes.len() / 20,
+        "the allocator saw {largest} bytes"
+    );
+}
+
+#[test]
+fn every_truncation_is_refused() {
+    let bytes = checkpoint();
+    for cut in 0..bytes.len() {
+        let err = refused(&bytes[..cut]);
+        assert!(
+            err.contains("truncated") || err.contains("not a sphwave checkpoint"),
+            "cut at {cut}: {err}"
+        );
+    }
+}
+
+#[test]
+fn bit_flips_are_refused() {
+    let bytes = checkpoint();
+    // Every bit of the header and the checksum, and every 97th bit of the payload.
+    let n = bytes.len();
+    let bits = (0..24 * 8)
+        .chain((24 * 8..(n - 4) * 8).step_by(97))
+        .chain((n - 4) * 8..n * 8);
+    for bit in bits {
+        let mut b = bytes.to_vec();
+        b[bit / 8] ^= 1 << (bit % 8);
+        let err = refused(&b);
+        let says = [
+            "checksum",
+            "format version",
+            "2D",
+            "payload",
+            "not a sphwave",
+        ];
+        assert!(says.iter().any(|s| err.contains(s)), "bit {bit}: {err}");
+    }
+}
+
+#[test]
+fn huge_lengths_are_refused_naming_the_part() {
+    let bytes = checkpoint();
+    // The payload starts at 24: the time (8), the step (8), then the positions' length.
+    for (huge, what) in [
+        (u64::MAX, "positions"),
+        (1 << 40, "positions"),
+        (1 << 20, "positions"),
+    ] {
+        let mut b = bytes.to_vec();
+        b[40..48].copy_from_slice(&huge.to_le_bytes());
+        let err = refused(&resealed(b));
+        assert!(err.contains(what) && err.contains("truncated"), "{err}");
+    }
+    // The header's payload length.
+    let mut b = bytes.to_vec();
+    b[16..24].copy_from_slice(&u64::MAX.to_le_bytes());
+    assert!(refused(&b).contains("payload"));
+    // The last length in the file, the runner's own state's, made huge.
+    let extra = b"the runner's state".len();
+    let at = bytes.len() - 4 - extra - 8;
+    let mut b = bytes.to_vec();
+    b[at..at + 8].copy_from_slice(&(u64::MAX / 2).to_le_bytes());
+    let err = refused(&resealed(b));
+    assert!(err.contains("the run's own state"), "{err}");
+}
+
+#[test]
+fn another_version_is_refused_naming_both() {
+    let mut b = checkpoint().to_vec();
+    b[8..12].copy_from_slice(&7u32.to_le_bytes());
+    let err = refused(&b);
+    assert!(
+        err.contains("format version 7")
+            && err.contains(&format!("version {}", sphwave::CHECKPOINT_VERSION)),
+        "{err}"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// Random bytes, with or without the magic in front.
+    #[test]
+    fn random_bytes_are_refused(mut bytes in prop::collection::vec(any::<u8>(), 0..4096),
+                                magic in any::<bool>()) {
+        if magic {
+            let mut b = sphwave::CHECKPOINT_MAGIC.to_vec();
+            b.extend_from_slice(&1u32.to_le_bytes());
+            b.extend_from_slice(&2u32.to_le_bytes());
+            b.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
+            b.append(&mut bytes);
+            b.extend_from_slice(&[0; 4]);
+            bytes = resealed(b);
+        }
+        refused(&bytes);
+    }
+
+    /// A real checkpoint with random bytes overwritten in its payload and the checksum
+    /// made valid: the decoder itself must refuse or accept, bounded, never panic.
+    #[test]
+    fn mangled_payloads_are_bounded(edits in prop::collection::vec((any::<prop::sample::Index>(), any::<u8>()), 1..16)) {
+        let mut b = checkpoint().to_vec();
+        let n = b.len();
+        for (at, v) in edits {
+            b[24 + at.index(n - 28)] = v;
+        }
+        let b = resealed(b);
+        let (_, largest) = decode(&b);
+        prop_assert!(largest <= b.len() + 1024, "{} bytes for {}", largest, b.len());
+    }
+}
