@@ -36,6 +36,27 @@ fn plot_error(path: &Path, e: impl std::fmt::Display) -> Error {
     }
 }
 
+/// The temporary file a picture at `path` is drawn into, `NAME.tmp.png`, removed first if
+/// a killed run left it (or a symbolic link was planted under its name: the link itself
+/// is removed, never followed). A link at `path` is refused: nothing is written through
+/// a link inside the output folder (docs/robustness.md).
+fn fresh_temporary(path: &Path) -> Result<std::path::PathBuf> {
+    if std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) {
+        return Err(Error::OutsideOutputFolder {
+            path: path.display().to_string(),
+            folder: path
+                .parent()
+                .map_or_else(String::new, |p| p.display().to_string()),
+            reason: String::from("a symbolic link inside the output folder"),
+        });
+    }
+    let tmp = path.with_extension("tmp.png");
+    match std::fs::remove_file(&tmp) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Error::io(&tmp, &e)),
+        _ => Ok(tmp),
+    }
+}
+
 /// Draws `curves` as a PNG line chart at `path` (written to a temporary file first, then
 /// renamed, so a reader never sees half a picture).
 pub fn line_chart(
@@ -79,7 +100,7 @@ pub fn line_chart(
     } else {
         0.0
     };
-    let tmp = path.with_extension("tmp.png");
+    let tmp = fresh_temporary(path)?;
     {
         let root = BitMapBackend::new(&tmp, (1000, 600)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| plot_error(path, e))?;
@@ -189,7 +210,7 @@ pub fn particle_picture(path: &Path, picture: &ParticlePicture<'_>) -> Result<()
     let width = 1200u32;
     let height =
         ((width as Real - 160.0) * (z1 - z0) / (x1 - x0) + 120.0).clamp(200.0, 900.0) as u32;
-    let tmp = path.with_extension("tmp.png");
+    let tmp = fresh_temporary(path)?;
     {
         let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| plot_error(path, e))?;
@@ -260,4 +281,35 @@ pub fn particle_picture(path: &Path, picture: &ParticlePicture<'_>) -> Result<()
         root.present().map_err(|e| plot_error(path, e))?;
     }
     std::fs::rename(&tmp, path).map_err(|e| Error::io(path, &e))
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+
+    /// A link planted under a picture's temporary name is removed, not written
+    /// through; a link under the picture's own name is refused.
+    #[test]
+    fn links_planted_in_the_output_folder_are_not_followed() {
+        let dir = tempfile::tempdir().unwrap();
+        let victim = dir.path().join("victim.txt");
+        std::fs::write(&victim, b"keep me").unwrap();
+        let out = dir.path().join("out");
+        std::fs::create_dir(&out).unwrap();
+        let png = out.join("fig.png");
+        std::os::unix::fs::symlink(&victim, png.with_extension("tmp.png")).unwrap();
+        let points = [(0.0, 0.0), (1.0, 1.0)];
+        let curves = [Curve {
+            label: "y = x",
+            points: &points,
+            markers: false,
+        }];
+        line_chart(&png, "test", "x", "y", &curves).unwrap();
+        assert_eq!(std::fs::read(&victim).unwrap(), b"keep me");
+        assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+        let linked = out.join("linked.png");
+        std::os::unix::fs::symlink(&victim, &linked).unwrap();
+        assert!(line_chart(&linked, "test", "x", "y", &curves).is_err());
+        assert_eq!(std::fs::read(&victim).unwrap(), b"keep me");
+    }
 }
