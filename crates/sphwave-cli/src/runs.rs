@@ -559,6 +559,14 @@ impl ModelJob for RunJob<'_> {
             hook,
         } = self;
         let start = Instant::now();
+        // Every file lies inside `out`: the name is a label, each path is checked;
+        // before the build, so that a bad folder costs nothing.
+        let stem = sphwave::file_stem(&case.name)?;
+        let folder = OutputFolder::open(out)?;
+        let frames_folder = folder.folder("frames")?;
+        for f in [&folder, &frames_folder] {
+            f.remove_stale_temporaries()?;
+        }
         let counts = case.counts();
         let mut sim = build::<K, V, Df>(case)?;
         let kernel = *sim.forces().kernel();
@@ -571,13 +579,6 @@ impl ModelJob for RunJob<'_> {
             .collect();
         let names: Vec<&str> = case.gauges.iter().map(|g| g.name.as_str()).collect();
         let interval = case.output.sample_interval;
-        // Every file lies inside `out`: the name is a label, each path is checked.
-        let stem = sphwave::file_stem(&case.name)?;
-        let folder = OutputFolder::open(out)?;
-        let frames_folder = folder.folder("frames")?;
-        for f in [&folder, &frames_folder] {
-            f.remove_stale_temporaries()?;
-        }
         let mut gauge_rec = GaugeRecorder::create(
             folder.file(format!("{stem}_gauges.csv"))?,
             &names,

@@ -196,3 +196,42 @@ fn a_failed_write_stops_the_run_and_keeps_the_last_good_checkpoint() {
         );
     }
 }
+
+/// Counts the steps a run reports.
+struct Steps(usize);
+
+impl sphwave_cli::runs::Progress for Steps {
+    fn step(&mut self, _report: &sphwave::StepReport, _speed: f64) {
+        self.0 += 1;
+    }
+    fn log(&mut self, _line: &str) {}
+}
+
+/// Output folders that cannot be written stop the run before its first step, naming
+/// the path: a folder that is not there, a file where the folder should be, and a
+/// read-only folder (`/proc`, read-only even for root, who ignores permissions).
+#[test]
+fn an_output_folder_that_cannot_be_written_stops_the_run_before_any_step() {
+    use sphwave_cli::runs::{NoHook, RunOptions};
+    let text = case_text();
+    let case = sphwave_cli::Scenario::parse(&text, "small.toml")
+        .unwrap()
+        .build("small.toml", &text)
+        .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("a_file");
+    std::fs::write(&file, b"x").unwrap();
+    let mut folders = vec![dir.path().join("missing"), file.clone()];
+    if cfg!(target_os = "linux") && Path::new("/proc/self").exists() {
+        folders.push(Path::new("/proc").to_path_buf());
+    }
+    for out in &folders {
+        let mut steps = Steps(0);
+        let err = sphwave_cli::run(&case, out, &RunOptions::default(), &mut steps, &mut NoHook)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(&out.display().to_string()), "{err}");
+        assert_eq!(steps.0, 0, "{} steps ran before: {err}", steps.0);
+    }
+    assert_eq!(std::fs::read(&file).unwrap(), b"x");
+}
