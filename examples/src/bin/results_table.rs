@@ -16,6 +16,12 @@
 //!   first sample, its mean from 0.2 s on, the largest mean over consecutive 0.2 s
 //!   windows from 0.2 s on (issue 13's measure), and the largest amplitude of its
 //!   Fourier components between 1 and 6 Hz (0.1 Hz apart) with their frequency.
+//! - `results-table filters WINDOWS DIR...`: for each moving-average window in the
+//!   comma-separated list WINDOWS (s; 0 for the raw series), Delta C_x and Delta C_z
+//!   over the wave's passage (each run's `event_from_s` to `event_to_s` in its
+//!   `summary.csv`) from each main-job run folder's `*_loads.csv`, and each later
+//!   folder's change from the first (the perturbed run of a round-off pair, another
+//!   boundary model): how the filter decides what the ranges measure.
 //! - `results-table convergence SUMMARY.csv...`: one run per file at H/d = 0.3 and
 //!   different dp, refined by a constant ratio, with Richardson's estimate of the
 //!   converged value of each quantity from the three finest (see `richardson`).
@@ -35,8 +41,22 @@ fn main() -> Result<()> {
             still_box(&args[1..].iter().map(PathBuf::from).collect::<Vec<_>>())
         }
         Some("convergence") if args.len() >= 4 => convergence(&args[1..]),
+        Some("filters") if args.len() >= 3 => {
+            let windows = args[1]
+                .split(',')
+                .map(|w| {
+                    w.trim()
+                        .parse::<f64>()
+                        .with_context(|| format!("window {w:?}"))
+                })
+                .collect::<Result<Vec<_>>>()?;
+            filters(
+                &windows,
+                &args[2..].iter().map(PathBuf::from).collect::<Vec<_>>(),
+            )
+        }
         _ => bail!(
-            "usage: results-table crests H DIR... | box SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv..."
+            "usage: results-table crests H DIR... | box SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | filters WINDOWS DIR..."
         ),
     }
 }
@@ -188,6 +208,70 @@ fn box_rows(files: &[String]) -> Result<()> {
     configurations.dedup();
     for c in configurations {
         println!("\nModel: {c}.");
+    }
+    Ok(())
+}
+
+/// The table of `filters`.
+fn filters(windows: &[f64], dirs: &[PathBuf]) -> Result<()> {
+    let mut runs = Vec::new();
+    for dir in dirs {
+        let summary = dir.join("summary.csv").display().to_string();
+        let row = summary_rows(&[summary])?
+            .into_iter()
+            .next()
+            .with_context(|| format!("{}: an empty summary.csv", dir.display()))?;
+        let event = number(&row, "event_from_s")?..=number(&row, "event_to_s")?;
+        let loads = std::fs::read_dir(dir)
+            .with_context(|| format!("reading {}", dir.display()))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .find(|p| p.to_string_lossy().ends_with("_loads.csv"))
+            .with_context(|| format!("{}: no *_loads.csv", dir.display()))?;
+        let (names, rows) = sphwave::read_csv_series(&loads)?;
+        let column = |name: &str| -> Result<Vec<(f64, f64)>> {
+            let c = names
+                .iter()
+                .position(|n| n == name)
+                .with_context(|| format!("{}: no column {name}", loads.display()))?;
+            Ok(rows
+                .iter()
+                .filter_map(|r| r.1[c].map(|v| (r.0, v)))
+                .collect())
+        };
+        runs.push((label(dir), event, column("box_Cx")?, column("box_Cz")?));
+    }
+    let mut header = String::from("| window (s) |");
+    let mut rule = String::from("| --- |");
+    for (k, (name, ..)) in runs.iter().enumerate() {
+        let change = if k == 0 { "" } else { " (change)" };
+        header.push_str(&format!(
+            " {name} Delta C_x{change} | {name} Delta C_z{change} |"
+        ));
+        rule.push_str(" --- | --- |");
+    }
+    println!("{header}\n{rule}");
+    for &w in windows {
+        let mut line = format!("| {w:.3} |");
+        let mut first = (0.0, 0.0);
+        for (k, (_, event, cx, cz)) in runs.iter().enumerate() {
+            let range = |s: &[(f64, f64)]| {
+                sphwave::series_range(&sphwave::moving_average(s, w), event.clone())
+                    .unwrap_or(f64::NAN)
+            };
+            let (x, z) = (range(cx), range(cz));
+            if k == 0 {
+                first = (x, z);
+                line.push_str(&format!(" {x:.4} | {z:.4} |"));
+            } else {
+                let pc = |a: f64, b: f64| 100.0 * (a / b - 1.0);
+                line.push_str(&format!(
+                    " {x:.4} ({:+.1} %) | {z:.4} ({:+.1} %) |",
+                    pc(x, first.0),
+                    pc(z, first.1)
+                ));
+            }
+        }
+        println!("{line}");
     }
     Ok(())
 }
