@@ -39,6 +39,7 @@ mod ghost_interpolations;
 mod ghost_nodes;
 mod lattices;
 mod motions;
+mod polygons;
 
 pub use ghost_interpolations::{
     CORRECTION_DETERMINANT_THRESHOLD, GhostEstimate, GhostInterpolation,
@@ -46,6 +47,7 @@ pub use ghost_interpolations::{
 pub use ghost_nodes::{BodyShape, BoundaryShape, GhostNodes};
 pub use lattices::{Lattice, TankFaces};
 pub use motions::{ConstantVelocity, Motion, Stationary};
+pub use polygons::Polygon;
 
 use sphwave_core::Real;
 

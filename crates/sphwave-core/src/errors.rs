@@ -83,6 +83,13 @@ pub enum Error {
         /// What the operating system said.
         message: String,
     },
+    /// A geometry that cannot be built: a polygon that crosses itself, an edge of zero
+    /// length, too few vertices, ...
+    #[error("invalid geometry: {reason}")]
+    InvalidGeometry {
+        /// What is wrong, with the vertex or edge numbers.
+        reason: String,
+    },
     /// A name that cannot be the stem of an output file's name (a case's name with a
     /// path separator, `..`, a control character, ...).
     #[error("the name {name:?} cannot name output files: {reason}")]
