@@ -10,14 +10,16 @@
 //!
 //! The offsets here are exact, from the geometry that placed the particles: the inside
 //! of a tank ([`BoundaryShape::Container`]), a solid rectangle or cuboid
-//! ([`BoundaryShape::Solid`]), or a plane with the fluid on one side
-//! ([`BoundaryShape::HalfSpace`], a paddle's face).
+//! ([`BoundaryShape::Solid`]), a plane with the fluid on one side
+//! ([`BoundaryShape::HalfSpace`], a paddle's face), or a solid of any outline in the
+//! x-z plane ([`BoundaryShape::Polygon`]).
 
-use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
+use crate::Polygon;
+use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector, Vector2};
 
 /// The geometry a body's boundary particles were placed from, which fixes their ghost
 /// nodes.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum BoundaryShape<const D: usize> {
     /// Walls around the fluid region `min ..= max` (a tank's inside): a particle beyond
     /// a face is mirrored across it, across two or three faces at a corner.
@@ -44,6 +46,15 @@ pub enum BoundaryShape<const D: usize> {
         /// The plane's normal, pointing into the fluid (any length but zero).
         normal: Vector<D>,
     },
+    /// A solid filling a simple polygon in the x-z plane, the fluid outside (a
+    /// breakwater, a bar): a particle is mirrored across the nearest part of the outline
+    /// ([`Polygon::ghost_offset`]). 2D only.
+    Polygon(Polygon),
+}
+
+/// `x` in the x-z plane (its first two components).
+fn planar<const D: usize>(x: &Vector<D>) -> Option<Vector2> {
+    (D == 2).then(|| Vector2::new(x[0], x[1]))
 }
 
 impl<const D: usize> BoundaryShape<D> {
@@ -106,6 +117,10 @@ impl<const D: usize> BoundaryShape<D> {
                 let depth = (point - x).dot(&n);
                 (depth > 0.0 && n.iter().all(|c| c.is_finite())).then(|| n * (2.0 * depth))
             }
+            Self::Polygon(polygon) => {
+                let offset = polygon.ghost_offset(&planar(x)?)?;
+                Some(Vector::<D>::from_fn(|a, _| offset[a]))
+            }
         }
     }
 
@@ -136,13 +151,19 @@ impl<const D: usize> BoundaryShape<D> {
                     return Err(bad("a half space's normal must not be zero"));
                 }
             }
+            // A polygon is validated when it is made; it must be in a 2D case.
+            Self::Polygon(_) => {
+                if D != 2 {
+                    return Err(bad("a polygon is a 2D shape, in the x-z plane"));
+                }
+            }
         }
         Ok(())
     }
 }
 
 /// The shape of one body's boundary particles.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct BodyShape<const D: usize> {
     /// The body.
     pub body: BodyId,

@@ -142,3 +142,50 @@ proptest! {
         }
     }
 }
+
+/// A trapezoidal bar (a submerged breakwater) as a body of boundary particles: with its
+/// polygon as its mDBC shape, every particle gets a ghost node outside the bar, in the
+/// fluid, no farther from the outline than the bar's three layers reach.
+#[test]
+fn a_polygon_body_has_every_ghost_node_in_the_fluid() {
+    use sphwave_boundaries::{BodyShape, GhostNodes};
+    use sphwave_core::{BodyId, ParticleKind, Particles};
+    let bar = Polygon::new(vec![v(1.0, 0.0), v(3.0, 0.0), v(2.4, 0.3), v(1.6, 0.3)]).unwrap();
+    let lattice = Lattice::new(0.02).unwrap();
+    let mut particles = Particles::<2>::new();
+    for x in bar.lattice_points(&lattice, Some(3)) {
+        particles.push(
+            x,
+            Vector2::zeros(),
+            1000.0,
+            0.4,
+            ParticleKind::FixedBoundary,
+            BodyId(3),
+        );
+    }
+    assert!(particles.len() > 300);
+    let shapes = [BodyShape {
+        body: BodyId(3),
+        shape: BoundaryShape::Polygon(bar.clone()),
+    }];
+    let ghosts = GhostNodes::from_shapes(&particles, &shapes).unwrap();
+    assert_eq!(ghosts.count(), particles.len());
+    for (k, x) in particles.position.iter().enumerate() {
+        let g = x + ghosts.offset(k as u32).unwrap();
+        assert!(!bar.contains(&g), "the ghost of {x:?} is inside the bar");
+        assert!(bar.distance_to_outline(&g) <= 3.0 * 0.02 + 1e-9);
+    }
+    // A particle outside the bar is not on its solid side: refused.
+    particles.push(
+        v(0.5, 0.1),
+        Vector2::zeros(),
+        1000.0,
+        0.4,
+        ParticleKind::FixedBoundary,
+        BodyId(3),
+    );
+    assert!(GhostNodes::from_shapes(&particles, &shapes).is_err());
+    // A polygon in a 3D case is refused.
+    let shape3 = BoundaryShape::<3>::Polygon(bar);
+    assert!(shape3.validate().unwrap_err().to_string().contains("2D"));
+}
