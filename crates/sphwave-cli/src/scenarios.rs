@@ -13,7 +13,7 @@ use crate::cases::{
 };
 use crate::errors::CliError;
 use serde::{Deserialize, Serialize};
-use sphwave::boundaries::{BodyShape, BoundaryShape, TankFaces};
+use sphwave::boundaries::{BodyShape, BoundaryShape, Polygon, TankFaces};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
@@ -90,6 +90,30 @@ fn vector2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[Real; 2], D::Error
             &"2 components (x, z): scenarios are 2D, in the x-z plane",
         )
     })
+}
+
+/// [`vector2`] for an optional field.
+fn optional_vector2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[Real; 2]>, D::Error> {
+    vector2(d).map(Some)
+}
+
+/// A list of vectors of [`SCENARIO_DIMENSION`] components each.
+fn optional_points<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<Option<Vec<[Real; 2]>>, D::Error> {
+    let points = Vec::<Vec<Real>>::deserialize(d)?;
+    points
+        .iter()
+        .map(|p| {
+            <[Real; SCENARIO_DIMENSION]>::try_from(p.as_slice()).map_err(|_| {
+                serde::de::Error::invalid_length(
+                    p.len(),
+                    &"2 components (x, z) in every point: scenarios are 2D, in the x-z plane",
+                )
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
 }
 
 /// The coefh of a scenario that gives neither `coefh` nor `h`: 1.2 (h = 1.70 dp), which
@@ -320,18 +344,104 @@ fn open_top() -> Vec<Face> {
     vec![Face::Top]
 }
 
-/// `[[body]]`: a fixed rectangular body of boundary particles filling `min .. max`.
+/// `[[body]]`: a fixed body of boundary particles filling the rectangle `min .. max`, or
+/// the polygon through `points`.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Body {
     /// Its name (for load probes).
     pub name: String,
-    /// The lower corner (m).
-    #[serde(deserialize_with = "vector2")]
-    pub min: [Real; 2],
-    /// The upper corner (m).
-    #[serde(deserialize_with = "vector2")]
-    pub max: [Real; 2],
+    /// The lower corner of a rectangular body (m), with `max`.
+    #[serde(
+        default,
+        deserialize_with = "optional_vector2",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub min: Option<[Real; 2]>,
+    /// The upper corner of a rectangular body (m), with `min`.
+    #[serde(
+        default,
+        deserialize_with = "optional_vector2",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub max: Option<[Real; 2]>,
+    /// The vertices (x, z) of a polygonal body (m), in either orientation, the first not
+    /// repeated at the end (`sphwave::boundaries::Polygon`); instead of `min` and `max`.
+    #[serde(
+        default,
+        deserialize_with = "optional_points",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub points: Option<Vec<[Real; 2]>>,
+}
+
+impl Body {
+    /// The body's outline: its rectangle or its polygon, with the field at fault and
+    /// why if it has neither, both, or an invalid one.
+    pub fn outline(&self) -> Result<Outline, (&'static str, String)> {
+        match (self.min, self.max, &self.points) {
+            (Some(min), Some(max), None) => Ok(Outline::Rectangle { min, max }),
+            (None, None, Some(points)) => {
+                let vertices = points.iter().map(|&p| v2(p)).collect();
+                Polygon::new(vertices)
+                    .map(Outline::Polygon)
+                    .map_err(|e| ("points", e.to_string()))
+            }
+            (_, _, Some(_)) => Err((
+                "points",
+                String::from("give `points` or `min` and `max`, not both"),
+            )),
+            _ => Err((
+                "min",
+                String::from("a body needs `min` and `max` (a rectangle) or `points` (a polygon)"),
+            )),
+        }
+    }
+}
+
+/// A body's outline.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outline {
+    /// The rectangle `min .. max` (m).
+    Rectangle {
+        /// The lower corner.
+        min: [Real; 2],
+        /// The upper corner.
+        max: [Real; 2],
+    },
+    /// A simple polygon.
+    Polygon(Polygon),
+}
+
+impl Outline {
+    /// The lower and upper corners of its bounding box.
+    pub fn bounds(&self) -> ([Real; 2], [Real; 2]) {
+        match self {
+            Self::Rectangle { min, max } => (*min, *max),
+            Self::Polygon(p) => {
+                let (lo, hi) = p.bounds();
+                ([lo.x, lo.y], [hi.x, hi.y])
+            }
+        }
+    }
+
+    /// Its area (m^2).
+    pub fn area(&self) -> Real {
+        match self {
+            Self::Rectangle { min, max } => (max[0] - min[0]).abs() * (max[1] - min[1]).abs(),
+            Self::Polygon(p) => p.area(),
+        }
+    }
+
+    /// Whether a fluid lattice point at `x` must be removed: inside the body, or (for a
+    /// polygon, whose slanted edges cut the lattice anywhere) nearer its outline than
+    /// dp / 2, where it would crowd the boundary particles.
+    fn displaces(&self, x: &Vector2, dp: Real) -> bool {
+        match self {
+            Self::Rectangle { min, max } => inside(x, *min, *max),
+            Self::Polygon(p) => p.contains(x) || p.distance_to_outline(x) < 0.5 * dp - 1e-12,
+        }
+    }
 }
 
 /// A solitary-wave law.
@@ -577,6 +687,25 @@ impl Scenario {
         given.unwrap_or_else(|| crate::cases::covering_wall_layers(&self.parameters()))
     }
 
+    /// Every body's outline, in file order.
+    ///
+    /// # Errors
+    /// [`CliError::Invalid`] for a body with neither or both of a rectangle and
+    /// polygon, or an invalid polygon.
+    pub fn outlines(&self, path: &str) -> Result<Vec<Outline>, CliError> {
+        self.body
+            .iter()
+            .map(|b| {
+                b.outline().map_err(|(field, reason)| CliError::Invalid {
+                    path: path.to_owned(),
+                    field: format!("body.{field}"),
+                    value: b.name.clone(),
+                    reason,
+                })
+            })
+            .collect()
+    }
+
     /// The run's parameters.
     pub fn parameters(&self) -> Parameters {
         let ph = &self.physics;
@@ -724,9 +853,16 @@ impl Scenario {
             }
             particles += 2.0 * (t.max[0] - t.min[0] + t.max[1] - t.min[1]) * layers as Real / ph.dp;
         }
-        for b in &self.body {
-            let area = (b.max[0] - b.min[0]).abs() * (b.max[1] - b.min[1]).abs();
-            particles += area / (ph.dp * ph.dp);
+        let mut outlines = Vec::with_capacity(self.body.len());
+        for (k, b) in self.body.iter().enumerate() {
+            let outline = b
+                .outline()
+                .map_err(|(field, reason)| c.fail(&format!("body.{field}"), &b.name, &reason))?;
+            if let Outline::Rectangle { min, max } = &outline {
+                c.rectangle(&format!("body[{k}]"), *min, *max)?;
+            }
+            particles += outline.area() / (ph.dp * ph.dp);
+            outlines.push(outline);
         }
         if let Some(w) = &self.wave_maker {
             particles += self.wall_layers(w.layers) as Real * (dmax[1] - dmin[1]).abs() / ph.dp;
@@ -739,16 +875,21 @@ impl Scenario {
             ));
         }
         let mut names = std::collections::HashSet::new();
-        for (k, b) in self.body.iter().enumerate() {
-            c.rectangle(&format!("body[{k}]"), b.min, b.max)?;
+        for (b, outline) in self.body.iter().zip(&outlines) {
             if !names.insert(b.name.as_str()) {
                 return Err(c.fail("body.name", &b.name, "two bodies share this name"));
             }
-            if !(0..2).all(|a| b.min[a] >= dmin[a] && b.max[a] <= dmax[a]) {
+            let (lo, hi) = outline.bounds();
+            if !(0..2).all(|a| lo[a] >= dmin[a] && hi[a] <= dmax[a]) {
+                let field = if b.points.is_some() {
+                    "body.points"
+                } else {
+                    "body.max"
+                };
                 return Err(c.fail(
-                    "body.max",
-                    format!("{:?}", b.max),
-                    "the body lies outside the domain",
+                    field,
+                    format!("{lo:?} .. {hi:?}"),
+                    &format!("body `{}` lies (partly) outside the domain", b.name),
                 ));
             }
         }
@@ -791,8 +932,9 @@ impl Scenario {
                     "the paddle's top must lie above the bottom and inside the domain",
                 ));
             }
-            for b in &self.body {
-                if overlaps([reach[0], bottom], [reach[1], top], b.min, b.max) {
+            for (b, outline) in self.body.iter().zip(&outlines) {
+                let (lo, hi) = outline.bounds();
+                if overlaps([reach[0], bottom], [reach[1], top], lo, hi) {
                     return Err(c.fail(
                         "wave_maker.x",
                         w.x,
@@ -873,9 +1015,9 @@ impl Scenario {
             fluid.append(&lattice.fluid_block(v2(f.min), v2(f.max), *l, g, &provisional, FLUID)?);
         }
         let paddle_x = self.wave_maker.as_ref().map(|w| w.x);
-        let bodies = &self.body;
+        let outlines = self.outlines(path)?;
         fluid.retain_by_position(|x| {
-            paddle_x.is_none_or(|px| x[0] > px) && !bodies.iter().any(|b| inside(x, b.min, b.max))
+            paddle_x.is_none_or(|px| x[0] > px) && !outlines.iter().any(|o| o.displaces(x, dp))
         });
         if fluid.is_empty() {
             return Err(CliError::Invalid {
@@ -959,17 +1101,33 @@ impl Scenario {
                 x: w.x,
             });
         }
-        for (k, b) in self.body.iter().enumerate() {
+        for (k, outline) in outlines.iter().enumerate() {
             let id = BodyId(FIRST_BODY + k as u32);
-            let mut body =
-                lattice.solid_box(v2(b.min), v2(b.max), ParticleKind::FixedBoundary, rho0, id);
-            shapes.push(BodyShape {
-                body: id,
-                shape: BoundaryShape::Solid {
-                    min: v2(b.min),
-                    max: v2(b.max),
-                },
-            });
+            let (mut body, shape) = match outline {
+                Outline::Rectangle { min, max } => (
+                    lattice.solid_box(v2(*min), v2(*max), ParticleKind::FixedBoundary, rho0, id),
+                    BoundaryShape::Solid {
+                        min: v2(*min),
+                        max: v2(*max),
+                    },
+                ),
+                Outline::Polygon(polygon) => {
+                    let mass = lattice.particle_mass::<2>(rho0);
+                    let mut solid = Particles::new();
+                    for x in polygon.lattice_points(&lattice, None) {
+                        solid.push(
+                            x,
+                            Vector2::zeros(),
+                            rho0,
+                            mass,
+                            ParticleKind::FixedBoundary,
+                            id,
+                        );
+                    }
+                    (solid, BoundaryShape::Polygon(polygon.clone()))
+                }
+            };
+            shapes.push(BodyShape { body: id, shape });
             lattice.set_hydrostatic(&mut body, &eos, g, level)?;
             particles.append(&body);
         }

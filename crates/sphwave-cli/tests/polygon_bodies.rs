@@ -1,0 +1,140 @@
+//! Polygonal bodies in scenario files (issue 15): a solitary wave over a submerged
+//! trapezoidal bar (a breakwater's outline) with mDBC walls. The bar is filled on the
+//! lattice, the fluid that it displaces (and any within dp/2 of its slanted faces) is
+//! removed, every bar particle gets a ghost node in the fluid, and during the run no
+//! fluid particle goes past the outline by dp/2 (the depth of a rectangle's first layer
+//! of particles) and the fluid's mass is conserved exactly.
+
+use sphwave::boundaries::Polygon;
+use sphwave::core::{ParticleKind, Vector2};
+use sphwave_cli::Scenario;
+use sphwave_cli::runs::{Frame, Quiet, RunOptions};
+
+const BAR: &str = r#"
+name = "bar"
+[domain]
+min = [-0.2, -0.2]
+max = [3.2, 0.8]
+[physics]
+dp = 0.025
+coefsound = 10.0
+boundary = "mdbc"
+[[fluid]]
+min = [0.0, 0.0]
+max = [3.0, 0.3]
+[tank]
+min = [-0.075, 0.0]
+max = [3.0, 0.6]
+open = ["left", "top"]
+[[body]]
+name = "bar"
+points = [[1.2, 0.0], [2.2, 0.0], [1.9, 0.2], [1.5, 0.2]]
+[wave_maker]
+law = "rayleigh"
+height = 0.06
+depth = 0.3
+start = 0.0
+x = 0.0
+top = 0.6
+[[gauge]]
+name = "x2.4"
+x = 2.4
+[output]
+t_end = 3.2
+frame_interval = 0.2
+"#;
+
+fn bar() -> Polygon {
+    let v = Vector2::new;
+    Polygon::new(vec![v(1.2, 0.0), v(2.2, 0.0), v(1.9, 0.2), v(1.5, 0.2)]).unwrap()
+}
+
+/// The fluid's mass summed in the order of the particles' ids (the solver reorders
+/// them), so that the same masses give the same bits.
+fn mass_by_id(p: &sphwave::core::Particles<2>) -> f64 {
+    let mut masses: Vec<(u32, f64)> = (0..p.len())
+        .filter(|&i| p.kind[i] == ParticleKind::Fluid)
+        .map(|i| (p.id[i], p.mass[i]))
+        .collect();
+    masses.sort_by_key(|m| m.0);
+    masses.iter().map(|m| m.1).sum()
+}
+
+#[test]
+fn a_polygonal_bar_keeps_the_fluid_out_and_its_mass() {
+    let case = Scenario::parse(BAR, "bar.toml")
+        .unwrap()
+        .build("bar.toml", BAR)
+        .unwrap();
+    let polygon = bar();
+    let p = &case.particles;
+    let dp = 0.025;
+    let fluid_mass = mass_by_id(p);
+    let mut bar_particles = 0;
+    for i in 0..p.len() {
+        let x = &p.position[i];
+        match p.kind[i] {
+            ParticleKind::Fluid => {
+                assert!(!polygon.contains(x), "fluid at {x:?} inside the bar");
+                assert!(polygon.distance_to_outline(x) >= 0.5 * dp - 1e-9);
+            }
+            _ if polygon.contains(x) => bar_particles += 1,
+            _ => {}
+        }
+    }
+    // The bar's lattice fill: its area over dp^2, to within its perimeter's worth.
+    let expected = polygon.area() / (dp * dp);
+    assert!(
+        (bar_particles as f64 - expected).abs() < 2.4 / dp,
+        "{bar_particles} bar particles for {expected:.0}"
+    );
+    let mut frames = 0;
+    // The deepest a fluid particle has gone past the outline (m), and where.
+    let mut deepest = (0.0, String::new());
+    let mut hook = |f: &Frame<'_>| {
+        frames += 1;
+        let q = f.particles;
+        let mass = mass_by_id(q);
+        for i in 0..q.len() {
+            if q.kind[i] == ParticleKind::Fluid {
+                let x = &q.position[i];
+                if polygon.contains(x) && polygon.distance_to_outline(x) > deepest.0 {
+                    deepest = (
+                        polygon.distance_to_outline(x),
+                        format!("t = {}: fluid at {x:?}", f.time),
+                    );
+                }
+            }
+        }
+        assert_eq!(mass, fluid_mass, "t = {}: the fluid's mass changed", f.time);
+        Ok(())
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let summary = sphwave_cli::run(
+        &case,
+        dir.path(),
+        &RunOptions::default(),
+        &mut Quiet,
+        &mut hook,
+    )
+    .unwrap();
+    assert!(summary.complete && summary.excluded == 0);
+    assert!(frames >= 16, "{frames} frames");
+    // The lattice fills the slanted faces as a staircase, its outer particles 0 to dp
+    // inside the outline; a fluid particle may reach the outline but never the bar's
+    // particles: no deeper than the rectangle's first layer, dp/2.
+    assert!(
+        deepest.0 < 0.5 * dp,
+        "a fluid particle entered the bar by {:.4} m: {}",
+        deepest.0,
+        deepest.1
+    );
+    // The wave reached the gauge behind the bar (H = 0.06 m; 1 cm at least).
+    let crest = summary
+        .gauge("x2.4")
+        .unwrap()
+        .iter()
+        .map(|s| s.1)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(crest > 0.3 + 0.01, "crest {crest} at 2.4 m");
+}
