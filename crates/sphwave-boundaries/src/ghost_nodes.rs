@@ -14,7 +14,7 @@
 //! ([`BoundaryShape::HalfSpace`], a paddle's face), or a solid of any outline in the
 //! x-z plane ([`BoundaryShape::Polygon`]).
 
-use crate::Polygon;
+use crate::{Bed, Polygon};
 use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector, Vector2};
 
 /// The geometry a body's boundary particles were placed from, which fixes their ghost
@@ -50,6 +50,9 @@ pub enum BoundaryShape<const D: usize> {
     /// breakwater, a bar): a particle is mirrored across the nearest part of the outline
     /// ([`Polygon::ghost_offset`]). 2D only.
     Polygon(Polygon),
+    /// A bed under the fluid ([`Bed`]): a particle below it is mirrored across it
+    /// ([`Bed::ghost_offset`]). 2D only.
+    Bed(Bed),
 }
 
 /// `x` in the x-z plane (its first two components).
@@ -121,6 +124,10 @@ impl<const D: usize> BoundaryShape<D> {
                 let offset = polygon.ghost_offset(&planar(x)?)?;
                 Some(Vector::<D>::from_fn(|a, _| offset[a]))
             }
+            Self::Bed(bed) => {
+                let offset = bed.ghost_offset(&planar(x)?)?;
+                Some(Vector::<D>::from_fn(|a, _| offset[a]))
+            }
         }
     }
 
@@ -151,10 +158,10 @@ impl<const D: usize> BoundaryShape<D> {
                     return Err(bad("a half space's normal must not be zero"));
                 }
             }
-            // A polygon is validated when it is made; it must be in a 2D case.
-            Self::Polygon(_) => {
+            // A polygon or a bed is validated when it is made; it must be in a 2D case.
+            Self::Polygon(_) | Self::Bed(_) => {
                 if D != 2 {
-                    return Err(bad("a polygon is a 2D shape, in the x-z plane"));
+                    return Err(bad("polygons and beds are 2D shapes, in the x-z plane"));
                 }
             }
         }

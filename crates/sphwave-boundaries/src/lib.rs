@@ -35,12 +35,14 @@
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod beds;
 mod ghost_interpolations;
 mod ghost_nodes;
 mod lattices;
 mod motions;
 mod polygons;
 
+pub use beds::Bed;
 pub use ghost_interpolations::{
     CORRECTION_DETERMINANT_THRESHOLD, GhostEstimate, GhostInterpolation,
 };

@@ -187,5 +187,11 @@ fn a_polygon_body_has_every_ghost_node_in_the_fluid() {
     assert!(GhostNodes::from_shapes(&particles, &shapes).is_err());
     // A polygon in a 3D case is refused.
     let shape3 = BoundaryShape::<3>::Polygon(bar);
-    assert!(shape3.validate().unwrap_err().to_string().contains("2D"));
+    assert!(
+        shape3
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("2D shapes")
+    );
 }

@@ -13,7 +13,7 @@ use crate::cases::{
 };
 use crate::errors::CliError;
 use serde::{Deserialize, Serialize};
-use sphwave::boundaries::{BodyShape, BoundaryShape, Polygon, TankFaces};
+use sphwave::boundaries::{Bed, BodyShape, BoundaryShape, Polygon, TankFaces};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
@@ -50,6 +50,8 @@ pub struct Scenario {
     pub fluid: Vec<FluidBlock>,
     /// The tank's walls.
     pub tank: Option<Tank>,
+    /// A bed profile under the fluid (it replaces the tank's floor).
+    pub bed: Option<BedSection>,
     /// Fixed rectangular bodies.
     #[serde(default)]
     pub body: Vec<Body>,
@@ -97,10 +99,15 @@ fn optional_vector2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[Re
     vector2(d).map(Some)
 }
 
-/// A list of vectors of [`SCENARIO_DIMENSION`] components each.
+/// [`points2`] for an optional field.
 fn optional_points<'de, D: serde::Deserializer<'de>>(
     d: D,
 ) -> Result<Option<Vec<[Real; 2]>>, D::Error> {
+    points2(d).map(Some)
+}
+
+/// A list of vectors of [`SCENARIO_DIMENSION`] components each.
+fn points2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<[Real; 2]>, D::Error> {
     let points = Vec::<Vec<Real>>::deserialize(d)?;
     points
         .iter()
@@ -113,7 +120,6 @@ fn optional_points<'de, D: serde::Deserializer<'de>>(
             })
         })
         .collect::<Result<Vec<_>, _>>()
-        .map(Some)
 }
 
 /// The coefh of a scenario that gives neither `coefh` nor `h`: 1.2 (h = 1.70 dp), which
@@ -344,6 +350,30 @@ fn open_top() -> Vec<Face> {
     vec![Face::Top]
 }
 
+/// `[bed]`: a piecewise-linear bed z = z_b(x) through `points` of increasing x, flat
+/// beyond its ends (`sphwave::boundaries::Bed`), `layers` particles deep; it replaces
+/// the tank's floor, and fluid below it or within dp/2 of it is removed.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct BedSection {
+    /// The points (x, z) (m), x increasing.
+    #[serde(deserialize_with = "points2")]
+    pub points: Vec<[Real; 2]>,
+    /// Its thickness in particle layers, normal to it (default: as the tank's walls).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub layers: Option<usize>,
+}
+
+impl BedSection {
+    /// The bed.
+    ///
+    /// # Errors
+    /// The bed's points are refused (`sphwave::boundaries::Bed::new`).
+    pub fn bed(&self) -> sphwave::core::Result<Bed> {
+        Bed::new(self.points.iter().map(|&p| v2(p)).collect())
+    }
+}
+
 /// `[[body]]`: a fixed body of boundary particles filling the rectangle `min .. max`, or
 /// the polygon through `points`.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
@@ -433,13 +463,12 @@ impl Outline {
         }
     }
 
-    /// Whether a fluid lattice point at `x` must be removed: inside the body, or (for a
-    /// polygon, whose slanted edges cut the lattice anywhere) nearer its outline than
-    /// dp / 2, where it would crowd the boundary particles.
-    fn displaces(&self, x: &Vector2, dp: Real) -> bool {
+    /// Whether a point lies strictly inside (fluid there is removed; boundary particles
+    /// of the bed are not placed there).
+    fn holds(&self, x: &Vector2) -> bool {
         match self {
             Self::Rectangle { min, max } => inside(x, *min, *max),
-            Self::Polygon(p) => p.contains(x) || p.distance_to_outline(x) < 0.5 * dp - 1e-12,
+            Self::Polygon(p) => p.contains(x),
         }
     }
 }
@@ -629,6 +658,43 @@ impl Checker<'_> {
     }
 }
 
+/// The distance, in dp, below which a fluid particle crowds a boundary particle and is
+/// removed when a case is built: half the lattice spacing.
+pub const CROWDING: Real = 0.5;
+
+/// Removes the fluid particles nearer than `radius` to a boundary particle (cells of
+/// size `radius`, so each fluid particle checks its 3 x 3 neighbouring cells); returns
+/// how many.
+fn crowded_fluid_removed(particles: &mut Particles<2>, radius: Real) -> usize {
+    use std::collections::HashMap;
+    let cell = |x: &Vector2| {
+        (
+            (x[0] / radius).floor() as i64,
+            (x[1] / radius).floor() as i64,
+        )
+    };
+    let mut boundary: HashMap<(i64, i64), Vec<Vector2>> = HashMap::new();
+    for (x, k) in particles.position.iter().zip(&particles.kind) {
+        if *k != ParticleKind::Fluid {
+            boundary.entry(cell(x)).or_default().push(*x);
+        }
+    }
+    let crowded = |x: &Vector2| {
+        let (i, j) = cell(x);
+        (i - 1..=i + 1).any(|a| {
+            (j - 1..=j + 1).any(|b| {
+                boundary
+                    .get(&(a, b))
+                    .is_some_and(|v| v.iter().any(|y| (y - x).norm() < radius))
+            })
+        })
+    };
+    let keep: Vec<bool> = (0..particles.len())
+        .map(|i| particles.kind[i] != ParticleKind::Fluid || !crowded(&particles.position[i]))
+        .collect();
+    particles.retain_indices(|i| keep[i])
+}
+
 fn v2(a: [Real; 2]) -> Vector2 {
     Vector2::new(a[0], a[1])
 }
@@ -685,6 +751,11 @@ impl Scenario {
     /// as fill the kernel support 2h, `Lattice::layers_covering`).
     pub fn wall_layers(&self, given: Option<usize>) -> usize {
         given.unwrap_or_else(|| crate::cases::covering_wall_layers(&self.parameters()))
+    }
+
+    /// The bed's body id: after every `[[body]]`'s.
+    pub fn bed_body(&self) -> BodyId {
+        BodyId(FIRST_BODY + self.body.len() as u32)
     }
 
     /// Every body's outline, in file order.
@@ -864,6 +935,10 @@ impl Scenario {
             particles += outline.area() / (ph.dp * ph.dp);
             outlines.push(outline);
         }
+        if let Some(b) = &self.bed {
+            particles +=
+                self.wall_layers(b.layers) as Real * 2.0 * (dmax[0] - dmin[0]).abs() / ph.dp;
+        }
         if let Some(w) = &self.wave_maker {
             particles += self.wall_layers(w.layers) as Real * (dmax[1] - dmin[1]).abs() / ph.dp;
         }
@@ -890,6 +965,29 @@ impl Scenario {
                     field,
                     format!("{lo:?} .. {hi:?}"),
                     &format!("body `{}` lies (partly) outside the domain", b.name),
+                ));
+            }
+        }
+        if let Some(b) = &self.bed {
+            let bed = b
+                .bed()
+                .map_err(|e| c.fail("bed.points", format!("{:?}", b.points), &e.to_string()))?;
+            if let Some(l) = b.layers
+                && (l == 0 || l > 10)
+            {
+                return Err(c.fail("bed.layers", l, "must be 1 to 10"));
+            }
+            let (lo, hi) = self
+                .tank
+                .as_ref()
+                .map_or((dmin[1], dmax[1]), |t| (t.min[1], t.max[1]));
+            if let Some(p) = bed.points().iter().find(|p| p.y < lo || p.y > hi) {
+                return Err(c.fail(
+                    "bed.points",
+                    format!("[{}, {}]", p.x, p.y),
+                    &format!(
+                        "the bed must lie between the tank's floor and top (z = {lo} .. {hi})"
+                    ),
                 ));
             }
         }
@@ -1016,8 +1114,14 @@ impl Scenario {
         }
         let paddle_x = self.wave_maker.as_ref().map(|w| w.x);
         let outlines = self.outlines(path)?;
+        let bed = match &self.bed {
+            Some(b) => Some(b.bed()?),
+            None => None,
+        };
         fluid.retain_by_position(|x| {
-            paddle_x.is_none_or(|px| x[0] > px) && !outlines.iter().any(|o| o.displaces(x, dp))
+            paddle_x.is_none_or(|px| x[0] > px)
+                && !outlines.iter().any(|o| o.holds(x))
+                && !bed.as_ref().is_some_and(|b| b.is_below(x))
         });
         if fluid.is_empty() {
             return Err(CliError::Invalid {
@@ -1061,7 +1165,8 @@ impl Scenario {
                     max: v2(t.max),
                 },
             });
-            let open = |f: Face| t.open.contains(&f);
+            // A bed replaces the floor.
+            let open = |f: Face| t.open.contains(&f) || (f == Face::Bottom && bed.is_some());
             let faces = TankFaces {
                 lower: [!open(Face::Left), !open(Face::Bottom), !open(Face::Bottom)],
                 upper: [!open(Face::Right), !open(Face::Top), !open(Face::Top)],
@@ -1131,6 +1236,53 @@ impl Scenario {
             lattice.set_hydrostatic(&mut body, &eos, g, level)?;
             particles.append(&body);
         }
+        if let (Some(b), Some(section)) = (&bed, &self.bed) {
+            let id = self.bed_body();
+            let layers = self.wall_layers(section.layers);
+            // Under the side walls too, so that the corners are filled.
+            let (x_min, x_max) =
+                self.tank
+                    .as_ref()
+                    .map_or((self.domain.min[0], self.domain.max[0]), |t| {
+                        let th = self.wall_layers(t.layers) as Real * dp;
+                        let open = |f: Face| t.open.contains(&f);
+                        (
+                            t.min[0] - if open(Face::Left) { 0.0 } else { th },
+                            t.max[0] + if open(Face::Right) { 0.0 } else { th },
+                        )
+                    });
+            let mass = lattice.particle_mass::<2>(rho0);
+            let mut solid = Particles::new();
+            for x in b.lattice_points(&lattice, layers, x_min, x_max) {
+                // Not where a body or the paddle already stands.
+                let taken =
+                    outlines.iter().any(|o| o.holds(&x)) || paddle_x.is_some_and(|px| x[0] <= px);
+                if !taken {
+                    solid.push(
+                        x,
+                        Vector2::zeros(),
+                        rho0,
+                        mass,
+                        ParticleKind::FixedBoundary,
+                        id,
+                    );
+                }
+            }
+            lattice.set_hydrostatic(&mut solid, &eos, g, level)?;
+            particles.append(&solid);
+            shapes.push(BodyShape {
+                body: id,
+                shape: BoundaryShape::Bed(b.clone()),
+            });
+        }
+        // A fluid particle crowding a boundary particle (a lattice point both claim on
+        // an outline, or an off-lattice shape) is removed; the ids are renumbered.
+        crowded_fluid_removed(&mut particles, CROWDING * dp);
+        let particles = {
+            let mut renumbered = Particles::new();
+            renumbered.append(&particles);
+            renumbered
+        };
         let body_id = |name: &str| {
             self.body
                 .iter()

@@ -1,7 +1,7 @@
 //! Checkpoints and restarts of whole runs, diagnosed failures, and the same bytes at 1
 //! and 2 threads.
 
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions, checkpoint_path};
+use sphwave_cli::runs::{NoHook, Quiet, RunOptions, checkpoint_path, fingerprint};
 use sphwave_cli::{Case, CliError, Scenario};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -165,6 +165,13 @@ fn damaged_or_foreign_checkpoints_are_refused() {
         .unwrap();
     let err = run_in(&other, dir.path(), &resume).unwrap_err().to_string();
     assert!(err.contains("another case"), "{err}");
+    // Both fingerprints are named: the checkpoint's case's and this one's.
+    let (mine, theirs) = (fingerprint(&case), fingerprint(&other));
+    assert_ne!(mine, theirs);
+    assert!(
+        err.contains(&format!("{mine:08x}")) && err.contains(&format!("{theirs:08x}")),
+        "{err}"
+    );
     // A missing checkpoint is an I/O error naming the file.
     std::fs::remove_file(&path).unwrap();
     let err = run_in(&case, dir.path(), &resume).unwrap_err().to_string();

@@ -109,10 +109,18 @@ macro_rules! kernel_invariants {
                     let (ua, ub) = (unit_vector::<D>(&a), unit_vector::<D>(&b));
                     let r = q1 * h;
                     // The same |r| in two directions: the same value and gradient magnitude.
+                    // To round-off: the two vectors' lengths differ by a few ulps of r,
+                    // which near the support's edge (W ~ (2 - q)^4) is a relative
+                    // difference in W far above 1e-12, so the bound adds a few ulps of r
+                    // times the largest slope, W(0) / h.
                     let (wa, wb) = (k.value_at(&(ua * r)), k.value_at(&(ub * r)));
-                    prop_assert!((wa - wb).abs() <= 1e-12 * wa.abs().max(1e-300));
+                    let slope = 4.0 * k.value(0.0) / h;
+                    let ulps = 8.0 * Real::EPSILON * r;
+                    prop_assert!((wa - wb).abs() <= 1e-12 * wa.abs() + slope * ulps + 1e-300,
+                        "W = {wa} and {wb}");
                     let (ga, gb) = (k.gradient(&(ua * r)).norm(), k.gradient(&(ub * r)).norm());
-                    prop_assert!((ga - gb).abs() <= 1e-12 * ga.max(1e-300));
+                    prop_assert!((ga - gb).abs() <= 1e-12 * ga + 4.0 * slope / h * ulps + 1e-300,
+                        "|grad W| = {ga} and {gb}");
                     // The gradient points inwards (towards the other particle's side).
                     prop_assert!(k.gradient(&(ua * r)).dot(&ua) <= 0.0);
                     // W does not increase with distance.
