@@ -1276,13 +1276,9 @@ impl Scenario {
             });
         }
         // A fluid particle crowding a boundary particle (a lattice point both claim on
-        // an outline, or an off-lattice shape) is removed; the ids are renumbered.
+        // an outline, or an off-lattice shape) is removed; ids keep their values (gaps
+        // are allowed, as where bodies cut the fluid blocks).
         crowded_fluid_removed(&mut particles, CROWDING * dp);
-        let particles = {
-            let mut renumbered = Particles::new();
-            renumbered.append(&particles);
-            renumbered
-        };
         let body_id = |name: &str| {
             self.body
                 .iter()
