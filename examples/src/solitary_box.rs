@@ -552,6 +552,122 @@ pub fn write_summary(path: &Path, results: &[BoxResult]) -> Result<()> {
     Ok(sphwave::files::write_atomic(path, s.as_bytes())?)
 }
 
+/// The finest run of the main job on record, as its `summary.csv`: the convergence
+/// study's d0/dp = 40 run (docs/solitary-box.md, "Convergence"; `solitary-box --dp 0.025`
+/// at commit c02e53d, 2026-12-18, 105,298 particles, 9,199 s on 2 cores). A run of the
+/// same configuration and H/d at a coarser dp states its distance from it
+/// ([`RecordedRun::finest_on_record`]).
+pub const FINEST_ON_RECORD: &str =
+    include_str!("../../docs/data/case-b/convergence/d0dp40-balanced/summary.csv");
+
+/// The quantities a run is compared on with a finer one: name, and column of
+/// `summary.csv` ([`write_summary`]).
+const COMPARED: [(&str, &str); 4] = [
+    ("Delta C_x", "delta_Cx"),
+    ("Delta C_z", "delta_Cz"),
+    ("crest at 35 m", "peak_x35_m"),
+    ("crest at 60 m", "peak_x60_m"),
+];
+
+/// One row of a `summary.csv` ([`write_summary`]), as far as runs are compared on it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordedRun {
+    /// H/d.
+    pub ratio: Real,
+    /// The particle spacing (m).
+    pub dp: Real,
+    /// The model's description ([`BoxCase::configuration`]).
+    pub configuration: String,
+    /// The compared quantities, in the order of `COMPARED`: Delta C_x, Delta C_z, the
+    /// crests at 35 m and 60 m (m).
+    pub values: [Real; 4],
+}
+
+impl RecordedRun {
+    /// The rows of a `summary.csv`'s text; `path` names it in errors.
+    pub fn parse_all(csv: &str, path: &Path) -> Result<Vec<Self>> {
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
+        let column = |name: &str| {
+            header.iter().position(|h| *h == name).ok_or_else(|| {
+                sphwave_outputs::Error::content(path, format!("no column `{name}` in the header"))
+            })
+        };
+        let (ratio, dp, configuration) =
+            (column("H/d")?, column("dp_m")?, column("configuration")?);
+        let compared: Vec<usize> = COMPARED
+            .iter()
+            .map(|(_, c)| column(c))
+            .collect::<Result<_>>()?;
+        let mut runs = Vec::new();
+        for (k, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            let fields: Vec<&str> = line.split(',').collect();
+            let number = |i: usize, name: &str| {
+                fields
+                    .get(i)
+                    .and_then(|f| f.parse::<Real>().ok())
+                    .ok_or_else(|| {
+                        sphwave_outputs::Error::content(
+                            path,
+                            format!("line {}: `{name}` is not a number", k + 2),
+                        )
+                    })
+            };
+            let mut values = [0.0; 4];
+            for (v, (&i, (name, _))) in values.iter_mut().zip(compared.iter().zip(COMPARED)) {
+                *v = number(i, name)?;
+            }
+            runs.push(Self {
+                ratio: number(ratio, "H/d")?,
+                dp: number(dp, "dp_m")?,
+                configuration: fields.get(configuration).unwrap_or(&"").to_string(),
+                values,
+            });
+        }
+        Ok(runs)
+    }
+
+    /// A finished run's row.
+    pub fn from_result(r: &BoxResult) -> Self {
+        let peak = |name: &str| {
+            r.peaks
+                .iter()
+                .find(|(n, _)| n == name)
+                .map_or(Real::NAN, |p| p.1)
+        };
+        Self {
+            ratio: r.ratio,
+            dp: r.dp,
+            configuration: r.configuration.clone(),
+            values: [r.delta_cx, r.delta_cz, peak("x35"), peak("x60")],
+        }
+    }
+
+    /// The finest run in [`FINEST_ON_RECORD`] of this run's H/d and configuration, if it
+    /// is finer than this run.
+    pub fn finest_on_record(&self) -> Option<Self> {
+        Self::parse_all(FINEST_ON_RECORD, Path::new("FINEST_ON_RECORD"))
+            .ok()?
+            .into_iter()
+            .filter(|r| {
+                (r.ratio - self.ratio).abs() < 1e-9
+                    && r.configuration == self.configuration
+                    && r.dp < self.dp * (1.0 - 1e-9)
+            })
+            .min_by(|a, b| a.dp.total_cmp(&b.dp))
+    }
+
+    /// Each compared quantity's name and its relative difference from `finer`'s,
+    /// this / finer - 1.
+    pub fn distance_from(&self, finer: &Self) -> Vec<(&'static str, Real)> {
+        COMPARED
+            .iter()
+            .zip(self.values.iter().zip(finer.values))
+            .map(|((name, _), (v, f))| (*name, v / f - 1.0))
+            .collect()
+    }
+}
+
 /// Draws the paper's figures 4-7 from the runs: elevation at 35 and 60 m, at 52.5 m,
 /// C_x and C_z against t, and the ranges against H/d.
 pub fn write_figures(out: &Path, results: &[BoxResult]) -> Result<()> {

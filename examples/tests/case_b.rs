@@ -182,3 +182,63 @@ fn case_b_outputs_do_not_depend_on_the_thread_count() {
         );
     }
 }
+
+/// The main job compares itself with the finest run on record: the record parses, holds
+/// the main job's own model (so a change of the defaults that leaves the convergence
+/// study behind fails here), and a coarser run's distance is its relative difference.
+#[test]
+fn the_main_job_measures_its_distance_from_the_finest_run_on_record() {
+    use sphwave_examples::solitary_box::{FINEST_ON_RECORD, RecordedRun};
+    let record = RecordedRun::parse_all(FINEST_ON_RECORD, std::path::Path::new("record")).unwrap();
+    assert_eq!(record.len(), 1);
+    let finest = &record[0];
+    let main = BoxCase::default();
+    assert_eq!(
+        finest.configuration,
+        main.configuration(),
+        "the main job's defaults changed: rerun its convergence study (scripts/convergence-study.sh) and update FINEST_ON_RECORD"
+    );
+    assert_eq!((finest.ratio, finest.dp), (main.ratio, main.dp / 2.0));
+
+    let coarse = RecordedRun {
+        dp: main.dp,
+        values: finest.values.map(|v| 1.1 * v),
+        ..finest.clone()
+    };
+    assert_eq!(coarse.finest_on_record().as_ref(), Some(finest));
+    for (_, d) in coarse.distance_from(finest) {
+        approx::assert_relative_eq!(d, 0.1, epsilon = 1e-12);
+    }
+    // Only a finer run of the same model and height counts.
+    assert_eq!(finest.finest_on_record(), None);
+    let other_model = RecordedRun {
+        configuration: coarse.configuration.replace("dbc", "mdbc"),
+        ..coarse.clone()
+    };
+    assert_eq!(other_model.finest_on_record(), None);
+    let other_height = RecordedRun {
+        ratio: 0.1,
+        ..coarse
+    };
+    assert_eq!(other_height.finest_on_record(), None);
+}
+
+/// A damaged summary names its line and field.
+#[test]
+fn a_damaged_summary_names_the_line_and_the_field() {
+    use sphwave_examples::solitary_box::RecordedRun;
+    let path = std::path::Path::new("summary.csv");
+    let header = FINEST_HEADER;
+    let bad = format!("{header}\n0.3,0.05,model,x,0.4,0,0,0,0,0,0,0,0.3,0.3,0.1,yes,1,1,1,1,1\n");
+    let e = RecordedRun::parse_all(&bad, path).unwrap_err().to_string();
+    assert!(
+        e.contains("summary.csv") && e.contains("line 2") && e.contains("Delta C_x"),
+        "{e}"
+    );
+    let e = RecordedRun::parse_all("H/d,dp_m\n", path)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("configuration"), "{e}");
+}
+
+const FINEST_HEADER: &str = "H/d,dp_m,configuration,delta_Cx,delta_Cz,delta_Cx_raw,delta_Cz_raw,delta_Cx_run,delta_Cz_run,filter_window_s,event_from_s,event_to_s,peak_x35_m,peak_x52.5_m,peak_x60_m,overtopping,max_speed_m_s,particles,steps,wall_time_s,particle_steps_per_s";

@@ -422,8 +422,11 @@ fn convergence(files: &[String]) -> Result<()> {
     for dp in &dps {
         print!(" d0/dp = {:.0} |", 1.0 / dp);
     }
-    println!(" converged (Richardson) | observed order | finest from converged |");
-    println!("|{}", " --- |".repeat(dps.len() + 4));
+    let (next, finest) = (1.0 / dps[dps.len() - 2], 1.0 / dps[dps.len() - 1]);
+    println!(
+        " converged (Richardson) | observed order | d0/dp = {finest:.0} from converged | d0/dp = {next:.0} from converged | d0/dp = {next:.0} from d0/dp = {finest:.0} |"
+    );
+    println!("|{}", " --- |".repeat(dps.len() + 6));
     let n = rows.len();
     let r = dps[n - 2] / dps[n - 1];
     for (title, column) in quantities {
@@ -435,13 +438,16 @@ fn convergence(files: &[String]) -> Result<()> {
         for v in &values {
             print!(" {v:.4} |");
         }
+        let percent = |v: f64, reference: f64| format!("{:+.1} %", 100.0 * (v / reference - 1.0));
         match richardson(values[n - 3], values[n - 2], values[n - 1], r) {
-            Some((converged, p)) => println!(
-                " {converged:.4} | {p:.2} | {:+.1} % |",
-                100.0 * (values[n - 1] / converged - 1.0)
+            Some((converged, p)) => print!(
+                " {converged:.4} | {p:.2} | {} | {} |",
+                percent(values[n - 1], converged),
+                percent(values[n - 2], converged)
             ),
-            None => println!(" (not monotone) | - | - |"),
+            None => print!(" (not monotone) | - | - | - |"),
         }
+        println!(" {} |", percent(values[n - 2], values[n - 1]));
     }
     Ok(())
 }

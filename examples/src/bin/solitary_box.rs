@@ -7,7 +7,7 @@ use sphwave_cli::cases::DiffusionChoice;
 use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions, checkpoint_path};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use sphwave_examples::solitary_box::{
-    BoxCase, BoxResult, PAPER_RATIOS, write_figures, write_pictures, write_summary,
+    BoxCase, BoxResult, PAPER_RATIOS, RecordedRun, write_figures, write_pictures, write_summary,
 };
 use std::path::PathBuf;
 
@@ -64,6 +64,11 @@ struct Args {
     /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default: the main job's).
     #[arg(long, help_heading = "Physics")]
     coefh: Option<f64>,
+    /// DualSPHysics's coefsound, c0 = coefsound sqrt(g d0) (default: the main job's, 10);
+    /// a larger one lifts the box's acoustic mode away from the wave's time scale
+    /// (docs/solitary-box.md, "Sensitivity to round-off"), at a proportional cost.
+    #[arg(long, help_heading = "Physics")]
+    coefsound: Option<f64>,
     /// Move every fluid particle's initial position by up to this fraction of dp (a
     /// fixed pseudo-random pattern), to measure the results' sensitivity to round-off.
     #[arg(long, default_value_t = 0.0, help_heading = "Case")]
@@ -139,6 +144,9 @@ fn main() -> Result<()> {
         }
         if let Some(c) = args.coefh {
             case.coefh = c;
+        }
+        if let Some(c) = args.coefsound {
+            case.coefsound = c;
         }
         if let Some(b) = args.boundary {
             case.boundary = b;
@@ -262,6 +270,7 @@ fn main() -> Result<()> {
                 result.delta_cz_raw
             );
         }
+        print_distance_from_finest(&result);
         results.push(result);
         write_summary(&args.out.join("summary.csv"), &results)?;
         write_figures(&args.out, &results)?;
@@ -271,4 +280,24 @@ fn main() -> Result<()> {
         args.out.display()
     );
     Ok(())
+}
+
+/// Says how far a finished run is from the finest run of its configuration on record
+/// (the convergence study's, [`sphwave_examples::solitary_box::FINEST_ON_RECORD`]).
+fn print_distance_from_finest(result: &BoxResult) {
+    let this = RecordedRun::from_result(result);
+    match this.finest_on_record() {
+        Some(finer) => println!(
+            "  against the finest run of this model on record (d0/dp = {:.0}, docs/solitary-box.md \"Convergence\"): {}",
+            1.0 / finer.dp,
+            this.distance_from(&finer)
+                .iter()
+                .map(|(name, d)| format!("{name} {:+.1} %", 100.0 * d))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        None => println!(
+            "  no finer run of this model and H/d on record: its distance from converged is unmeasured (docs/solitary-box.md \"Convergence\")"
+        ),
+    }
 }
