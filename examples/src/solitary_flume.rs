@@ -469,7 +469,91 @@ pub fn crest_of(series: &[(Real, Real)]) -> (Real, Real) {
     (tv, yv.max(y1))
 }
 
+/// The header of case A's `summary.csv` ([`FlumeResult::record`]).
+pub const SUMMARY_HEADER: &str = "H/d,d_over_dp,dp_m,configuration,L2,crest_over_H,crest_time_s,theory_crest_time_s,celerity_m_s,theory_celerity_m_s,particles,steps,wall_time_s";
+
+impl FlumeCase {
+    /// The model in one line (no commas, for CSV): h, c0, alpha, diffusion, formulation,
+    /// boundary model and its thickness in layers, shifting.
+    pub fn configuration(&self) -> String {
+        format!(
+            "h = {:.3} dp; c0 = {} sqrt(g d0); alpha {}; {:?} delta {}; {}; {} {} layers{}",
+            self.coefh * 2.0_f64.sqrt(),
+            self.coefsound,
+            self.alpha,
+            self.diffusion,
+            self.delta,
+            self.formulation,
+            match self.boundary {
+                BoundaryChoice::Dbc => "dbc",
+                BoundaryChoice::Mdbc => "mdbc (diffusion on next to its walls)",
+            },
+            self.wall_layer_count(),
+            if self.shifting { "; shifting" } else { "" }
+        )
+        .replace(',', ";")
+    }
+}
+
 impl FlumeResult {
+    /// Puts this height's row into `out/summary.csv` (columns [`SUMMARY_HEADER`]),
+    /// replacing a row of the same H/d and keeping the others, sorted by H/d; so a
+    /// study split across calls (`--resume`) ends with one summary of all its heights.
+    /// The file is replaced whole ([`sphwave::files::write_atomic`]).
+    pub fn record(&self, out: &Path) -> Result<()> {
+        let path = out.join("summary.csv");
+        let mut rows: Vec<(Real, String)> = Vec::new();
+        if path.exists() {
+            let text =
+                std::fs::read_to_string(&path).map_err(|e| sphwave_outputs::Error::io(&path, e))?;
+            let mut lines = text.lines();
+            if lines.next() != Some(SUMMARY_HEADER) {
+                return Err(sphwave_outputs::Error::content(
+                    &path,
+                    "line 1: not case A's summary header (another run's folder?)",
+                ));
+            }
+            for (k, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+                let ratio = line.split(',').next().and_then(|f| f.parse::<Real>().ok());
+                let ratio = ratio.ok_or_else(|| {
+                    sphwave_outputs::Error::content(
+                        &path,
+                        format!("line {}: H/d is not a number", k + 2),
+                    )
+                })?;
+                rows.push((ratio, line.to_string()));
+            }
+        }
+        let case = &self.case;
+        rows.retain(|(r, _)| (r - case.ratio).abs() > 1e-12);
+        rows.push((
+            case.ratio,
+            format!(
+                "{},{},{:.6},{},{:.6},{:.5},{:.4},{:.4},{:.5},{:.5},{},{},{:.1}",
+                case.ratio,
+                case.layers_in_depth(),
+                case.dp(),
+                case.configuration(),
+                self.l2,
+                self.crest / case.height(),
+                self.crest_time,
+                self.theory_crest_time,
+                self.celerity,
+                case.law()?.celerity(),
+                self.particles,
+                self.steps,
+                self.wall_time
+            ),
+        ));
+        rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut text = format!("{SUMMARY_HEADER}\n");
+        for (_, line) in rows {
+            text.push_str(&line);
+            text.push('\n');
+        }
+        Ok(sphwave::files::write_atomic(&path, text.as_bytes())?)
+    }
+
     /// Writes the series (time, measured, theory) as CSV and a PNG plot into `out`.
     pub fn write(&self, out: &Path) -> Result<()> {
         let tag = format!("Hd{:.2}", self.case.ratio);

@@ -89,3 +89,47 @@ fn solitary_wave_h_over_d_0_4() {
 fn solitary_wave_h_over_d_0_1() {
     check(0.1, 4.0, 0.005);
 }
+
+/// `summary.csv` gathers one row per height across calls: a height run again replaces
+/// its row, the others stay, sorted by H/d; a folder holding another kind of summary is
+/// refused with the file's name.
+#[test]
+fn the_summary_keeps_one_row_per_height_across_calls() {
+    use sphwave_examples::solitary_flume::{FlumeResult, SUMMARY_HEADER};
+    let dir = tempfile::tempdir().unwrap();
+    let result = |ratio: Real, l2: Real| FlumeResult {
+        case: case(ratio, 1.0),
+        measured: Vec::new(),
+        theory: Vec::new(),
+        l2,
+        crest: 0.9 * case(ratio, 1.0).height(),
+        crest_time: 2.0,
+        theory_crest_time: 2.1,
+        celerity: 1.3,
+        particles: 100,
+        steps: 10,
+        wall_time: 1.0,
+    };
+    result(0.4, 0.02).record(dir.path()).unwrap();
+    result(0.1, 0.01).record(dir.path()).unwrap();
+    result(0.4, 0.03).record(dir.path()).unwrap();
+    let text = std::fs::read_to_string(dir.path().join("summary.csv")).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 3, "{text}");
+    assert_eq!(lines[0], SUMMARY_HEADER);
+    let fields = |l: &str| l.split(',').map(String::from).collect::<Vec<_>>();
+    assert_eq!(fields(lines[1])[0], "0.1");
+    assert_eq!(
+        (fields(lines[2])[0].as_str(), fields(lines[2])[4].as_str()),
+        ("0.4", "0.030000")
+    );
+    assert_eq!(fields(lines[1])[5], "0.90000");
+    assert_eq!(fields(lines[1]).len(), SUMMARY_HEADER.split(',').count());
+
+    std::fs::write(dir.path().join("summary.csv"), "H/d,dp_m,configuration\n").unwrap();
+    let e = result(0.1, 0.01)
+        .record(dir.path())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("summary.csv") && e.contains("line 1"), "{e}");
+}

@@ -11,6 +11,9 @@
 //!   `summary.csv`), one table row each: the load ranges over the wave's passage, and
 //!   Delta C_z over the whole run after the settling (the older summaries took every
 //!   range so).
+//! - `results-table flume SUMMARY.csv...`: case A's rows (`solitary-flume`'s
+//!   `summary.csv`), by resolution and height: L2 (paper eq. 19) beside the paper's,
+//!   the crest over H, the crest's time and the celerity against first-order theory.
 //! - `results-table still-box DIR...`: for each run of the box in still water (a
 //!   `*_loads.csv` with `box_Cz`), C_z over its buoyancy 0.4 x 5 / 3, less one: at the
 //!   first sample, its mean from 0.2 s on, the largest mean over consecutive 0.2 s
@@ -41,6 +44,7 @@ fn main() -> Result<()> {
         }
         Some("box") if args.len() >= 2 => box_rows(&args[1..]),
         Some("beach") if args.len() >= 2 => beach_rows(&args[1..]),
+        Some("flume") if args.len() >= 2 => flume_rows(&args[1..]),
         Some("still-box") if args.len() >= 2 => {
             still_box(&args[1..].iter().map(PathBuf::from).collect::<Vec<_>>())
         }
@@ -60,7 +64,7 @@ fn main() -> Result<()> {
             )
         }
         _ => bail!(
-            "usage: results-table crests H DIR... | box SUMMARY.csv... | beach SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | filters WINDOWS DIR..."
+            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | filters WINDOWS DIR..."
         ),
     }
 }
@@ -240,6 +244,69 @@ fn box_rows(files: &[String]) -> Result<()> {
         .iter()
         .filter_map(|r| field(r, "configuration").ok())
         .collect();
+    configurations.dedup();
+    for c in configurations {
+        println!("\nModel: {c}.");
+    }
+    Ok(())
+}
+
+/// The paper's L2 (Lin et al. 2022, table 1, d/dp = 71) at its two heights.
+fn paper_l2(ratio: f64) -> String {
+    match ratio {
+        r if (r - 0.1).abs() < 1e-9 => String::from("0.005"),
+        r if (r - 0.4).abs() < 1e-9 => String::from("0.014"),
+        _ => String::from("-"),
+    }
+}
+
+/// The table of `flume`: case A's rows from `solitary-flume`'s summaries, sorted by
+/// resolution, then by height.
+fn flume_rows(files: &[String]) -> Result<()> {
+    println!(
+        "| d/dp | H/d | particles | L2 | paper L2 (d/dp = 71) | crest / H | crest time vs theory | celerity vs sqrt(g (d + H)) | steps | wall time (s) |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    let mut rows = summary_rows(files)?;
+    let key = |r: &std::collections::HashMap<String, String>| {
+        (
+            number(r, "d_over_dp").unwrap_or(0.0),
+            number(r, "H/d").unwrap_or(0.0),
+        )
+    };
+    rows.sort_by(|a, b| {
+        key(a)
+            .partial_cmp(&key(b))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let percent = |a: f64, b: f64| format!("{:+.1} %", 100.0 * (a / b - 1.0));
+    for r in &rows {
+        let ratio = number(r, "H/d")?;
+        println!(
+            "| {} | {} | {} | {:.4} | {} | {:.3} | {} | {} | {} | {:.0} |",
+            field(r, "d_over_dp")?,
+            ratio,
+            field(r, "particles")?,
+            number(r, "L2")?,
+            paper_l2(ratio),
+            number(r, "crest_over_H")?,
+            percent(
+                number(r, "crest_time_s")?,
+                number(r, "theory_crest_time_s")?
+            ),
+            percent(
+                number(r, "celerity_m_s")?,
+                number(r, "theory_celerity_m_s")?
+            ),
+            field(r, "steps")?,
+            number(r, "wall_time_s")?,
+        );
+    }
+    let mut configurations: Vec<&str> = rows
+        .iter()
+        .filter_map(|r| field(r, "configuration").ok())
+        .collect();
+    configurations.sort();
     configurations.dedup();
     for c in configurations {
         println!("\nModel: {c}.");

@@ -130,6 +130,7 @@ fn main() -> Result<()> {
                 }
             };
             result.write(&args.out).context("writing the results")?;
+            result.record(&args.out).context("writing summary.csv")?;
             let grimshaw = sphwave::wavemakers::theory::Grimshaw1971::new(case.height(), case.depth, 9.81);
             println!(
                 "  celerity {:.4} m/s (first-order theory {:.4} m/s, {:+.2} %; Grimshaw 1971 {:.4} m/s)",
