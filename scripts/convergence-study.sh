@@ -2,7 +2,8 @@
 # The convergence and sensitivity study of the main job (docs/solitary-box.md,
 # "Convergence" and "Sensitivity to round-off"): H/d = 0.3 at d0/dp = 10, 20 and 40,
 # d0/dp = 20 again with every initial position moved by 1e-6 dp, and that pair with
-# mDBC. About 5 min, 4 x 20 min and 3 h on 2 cores (more when shared). Each run
+# mDBC, and the pair again at coefsound 20. About 5 min, 4 x 20 min, 3 h and 2 x 40 min on
+# 2 cores (more when shared). Each run
 # checkpoints every 5 minutes; run the script again to go on where it stopped (a
 # finished run is skipped), so the study can be split across sittings. Then the tables, from the runs' summaries:
 #   scripts/convergence-study.sh OUT_DIR [runs|tables]
@@ -34,6 +35,10 @@ if [[ $part == all || $part == runs ]]; then
     run dp0.05-mdbc --dp 0.05 --boundary mdbc
     run dp0.05-mdbc-perturbed --dp 0.05 --boundary mdbc --perturb 1e-6
     run dp0.025 --dp 0.025
+    # The round-off pair with the box's acoustic mode at twice the frequency.
+    run dp0.05-cs20 --dp 0.05 --coefsound 20
+    run dp0.05-cs20-perturbed --dp 0.05 --coefsound 20 --perturb 1e-6
+    run dp0.1-cs20 --dp 0.1 --coefsound 20
 fi
 if [[ $part == all || $part == tables ]]; then
     "$bin/results-table" box "$out"/dp*/summary.csv

@@ -336,6 +336,7 @@ impl BoxCase {
                 .map(|&(name, x)| GaugeSpec {
                     name: name.to_owned(),
                     x,
+                    y: 0.0,
                     z_min: self.domain().0[1],
                     z_max: self.domain().1[1],
                 })
@@ -578,6 +579,9 @@ pub struct RecordedRun {
     pub dp: Real,
     /// The model's description ([`BoxCase::configuration`]).
     pub configuration: String,
+    /// The width of the load filter the ranges were taken after (s,
+    /// [`BoxCase::load_filter_window`]): ranges after different filters do not compare.
+    pub filter_window: Real,
     /// The compared quantities, in the order of `COMPARED`: Delta C_x, Delta C_z, the
     /// crests at 35 m and 60 m (m).
     pub values: [Real; 4],
@@ -595,6 +599,7 @@ impl RecordedRun {
         };
         let (ratio, dp, configuration) =
             (column("H/d")?, column("dp_m")?, column("configuration")?);
+        let filter_window = column("filter_window_s")?;
         let compared: Vec<usize> = COMPARED
             .iter()
             .map(|(_, c)| column(c))
@@ -621,6 +626,7 @@ impl RecordedRun {
                 ratio: number(ratio, "H/d")?,
                 dp: number(dp, "dp_m")?,
                 configuration: fields.get(configuration).unwrap_or(&"").to_string(),
+                filter_window: number(filter_window, "filter_window_s")?,
                 values,
             });
         }
@@ -639,12 +645,13 @@ impl RecordedRun {
             ratio: r.ratio,
             dp: r.dp,
             configuration: r.configuration.clone(),
+            filter_window: r.filter_window,
             values: [r.delta_cx, r.delta_cz, peak("x35"), peak("x60")],
         }
     }
 
-    /// The finest run in [`FINEST_ON_RECORD`] of this run's H/d and configuration, if it
-    /// is finer than this run.
+    /// The finest run in [`FINEST_ON_RECORD`] of this run's H/d, configuration and load
+    /// filter (to the 4 digits of `summary.csv`), if it is finer than this run.
     pub fn finest_on_record(&self) -> Option<Self> {
         Self::parse_all(FINEST_ON_RECORD, Path::new("FINEST_ON_RECORD"))
             .ok()?
@@ -652,6 +659,7 @@ impl RecordedRun {
             .filter(|r| {
                 (r.ratio - self.ratio).abs() < 1e-9
                     && r.configuration == self.configuration
+                    && (r.filter_window - self.filter_window).abs() < 1e-4
                     && r.dp < self.dp * (1.0 - 1e-9)
             })
             .min_by(|a, b| a.dp.total_cmp(&b.dp))

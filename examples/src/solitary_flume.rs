@@ -276,6 +276,7 @@ impl FlumeCase {
             .map(|(name, x)| GaugeSpec {
                 name: name.clone(),
                 x,
+                y: 0.0,
                 z_min: 0.0,
                 z_max: self.wall_height,
             })

@@ -199,6 +199,12 @@ fn the_main_job_measures_its_distance_from_the_finest_run_on_record() {
         "the main job's defaults changed: rerun its convergence study (scripts/convergence-study.sh) and update FINEST_ON_RECORD"
     );
     assert_eq!((finest.ratio, finest.dp), (main.ratio, main.dp / 2.0));
+    let window = main.load_filter_window().unwrap();
+    assert!(
+        (finest.filter_window - window).abs() < 1e-4,
+        "{} against {window}",
+        finest.filter_window
+    );
 
     let coarse = RecordedRun {
         dp: main.dp,
@@ -216,6 +222,11 @@ fn the_main_job_measures_its_distance_from_the_finest_run_on_record() {
         ..coarse.clone()
     };
     assert_eq!(other_model.finest_on_record(), None);
+    let other_filter = RecordedRun {
+        filter_window: 2.0 * coarse.filter_window,
+        ..coarse.clone()
+    };
+    assert_eq!(other_filter.finest_on_record(), None);
     let other_height = RecordedRun {
         ratio: 0.1,
         ..coarse

@@ -2,7 +2,7 @@
 //! file, in one plain value that can be compared, checked and run.
 
 use sphwave::boundaries::BodyShape;
-use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
+use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, Vector2};
 use sphwave::parameters::Parameters;
 use sphwave::wavemakers::WaveLaw;
 use sphwave_outputs::loads::LoadProbe;
@@ -162,13 +162,16 @@ pub struct PistonSpec {
     pub x: Real,
 }
 
-/// A free-surface gauge (see `sphwave_outputs::gauges::FreeSurfaceGauge`).
+/// A free-surface gauge (see `sphwave_outputs::gauges::FreeSurfaceGauge`): a vertical
+/// line at (x) in 2D, at (x, y) in 3D.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaugeSpec {
     /// Its name (its CSV column).
     pub name: String,
     /// Its x (m).
     pub x: Real,
+    /// Its y (m; 3D only, 0 in 2D).
+    pub y: Real,
     /// The lowest z sampled (m).
     pub z_min: Real,
     /// The highest z sampled (m).
@@ -177,16 +180,17 @@ pub struct GaugeSpec {
 
 /// A pressure probe at a point (see `sphwave_outputs::pressure_probes::PressureProbe`).
 #[derive(Debug, Clone, PartialEq)]
-pub struct PressureSpec {
+pub struct PressureSpec<const D: usize = 2> {
     /// Its name (its CSV column).
     pub name: String,
     /// The point (m); on a wall's face for the wall's pressure.
-    pub at: Vector2,
+    pub at: Vector<D>,
     /// How the pressure is interpolated.
     pub reconstruction: sphwave_outputs::kernel_samplers::Reconstruction,
 }
 
-/// A run-up probe along a polyline (see `sphwave_outputs::run_up_probes::RunUpProbe`).
+/// A run-up probe along a polyline of the x-z plane (see
+/// `sphwave_outputs::run_up_probes::RunUpProbe`; 2D cases only).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunUpSpec {
     /// Its name (its CSV column).
@@ -198,6 +202,8 @@ pub struct RunUpSpec {
     pub layer: Real,
     /// The wet share at which the water counts as arrived.
     pub threshold: Real,
+    /// In 3D, the y of the vertical plane the polyline lies in (m; 0 in 2D).
+    pub y: Real,
 }
 
 /// What a run writes, and when it ends.
@@ -216,23 +222,23 @@ pub struct OutputSpec {
     pub ranges_from: Real,
 }
 
-/// A runnable 2D case.
+/// A runnable case in `D` dimensions (2: the x-z plane; 3: x, y, z with z up).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Case {
+pub struct Case<const D: usize = 2> {
     /// Its name (the prefix of the output files).
     pub name: String,
     /// The particles, fluid and boundary.
-    pub particles: Particles<2>,
+    pub particles: Particles<D>,
     /// The parameters.
     pub parameters: Parameters,
     /// The domain: a fluid particle that leaves it is excluded.
-    pub domain: (Vector2, Vector2),
+    pub domain: (Vector<D>, Vector<D>),
     /// The models.
     pub physics: Physics,
     /// The geometry each boundary body was placed from, which gives its particles their
     /// mDBC ghost nodes (`sphwave::boundaries::GhostNodes`); a body without one stays
     /// DBC under mDBC.
-    pub shapes: Vec<BodyShape<2>>,
+    pub shapes: Vec<BodyShape<D>>,
     /// The wave makers.
     pub pistons: Vec<PistonSpec>,
     /// The free-surface gauges.
@@ -244,8 +250,9 @@ pub struct Case {
     /// assembled without that rule).
     pub crowded: usize,
     /// The pressure probes (`<name>_pressures.csv`, none if empty).
-    pub pressures: Vec<PressureSpec>,
-    /// The run-up probes (`<name>_run_ups.csv`, none if empty).
+    pub pressures: Vec<PressureSpec<D>>,
+    /// The run-up probes (`<name>_run_ups.csv`, none if empty; 2D only, a 3D run with
+    /// any is refused).
     pub run_ups: Vec<RunUpSpec>,
     /// The outputs.
     pub output: OutputSpec,
@@ -269,7 +276,7 @@ impl ParticleCounts {
     }
 }
 
-impl Case {
+impl<const D: usize> Case<D> {
     /// Counts the particles by kind.
     pub fn counts(&self) -> ParticleCounts {
         let mut c = ParticleCounts::default();

@@ -5,28 +5,30 @@ use sphwave::core::{ParticleKind, Particles, Real};
 use sphwave::integrators::State;
 use sphwave::{ExclusionCounts, observers::StepReport};
 
-/// The particles named in a diagnosis: at most five, as `id at (x, z)`.
-pub(crate) fn name_particles(p: &Particles<2>, indices: impl Iterator<Item = usize>) -> String {
+/// The particles named in a diagnosis: at most five, as `id at (x, z)` in 2D and
+/// `id at (x, y, z)` in 3D.
+pub(crate) fn name_particles<const D: usize>(
+    p: &Particles<D>,
+    indices: impl Iterator<Item = usize>,
+) -> String {
     let named: Vec<String> = indices
         .take(5)
         .map(|i| {
-            format!(
-                "{} at ({:.4}, {:.4})",
-                p.id[i], p.position[i][0], p.position[i][1]
-            )
+            let at: Vec<String> = p.position[i].iter().map(|x| format!("{x:.4}")).collect();
+            format!("{} at ({})", p.id[i], at.join(", "))
         })
         .collect();
     named.join(", ")
 }
 
 /// What one step did, as the diagnosis sees it.
-pub(crate) struct StepOutcome<'a> {
+pub(crate) struct StepOutcome<'a, const D: usize> {
     /// The step's report.
     pub report: &'a StepReport,
     /// The state after it.
-    pub state: &'a State<2>,
+    pub state: &'a State<D>,
     /// Every fluid particle excluded so far, the newest last.
-    pub excluded: &'a Particles<2>,
+    pub excluded: &'a Particles<D>,
     /// The exclusion counts before the step.
     pub before: ExclusionCounts,
     /// The exclusion counts after it.
@@ -38,8 +40,8 @@ pub(crate) struct StepOutcome<'a> {
 /// acceleration's and the fastest particle named), or more than
 /// `max_excluded_fraction` of the `fluid` particles the run started with have been
 /// excluded (the last five named).
-pub(crate) fn diagnose(
-    outcome: &StepOutcome<'_>,
+pub(crate) fn diagnose<const D: usize>(
+    outcome: &StepOutcome<'_, D>,
     max_excluded_fraction: Real,
     fluid: usize,
 ) -> Option<String> {
@@ -78,7 +80,7 @@ pub(crate) fn diagnose(
 
 /// The diagnosis of a step held at its floor: the fluid particle with the largest
 /// acceleration and the fastest one.
-fn clamped(report: &StepReport, state: &State<2>) -> String {
+fn clamped<const D: usize>(report: &StepReport, state: &State<D>) -> String {
     let p = &state.particles;
     let fluid = || (0..p.len()).filter(|&i| p.kind[i] == ParticleKind::Fluid);
     let worst = fluid().max_by(|&a, &b| {
@@ -138,7 +140,7 @@ mod tests {
         excluded: &'a Particles<2>,
         before: (usize, usize),
         after: (usize, usize),
-    ) -> StepOutcome<'a> {
+    ) -> StepOutcome<'a, 2> {
         StepOutcome {
             report,
             state,

@@ -4,33 +4,33 @@
 
 use crate::errors::CliError;
 use crate::runs::{Frame, FrameHook};
-use sphwave::core::{ParticleKind, Particles, Real, Vector2};
+use sphwave::core::{ParticleKind, Particles, Real, Vector};
 use sphwave::integrators::State;
 use sphwave::kernels::Kernel;
 use sphwave_outputs::{vtk::ScalarField, vtk::VtkFrames};
 
 /// The frames of one run, the schedule's next time, and the largest fluid speed.
-pub(crate) struct FrameWriter<'h, K> {
+pub(crate) struct FrameWriter<'h, const D: usize, K> {
     frames: VtkFrames,
     schedule: Vec<Real>,
     next: usize,
     max_speed: Real,
     kernel: K,
-    domain: (Vector2, Vector2),
-    hook: &'h mut dyn FrameHook,
+    domain: (Vector<D>, Vector<D>),
+    hook: &'h mut dyn FrameHook<D>,
 }
 
 /// A frame is due at a scheduled time t once the run's time reaches t - 1e-12 s.
 const SLACK: Real = 1e-12;
 
-impl<'h, K: Kernel<2>> FrameWriter<'h, K> {
+impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
     /// A writer of `frames` at the times of `schedule` (sorted), from the first.
     pub fn new(
         frames: VtkFrames,
         schedule: Vec<Real>,
         kernel: K,
-        domain: (Vector2, Vector2),
-        hook: &'h mut dyn FrameHook,
+        domain: (Vector<D>, Vector<D>),
+        hook: &'h mut dyn FrameHook<D>,
     ) -> Self {
         Self {
             frames,
@@ -52,7 +52,7 @@ impl<'h, K: Kernel<2>> FrameWriter<'h, K> {
     }
 
     /// The first frame, at t = 0, if the schedule has one there.
-    pub fn start(&mut self, state: &State<2>) -> Result<(), CliError> {
+    pub fn start(&mut self, state: &State<D>) -> Result<(), CliError> {
         if self.schedule.first().is_some_and(|t| *t <= 0.0) {
             self.write(0.0, state)?;
             self.next = 1;
@@ -62,7 +62,7 @@ impl<'h, K: Kernel<2>> FrameWriter<'h, K> {
 
     /// Writes a frame at `time` if one is due, and steps the schedule past every time
     /// that `time` has reached (a long step writes one frame for several).
-    pub fn write_if_due(&mut self, time: Real, state: &State<2>) -> Result<(), CliError> {
+    pub fn write_if_due(&mut self, time: Real, state: &State<D>) -> Result<(), CliError> {
         if self.next < self.schedule.len() && time + SLACK >= self.schedule[self.next] {
             self.write(time, state)?;
             while self.next < self.schedule.len() && self.schedule[self.next] <= time + SLACK {
@@ -73,11 +73,10 @@ impl<'h, K: Kernel<2>> FrameWriter<'h, K> {
     }
 
     /// Writes a frame at `time` now, off the schedule (the last state of a failed run).
-    pub fn write(&mut self, time: Real, state: &State<2>) -> Result<(), CliError> {
+    pub fn write(&mut self, time: Real, state: &State<D>) -> Result<(), CliError> {
         let p = &state.particles;
         let speed = sphwave::fields::speeds(p);
-        let vorticity =
-            sphwave::fields::vorticity_2d(p, &self.kernel, self.domain.0, self.domain.1)?;
+        let vorticity = sphwave::fields::vorticity(p, &self.kernel, self.domain.0, self.domain.1)?;
         self.note_speeds(p);
         let fields = [
             ScalarField {
@@ -100,7 +99,7 @@ impl<'h, K: Kernel<2>> FrameWriter<'h, K> {
     }
 
     /// Takes the fluid's speeds into the largest speed (also at the gauges' times).
-    pub fn note_speeds(&mut self, p: &Particles<2>) {
+    pub fn note_speeds(&mut self, p: &Particles<D>) {
         for (v, k) in p.velocity.iter().zip(&p.kind) {
             if *k == ParticleKind::Fluid {
                 self.max_speed = self.max_speed.max(v.norm());

@@ -3,7 +3,7 @@
 
 use crate::cases::Case;
 use crate::errors::CliError;
-use sphwave::core::{Real, Vector2};
+use sphwave::core::{Real, Vector};
 use sphwave::integrators::State;
 use sphwave::kernels::Kernel;
 use sphwave::{observers::Observer, observers::StepReport};
@@ -16,26 +16,36 @@ use sphwave_outputs::{
 
 /// Every recorder of a run.
 #[derive(Debug)]
-pub(crate) struct Recorders<K> {
+pub(crate) struct Recorders<const D: usize, K> {
     /// `<name>_gauges.csv`.
-    pub gauges: GaugeRecorder<2, K>,
+    pub gauges: GaugeRecorder<D, K>,
     /// `<name>_loads.csv`.
     pub loads: LoadRecorder,
     /// `<name>_pressures.csv`, if the case has pressure probes.
-    pub pressures: Option<PressureRecorder<2, K>>,
+    pub pressures: Option<PressureRecorder<D, K>>,
     /// `<name>_run_ups.csv`, if the case has run-up probes.
-    pub run_ups: Option<RunUpRecorder<K>>,
+    pub run_ups: Option<RunUpRecorder<K, D>>,
 }
 
 /// A series' names and samples, as a run's summary keeps them.
+/// The foot of a gauge's vertical line: (x, 0) in 2D, (x, y, 0) in 3D.
+fn gauge_foot<const D: usize>(x: Real, y: Real) -> Vector<D> {
+    let mut foot = Vector::<D>::zeros();
+    foot[0] = x;
+    if D == 3 {
+        foot[1] = y;
+    }
+    foot
+}
+
 pub(crate) fn named(series: &SampledSeries) -> (Vec<String>, Vec<SeriesRow>) {
     (series.columns().to_vec(), series.samples().to_vec())
 }
 
-impl<K: Kernel<2>> Recorders<K> {
+impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
     /// The recorders of `case`, writing `<stem>_*.csv` in `folder`.
     pub fn create(
-        case: &Case,
+        case: &Case<D>,
         folder: &OutputFolder,
         stem: &str,
         kernel: K,
@@ -45,7 +55,7 @@ impl<K: Kernel<2>> Recorders<K> {
         let gauges = case
             .gauges
             .iter()
-            .map(|g| FreeSurfaceGauge::new(Vector2::new(g.x, 0.0), g.z_min, g.z_max, dp / 4.0))
+            .map(|g| FreeSurfaceGauge::new(gauge_foot::<D>(g.x, g.y), g.z_min, g.z_max, dp / 4.0))
             .collect();
         let names: Vec<&str> = case.gauges.iter().map(|g| g.name.as_str()).collect();
         let gauges = GaugeRecorder::create(
@@ -58,7 +68,7 @@ impl<K: Kernel<2>> Recorders<K> {
         let (rho0, g) = (case.parameters.rho0, case.parameters.gravity);
         let loads = LoadRecorder::create(
             folder.file(format!("{stem}_loads.csv"))?,
-            2,
+            D,
             case.probes.clone(),
             rho0,
             g.max(Real::MIN_POSITIVE),
@@ -85,6 +95,7 @@ impl<K: Kernel<2>> Recorders<K> {
             for r in &case.run_ups {
                 let mut probe = RunUpProbe::new(r.points.clone(), r.layer, dp / 4.0)?;
                 probe.threshold = r.threshold;
+                probe.y = r.y;
                 probes.push(probe);
             }
             let names: Vec<&str> = case.run_ups.iter().map(|r| r.name.as_str()).collect();
@@ -102,10 +113,10 @@ impl<K: Kernel<2>> Recorders<K> {
     }
 
     /// Samples what is due after a step (`report`); true if the gauges sampled.
-    pub fn observe(&mut self, report: &StepReport, state: &State<2>) -> Result<bool, CliError> {
+    pub fn observe(&mut self, report: &StepReport, state: &State<D>) -> Result<bool, CliError> {
         let sampled = self.gauges.samples().len();
         self.gauges.observe(report, state)?;
-        Observer::<2>::observe(&mut self.loads, report, state)?;
+        Observer::<D>::observe(&mut self.loads, report, state)?;
         if let Some(p) = &mut self.pressures {
             p.observe(report, state)?;
         }
@@ -117,7 +128,7 @@ impl<K: Kernel<2>> Recorders<K> {
 
     /// The first samples, of the initial state (t = 0): the probes that read the
     /// particles alone (the loads need a step's accelerations).
-    pub fn start(&mut self, state: &State<2>) -> Result<(), CliError> {
+    pub fn start(&mut self, state: &State<D>) -> Result<(), CliError> {
         let report = StepReport::default();
         self.gauges.observe(&report, state)?;
         if let Some(p) = &mut self.pressures {

@@ -52,10 +52,10 @@ impl From<IntegratorChoice> for AnyIntegrator {
     }
 }
 
-impl Integrator<2> for AnyIntegrator {
-    fn step<S: System<2>>(
+impl<const D: usize> Integrator<D> for AnyIntegrator {
+    fn step<S: System<D>>(
         &mut self,
-        state: &mut State<2>,
+        state: &mut State<D>,
         system: &mut S,
         control: &TimeStepControl,
     ) -> sphwave::core::Result<StepInfo> {
@@ -67,48 +67,49 @@ impl Integrator<2> for AnyIntegrator {
 
     fn evaluations_per_step(&self) -> usize {
         match self {
-            AnyIntegrator::Symplectic(i) => Integrator::<2>::evaluations_per_step(i),
-            AnyIntegrator::Verlet(i) => Integrator::<2>::evaluations_per_step(i),
+            AnyIntegrator::Symplectic(i) => Integrator::<D>::evaluations_per_step(i),
+            AnyIntegrator::Verlet(i) => Integrator::<D>::evaluations_per_step(i),
         }
     }
 }
 
-/// Code generic over the models, run with the types a [`Case`] chose.
-pub trait ModelJob {
+/// Code generic over the models, run with the types a [`Case`] chose, in `D`
+/// dimensions.
+pub trait ModelJob<const D: usize = 2> {
     /// What the job returns.
     type Output;
     /// Runs with kernel `K`, viscosity `V` and diffusion `Df` (and the Tait EOS).
     fn run<K, V, Df>(self) -> Self::Output
     where
-        K: Kernel<2> + FromParameters<Tait>,
+        K: Kernel<D> + FromParameters<Tait>,
         V: Viscosity + FromParameters<Tait>,
         Df: DensityDiffusion + FromParameters<Tait>;
 }
 
 /// Calls `job` with the model types of `case.physics`.
-pub fn dispatch<J: ModelJob>(case: &Case, job: J) -> J::Output {
+pub fn dispatch<const D: usize, J: ModelJob<D>>(case: &Case<D>, job: J) -> J::Output {
     match case.physics.kernel {
-        KernelChoice::WendlandC2 => dispatch_viscosity::<WendlandC2<2>, J>(case, job),
-        KernelChoice::CubicSpline => dispatch_viscosity::<CubicSpline<2>, J>(case, job),
+        KernelChoice::WendlandC2 => dispatch_viscosity::<D, WendlandC2<D>, J>(case, job),
+        KernelChoice::CubicSpline => dispatch_viscosity::<D, CubicSpline<D>, J>(case, job),
     }
 }
 
-fn dispatch_viscosity<K, J>(case: &Case, job: J) -> J::Output
+fn dispatch_viscosity<const D: usize, K, J>(case: &Case<D>, job: J) -> J::Output
 where
-    K: Kernel<2> + FromParameters<Tait>,
-    J: ModelJob,
+    K: Kernel<D> + FromParameters<Tait>,
+    J: ModelJob<D>,
 {
     match case.physics.viscosity {
-        ViscosityChoice::Artificial => dispatch_diffusion::<K, MonaghanArtificial, J>(case, job),
-        ViscosityChoice::Laminar => dispatch_diffusion::<K, Laminar, J>(case, job),
+        ViscosityChoice::Artificial => dispatch_diffusion::<D, K, MonaghanArtificial, J>(case, job),
+        ViscosityChoice::Laminar => dispatch_diffusion::<D, K, Laminar, J>(case, job),
     }
 }
 
-fn dispatch_diffusion<K, V, J>(case: &Case, job: J) -> J::Output
+fn dispatch_diffusion<const D: usize, K, V, J>(case: &Case<D>, job: J) -> J::Output
 where
-    K: Kernel<2> + FromParameters<Tait>,
+    K: Kernel<D> + FromParameters<Tait>,
     V: Viscosity + FromParameters<Tait>,
-    J: ModelJob,
+    J: ModelJob<D>,
 {
     match case.physics.diffusion {
         DiffusionChoice::None => job.run::<K, V, NoDiffusion>(),
@@ -118,11 +119,11 @@ where
 }
 
 /// Builds a case's simulation with the chosen models.
-fn build<K, V, Df>(
-    case: &Case,
-) -> sphwave::core::Result<sphwave::Simulation<2, K, Tait, V, Df, AnyIntegrator>>
+fn build<const D: usize, K, V, Df>(
+    case: &Case<D>,
+) -> sphwave::core::Result<sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>>
 where
-    K: Kernel<2> + FromParameters<Tait>,
+    K: Kernel<D> + FromParameters<Tait>,
     V: Viscosity + FromParameters<Tait>,
     Df: DensityDiffusion + FromParameters<Tait>,
 {
@@ -176,18 +177,18 @@ pub struct CheckReport {
 /// slower with the baseline build; the estimate takes 4.5 x 10^6.
 pub const REFERENCE_SPEED: Real = 4.5e6;
 
-struct CheckJob<'a>(&'a Case);
+struct CheckJob<'a, const D: usize>(&'a Case<D>);
 
-impl ModelJob for CheckJob<'_> {
+impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
     type Output = Result<CheckReport, CliError>;
     fn run<K, V, Df>(self) -> Self::Output
     where
-        K: Kernel<2> + FromParameters<Tait>,
+        K: Kernel<D> + FromParameters<Tait>,
         V: Viscosity + FromParameters<Tait>,
         Df: DensityDiffusion + FromParameters<Tait>,
     {
         let case = self.0;
-        let mut sim = build::<K, V, Df>(case)?;
+        let mut sim = build::<D, K, V, Df>(case)?;
         let first_dt = sim.first_time_step()?;
         let counts = case.counts();
         let steps = (case.output.t_end / first_dt).ceil();
@@ -204,7 +205,7 @@ impl ModelJob for CheckJob<'_> {
 }
 
 /// Builds the case (every check of the builder runs) and reports its size and cost.
-pub fn check(case: &Case) -> Result<CheckReport, CliError> {
+pub fn check<const D: usize>(case: &Case<D>) -> Result<CheckReport, CliError> {
     dispatch(case, CheckJob(case))
 }
 
@@ -271,25 +272,26 @@ impl Progress for ProgressBar {
 
 /// One ParaView frame, handed to a [`FrameHook`] as it is written.
 #[derive(Debug)]
-pub struct Frame<'a> {
+pub struct Frame<'a, const D: usize = 2> {
     /// The simulated time (s).
     pub time: Real,
     /// The particles.
-    pub particles: &'a Particles<2>,
+    pub particles: &'a Particles<D>,
     /// Each particle's speed (m/s).
     pub speed: &'a [Real],
-    /// Each particle's vorticity (1/s, positive anticlockwise).
+    /// Each particle's vorticity (1/s): in 2D positive anticlockwise in the x-z plane,
+    /// in 3D the magnitude of the curl (`sphwave::fields::vorticity`).
     pub vorticity: &'a [Real],
 }
 
 /// Code that sees every frame (for pictures).
-pub trait FrameHook {
+pub trait FrameHook<const D: usize = 2> {
     /// Called after a frame is written.
-    fn frame(&mut self, frame: &Frame<'_>) -> sphwave_outputs::Result<()>;
+    fn frame(&mut self, frame: &Frame<'_, D>) -> sphwave_outputs::Result<()>;
 }
 
-impl<F: FnMut(&Frame<'_>) -> sphwave_outputs::Result<()>> FrameHook for F {
-    fn frame(&mut self, frame: &Frame<'_>) -> sphwave_outputs::Result<()> {
+impl<const D: usize, F: FnMut(&Frame<'_, D>) -> sphwave_outputs::Result<()>> FrameHook<D> for F {
+    fn frame(&mut self, frame: &Frame<'_, D>) -> sphwave_outputs::Result<()> {
         self(frame)
     }
 }
@@ -298,8 +300,8 @@ impl<F: FnMut(&Frame<'_>) -> sphwave_outputs::Result<()>> FrameHook for F {
 #[derive(Debug, Default, Clone, Copy)]
 pub struct NoHook;
 
-impl FrameHook for NoHook {
-    fn frame(&mut self, _frame: &Frame<'_>) -> sphwave_outputs::Result<()> {
+impl<const D: usize> FrameHook<D> for NoHook {
+    fn frame(&mut self, _frame: &Frame<'_, D>) -> sphwave_outputs::Result<()> {
         Ok(())
     }
 }
@@ -407,20 +409,20 @@ impl Default for RunOptions {
 
 /// The checkpoint file of `case` in the output folder `out`: `<name>.checkpoint` (the
 /// name is not checked here; [`run`] refuses a name that is not a safe file stem).
-pub fn checkpoint_path(out: &Path, case: &Case) -> std::path::PathBuf {
+pub fn checkpoint_path<const D: usize>(out: &Path, case: &Case<D>) -> std::path::PathBuf {
     out.join(format!("{}.checkpoint", case.name))
 }
 
-struct RunJob<'a> {
-    case: &'a Case,
+struct RunJob<'a, const D: usize> {
+    case: &'a Case<D>,
     out: &'a Path,
     options: &'a RunOptions,
     progress: &'a mut dyn Progress,
-    hook: &'a mut dyn FrameHook,
+    hook: &'a mut dyn FrameHook<D>,
 }
 
 /// The frame schedule: every `interval` from 0, and the extra times, merged, sorted.
-fn frame_schedule(case: &Case) -> Result<Vec<Real>, CliError> {
+fn frame_schedule<const D: usize>(case: &Case<D>) -> Result<Vec<Real>, CliError> {
     let o = &case.output;
     let mut times = o.frame_times.clone();
     if o.frame_interval > 0.0 {
@@ -444,7 +446,7 @@ fn frame_schedule(case: &Case) -> Result<Vec<Real>, CliError> {
 
 /// A fingerprint of a case (CRC-32 of its description and initial particles), kept in
 /// the checkpoint so that a checkpoint of another case is refused.
-pub fn fingerprint(case: &Case) -> u32 {
+pub fn fingerprint<const D: usize>(case: &Case<D>) -> u32 {
     let mut h = crc32fast::Hasher::new();
     let description = format!(
         "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
@@ -463,7 +465,7 @@ pub fn fingerprint(case: &Case) -> u32 {
     h.update(description.as_bytes());
     let p = &case.particles;
     for i in 0..p.len() {
-        for a in 0..2 {
+        for a in 0..D {
             h.update(&p.position[i][a].to_le_bytes());
         }
         h.update(&p.mass[i].to_le_bytes());
@@ -505,11 +507,11 @@ impl RunnerState {
     }
 }
 
-impl ModelJob for RunJob<'_> {
+impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
     type Output = Result<RunSummary, CliError>;
     fn run<K, V, Df>(self) -> Self::Output
     where
-        K: Kernel<2> + FromParameters<Tait>,
+        K: Kernel<D> + FromParameters<Tait>,
         V: Viscosity + FromParameters<Tait>,
         Df: DensityDiffusion + FromParameters<Tait>,
     {
@@ -530,7 +532,7 @@ impl ModelJob for RunJob<'_> {
             f.remove_stale_temporaries()?;
         }
         let counts = case.counts();
-        let mut sim = build::<K, V, Df>(case)?;
+        let mut sim = build::<D, K, V, Df>(case)?;
         let kernel = *sim.forces().kernel();
         let mut recorders = Recorders::create(case, &folder, stem, kernel)?;
         let frames_dir = frames_folder.path().to_path_buf();
@@ -561,9 +563,9 @@ impl ModelJob for RunJob<'_> {
             recorders.start(sim.state())?;
             frames.start(sim.state())?;
         }
-        let save = |sim: &sphwave::Simulation<2, K, Tait, V, Df, AnyIntegrator>,
-                    recorders: &Recorders<K>,
-                    frames: &FrameWriter<'_, K>|
+        let save = |sim: &sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>,
+                    recorders: &Recorders<D, K>,
+                    frames: &FrameWriter<'_, D, K>|
          -> Result<(), CliError> {
             let runner = RunnerState {
                 fingerprint: fp,
@@ -678,17 +680,17 @@ impl ModelJob for RunJob<'_> {
 
 /// Restores `sim` from the checkpoint at `path`, which must be of the case of
 /// fingerprint `fp`; returns the runner's own state from it.
-fn resume<K, V, Df>(
-    sim: &mut sphwave::Simulation<2, K, Tait, V, Df, AnyIntegrator>,
+fn resume<const D: usize, K, V, Df>(
+    sim: &mut sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>,
     path: &Path,
     fp: u32,
 ) -> Result<RunnerState, CliError>
 where
-    K: Kernel<2>,
+    K: Kernel<D>,
     V: Viscosity,
     Df: DensityDiffusion,
 {
-    let checkpoint = Checkpoint::<2>::read(path)?;
+    let checkpoint = Checkpoint::<D>::read(path)?;
     let refuse = |reason: &str| sphwave::Error::Checkpoint {
         path: path.to_path_buf(),
         reason: reason.to_owned(),
@@ -720,12 +722,12 @@ where
 /// Any error of the build or of a step, a failed diagnosis
 /// ([`CliError::RunFailed`]), an interruption ([`CliError::Interrupted`]), or
 /// an I/O error; what was written before stays on disk, whole.
-pub fn run(
-    case: &Case,
+pub fn run<const D: usize>(
+    case: &Case<D>,
     out: &Path,
     options: &RunOptions,
     progress: &mut dyn Progress,
-    hook: &mut dyn FrameHook,
+    hook: &mut dyn FrameHook<D>,
 ) -> Result<RunSummary, CliError> {
     dispatch(
         case,

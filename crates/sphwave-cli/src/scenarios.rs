@@ -1587,6 +1587,7 @@ impl Scenario {
             .map(|g| GaugeSpec {
                 name: g.name.clone(),
                 x: g.x,
+                y: 0.0,
                 z_min: g.z_min.unwrap_or(dmin[1]),
                 z_max: g.z_max.unwrap_or(dmax[1]),
             })
@@ -1619,6 +1620,7 @@ impl Scenario {
                 })?,
                 layer: r.layer.unwrap_or(2.0 * dp),
                 threshold: r.threshold,
+                y: 0.0,
             });
         }
         let o = &self.output;

@@ -3,7 +3,7 @@
 use crate::Result;
 use crate::kernel_samplers::KernelSampler;
 use crate::probes::{Probe, ProbeRecorder};
-use sphwave_core::{Real, Vector2};
+use sphwave_core::{Real, Vector, Vector2};
 use sphwave_kernels::Kernel;
 
 /// A run-up probe along a polyline on a boundary's face (a beach, a sloping wall): the
@@ -19,6 +19,9 @@ use sphwave_kernels::Kernel;
 /// and the threshold one half, a film one particle thick counts, also where the
 /// boundary model holds it a dp or so off the face (dynamic boundary particles repel
 /// the fluid to about 1.5 dp from their centres).
+///
+/// The polyline lies in the x-z plane; in 3D, in the vertical plane y = [`RunUpProbe::y`]
+/// (a cross-section of the slope).
 ///
 /// ```
 /// use sphwave_outputs::run_up_probes::RunUpProbe;
@@ -39,6 +42,8 @@ pub struct RunUpProbe {
     pub spacing: Real,
     /// The wet share at which a point counts as reached by the water.
     pub threshold: Real,
+    /// In 3D, the y of the vertical plane the polyline lies in (m; unused in 2D).
+    pub y: Real,
 }
 
 impl RunUpProbe {
@@ -93,6 +98,7 @@ impl RunUpProbe {
             layer,
             spacing,
             threshold: 0.5,
+            y: 0.0,
         })
     }
 
@@ -121,11 +127,25 @@ impl RunUpProbe {
     }
 }
 
-impl Probe<2> for RunUpProbe {
-    fn measure_in<K: Kernel<2>>(&self, sampler: &KernelSampler<2>, kernel: &K) -> Option<Real> {
+impl RunUpProbe {
+    /// A point (x, z) of the polyline's plane in `D` dimensions: (x, z) in 2D,
+    /// (x, y, z) in 3D.
+    fn lift<const D: usize>(&self, p: &Vector2) -> Vector<D> {
+        let mut out = Vector::<D>::zeros();
+        out[0] = p.x;
+        out[D - 1] = p.y;
+        if D == 3 {
+            out[1] = self.y;
+        }
+        out
+    }
+}
+
+impl<const D: usize> Probe<D> for RunUpProbe {
+    fn measure_in<K: Kernel<D>>(&self, sampler: &KernelSampler<D>, kernel: &K) -> Option<Real> {
         let reached = |on: &Vector2, left: &Vector2| {
             (1..=4).any(|k| {
-                let x = on + left * (self.layer * k as Real / 4.0);
+                let x = self.lift::<D>(&(on + left * (self.layer * k as Real / 4.0)));
                 sampler.fractions(&x, kernel).wet_share() >= self.threshold
             })
         };
@@ -137,5 +157,5 @@ impl Probe<2> for RunUpProbe {
     }
 }
 
-/// A recorder of run-up probes ([`ProbeRecorder`]).
-pub type RunUpRecorder<K> = ProbeRecorder<2, K, RunUpProbe>;
+/// A recorder of run-up probes ([`ProbeRecorder`]), in `D` dimensions.
+pub type RunUpRecorder<K, const D: usize = 2> = ProbeRecorder<D, K, RunUpProbe>;

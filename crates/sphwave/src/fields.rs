@@ -65,6 +65,57 @@ pub fn vorticity_2d<K: Kernel<2>>(
     min: Vector<2>,
     max: Vector<2>,
 ) -> Result<Vec<Real>> {
+    vorticity(particles, kernel, min, max)
+}
+
+/// The curl c = sum_j V_j (grad_i W_ij) x (v_j - v_i) of one pair, added to `sum`: in
+/// 2D its one component ([`vorticity_term`]), in 3D its three (x, y, z).
+#[inline]
+fn add_curl<const D: usize>(sum: &mut [Real; 3], factor: Real, r: &Vector<D>, v: &Vector<D>) {
+    if D == 2 {
+        sum[0] += factor * (r[0] * v[1] - r[1] * v[0]);
+    } else {
+        sum[0] += factor * (r[1] * v[2] - r[2] * v[1]);
+        sum[1] += factor * (r[2] * v[0] - r[0] * v[2]);
+        sum[2] += factor * (r[0] * v[1] - r[1] * v[0]);
+    }
+}
+
+/// The vorticity of every fluid particle in `D` dimensions by the SPH curl (Monaghan
+/// 1992, as [`vorticity_2d`]): in 2D the signed scalar of [`vorticity_2d`] (the same
+/// bits), in 3D the magnitude |curl v| (1/s). Boundary particles get 0; the sums run in
+/// the grid's fixed order, so the result does not depend on the number of threads.
+///
+/// # Errors
+/// A particle outside `min..max`, or too many cells.
+///
+/// ```
+/// use sphwave::boundaries::Lattice;
+/// use sphwave::core::{BodyId, Vector3};
+/// use sphwave::fluid::Tait;
+/// use sphwave::kernels::{Kernel, WendlandC2};
+///
+/// // Solid rotation about z, v = Omega (-y, x, 0): |curl v| = 2 Omega.
+/// let dp = 0.02;
+/// let eos = Tait::new(1000.0, 20.0).unwrap();
+/// let mut p = Lattice::new(dp).unwrap().fluid_block(
+///     Vector3::new(-0.15, -0.15, -0.15), Vector3::new(0.15, 0.15, 0.15), 0.15, 0.0, &eos, BodyId(0)).unwrap();
+/// let omega = 1.5;
+/// for i in 0..p.len() {
+///     let x = p.position[i];
+///     p.velocity[i] = Vector3::new(-omega * x[1], omega * x[0], 0.0);
+/// }
+/// let kernel = WendlandC2::<3>::new(3.0f64.sqrt() * dp).unwrap();
+/// let w = sphwave::fields::vorticity(&p, &kernel, Vector3::repeat(-1.0), Vector3::repeat(1.0)).unwrap();
+/// let centre = (0..p.len()).find(|&i| p.position[i].norm() < dp).unwrap();
+/// assert!((w[centre] / (2.0 * omega) - 1.0).abs() < 1e-2);
+/// ```
+pub fn vorticity<const D: usize, K: Kernel<D>>(
+    particles: &Particles<D>,
+    kernel: &K,
+    min: Vector<D>,
+    max: Vector<D>,
+) -> Result<Vec<Real>> {
     let mut grid = CellGrid::new(min, max, kernel.support_radius())?;
     grid.build(&particles.position, None)?;
     let order = grid.order();
@@ -75,14 +126,18 @@ pub fn vorticity_2d<K: Kernel<2>>(
             return;
         }
         let vi = particles.velocity[i];
-        let mut sum = 0.0;
+        let mut sum = [0.0; 3];
         grid.for_each_neighbour(k, |j, r, r2| {
             let j = order[j];
             let volume = particles.mass[j] / particles.density[j];
             let f = kernel.gradient_factor(r2.sqrt());
-            sum += vorticity_term(volume, f, &r, &(particles.velocity[j] - vi));
+            add_curl(&mut sum, volume * f, &r, &(particles.velocity[j] - vi));
         });
-        *w = sum;
+        *w = if D == 2 {
+            sum[0]
+        } else {
+            (sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]).sqrt()
+        };
     });
     let mut out = vec![0.0; particles.len()];
     for (k, &w) in sorted.iter().enumerate() {

@@ -1,0 +1,175 @@
+//! The runner in 3D: the same `sphwave_cli::run` as in 2D, on a `Case<3>`. Still water
+//! in a closed tank: a gauge at (x, y) reads the still level, the walls carry the
+//! water's weight with no net horizontal load, ParaView frames hold three-dimensional
+//! points, and the outputs do not depend on the number of threads.
+
+use sphwave::boundaries::{BodyShape, BoundaryShape, TankFaces};
+use sphwave::core::{BodyId, Real, Vector3};
+use sphwave::fluid::{EquationOfState, Tait};
+use sphwave::parameters::{Parameters, SmoothingLength, SoundSpeed};
+use sphwave_cli::cases::{Case, GaugeSpec, KernelChoice, OutputSpec, Physics, start_lattice};
+use sphwave_cli::runs::{NoHook, Quiet, RunOptions, output_files};
+use sphwave_outputs::loads::LoadProbe;
+
+const DP: Real = 0.02;
+const DEPTH: Real = 0.1;
+const LENGTH: Real = 0.3;
+const WIDTH: Real = 0.2;
+const WALLS: BodyId = BodyId(1);
+
+/// A 0.3 m x 0.2 m tank, 0.1 m of still water at dp = 0.02 m (d/dp = 5), coefh 1.2,
+/// walls one kernel support thick, to t = 0.3 s.
+fn tank() -> Case<3> {
+    let mut parameters = Parameters::new(DP);
+    parameters.smoothing = SmoothingLength::Coefh(1.2);
+    parameters.sound_speed = SoundSpeed::Coefsound {
+        coefsound: 10.0,
+        depth: Some(DEPTH),
+    };
+    let lattice = start_lattice::<3>(&parameters, KernelChoice::WendlandC2).unwrap();
+    let c0 = parameters.reference_sound_speed(DEPTH).unwrap();
+    let eos = Tait::new(parameters.rho0, c0).unwrap();
+    let g = parameters.gravity;
+    let top = Vector3::new(LENGTH, WIDTH, 0.25);
+    let mut particles = lattice
+        .fluid_block(
+            Vector3::zeros(),
+            Vector3::new(LENGTH, WIDTH, DEPTH),
+            DEPTH,
+            g,
+            &eos,
+            BodyId(0),
+        )
+        .unwrap();
+    let h = parameters.smoothing_length::<3>().unwrap();
+    let layers = lattice.layers_covering(2.0 * h);
+    let mut walls = lattice.tank_walls(
+        Vector3::zeros(),
+        top,
+        layers,
+        TankFaces::open_top(),
+        eos.reference_density(),
+        WALLS,
+    );
+    lattice.set_hydrostatic(&mut walls, &eos, g, DEPTH).unwrap();
+    particles.append(&walls);
+    let margin = (layers as Real + 1.0) * DP;
+    Case {
+        name: String::from("tank3d"),
+        particles,
+        parameters,
+        domain: (Vector3::repeat(-margin), top + Vector3::repeat(margin)),
+        physics: Physics::default(),
+        shapes: vec![BodyShape {
+            body: WALLS,
+            shape: BoundaryShape::Container {
+                min: Vector3::zeros(),
+                max: top,
+            },
+        }],
+        pistons: Vec::new(),
+        gauges: vec![GaugeSpec {
+            name: String::from("centre"),
+            x: 0.5 * LENGTH,
+            y: 0.5 * WIDTH,
+            z_min: 0.0,
+            z_max: 0.25,
+        }],
+        probes: vec![LoadProbe {
+            name: String::from("walls"),
+            body: WALLS,
+            area: LENGTH * WIDTH,
+        }],
+        crowded: 0,
+        pressures: Vec::new(),
+        run_ups: Vec::new(),
+        output: OutputSpec {
+            t_end: 0.3,
+            sample_interval: 0.01,
+            frame_interval: 0.1,
+            frame_times: Vec::new(),
+            ranges_from: 0.0,
+        },
+    }
+}
+
+fn run_with(threads: usize, out: &std::path::Path) -> sphwave_cli::RunSummary {
+    let case = tank();
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(|| sphwave_cli::run(&case, out, &RunOptions::default(), &mut Quiet, &mut NoHook))
+        .unwrap()
+}
+
+/// The mean of a series over t >= `from`.
+fn mean_from(series: &[(Real, Real)], from: Real) -> Real {
+    let tail: Vec<Real> = series
+        .iter()
+        .filter(|(t, _)| *t >= from)
+        .map(|p| p.1)
+        .collect();
+    tail.iter().sum::<Real>() / tail.len() as Real
+}
+
+#[test]
+fn still_water_in_a_3d_tank_through_the_runner() {
+    let dir = tempfile::tempdir().unwrap();
+    let summary = run_with(2, dir.path());
+    assert!(summary.complete);
+    assert_eq!(summary.excluded, 0);
+
+    // The gauge at (x, y) reads the still level (the lattice's top layer lies dp/2 below
+    // it, and the gauge's surface is where the kernel-sampled fluid share falls to a
+    // half), within dp/2 (0.0013 m above the depth measured).
+    let level = mean_from(&summary.gauge("centre").unwrap(), 0.1);
+    assert!(
+        (level - DEPTH).abs() < 0.5 * DP,
+        "still level {level} m, depth {DEPTH} m"
+    );
+
+    // The walls carry the water's weight: F_z = -M g within 1 % (0.08 % measured on
+    // 2026-12-18), with no net horizontal load.
+    assert_eq!(summary.load_names.len(), 6, "{:?}", summary.load_names);
+    let case = tank();
+    let fluid_mass: Real = (0..case.particles.len())
+        .filter(|&i| case.particles.kind[i] == sphwave::core::ParticleKind::Fluid)
+        .map(|i| case.particles.mass[i])
+        .sum();
+    let weight = fluid_mass * case.parameters.gravity;
+    let fz = mean_from(&summary.load("walls_Fz").unwrap(), 0.1);
+    assert!(
+        (fz / -weight - 1.0).abs() < 0.01,
+        "F_z {fz} N against the weight {weight} N"
+    );
+    for axis in ["walls_Fx", "walls_Fy"] {
+        let f = mean_from(&summary.load(axis).unwrap(), 0.1);
+        assert!(f.abs() < 0.01 * weight, "{axis} {f} N, weight {weight} N");
+    }
+
+    // The frames are 3D: the points span the tank's width in y.
+    let frame = summary.frames.last().unwrap().1.clone();
+    let vtu =
+        sphwave_outputs::frame_readers::VtuFrame::read(&dir.path().join("frames").join(&frame))
+            .unwrap();
+    let ys: Vec<Real> = vtu.points.iter().map(|p| p[1]).collect();
+    let span = ys.iter().cloned().fold(Real::MIN, Real::max)
+        - ys.iter().cloned().fold(Real::MAX, Real::min);
+    assert!(span > WIDTH, "the frame's y span {span} m");
+}
+
+#[test]
+fn a_3d_run_does_not_depend_on_the_thread_count() {
+    let (one, two) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    run_with(1, one.path());
+    run_with(2, two.path());
+    let (a, b) = (
+        output_files(one.path()).unwrap(),
+        output_files(two.path()).unwrap(),
+    );
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for (name, bytes) in &a {
+        assert!(bytes == &b[name], "{name} differs between 1 and 2 threads");
+    }
+}
