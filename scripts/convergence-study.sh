@@ -2,8 +2,8 @@
 # The convergence and sensitivity study of the main job (docs/solitary-box.md,
 # "Convergence" and "Sensitivity to round-off"): H/d = 0.3 at d0/dp = 10, 20 and 40,
 # d0/dp = 20 again with every initial position moved by 1e-6 dp, and that pair with
-# mDBC, and the pair again at coefsound 20. About 5 min, 4 x 20 min, 3 h and 2 x 40 min on
-# 2 cores (more when shared). Each run
+# mDBC, and the three resolutions and the pair again at coefsound 20. About 5 min,
+# 4 x 20 min, 3 h, then 6 min, 2 x 40 min and 6 h on 2 cores (more when shared). Each run
 # checkpoints every 5 minutes; run the script again to go on where it stopped (a
 # finished run is skipped), so the study can be split across sittings. Then the tables, from the runs' summaries:
 #   scripts/convergence-study.sh OUT_DIR [runs|tables]
@@ -39,10 +39,16 @@ if [[ $part == all || $part == runs ]]; then
     run dp0.05-cs20 --dp 0.05 --coefsound 20
     run dp0.05-cs20-perturbed --dp 0.05 --coefsound 20 --perturb 1e-6
     run dp0.1-cs20 --dp 0.1 --coefsound 20
+    run dp0.025-cs20 --dp 0.025 --coefsound 20
 fi
 if [[ $part == all || $part == tables ]]; then
     "$bin/results-table" box "$out"/dp*/summary.csv
     [[ -f $out/dp0.025/summary.csv ]] &&
         "$bin/results-table" convergence "$out"/dp0.1/summary.csv "$out"/dp0.05/summary.csv \
             "$out"/dp0.025/summary.csv
+    [[ -f $out/dp0.025-cs20/summary.csv ]] &&
+        "$bin/results-table" convergence "$out"/dp0.1-cs20/summary.csv \
+            "$out"/dp0.05-cs20/summary.csv "$out"/dp0.025-cs20/summary.csv
+    [[ -f $out/dp0.05-cs20-perturbed/summary.csv ]] &&
+        "$bin/results-table" filters 0.1346,0.215 "$out"/dp0.05-cs20 "$out"/dp0.05-cs20-perturbed
 fi
