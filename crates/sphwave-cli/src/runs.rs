@@ -166,8 +166,9 @@ pub struct CheckReport {
     pub steps: Real,
     /// The estimated cost in particle-steps.
     pub particle_steps: Real,
-    /// The estimated peak memory (bytes): about 650 bytes a particle in 2D, measured
-    /// with the `dam-break` example (docs/performance.md).
+    /// The estimated peak memory (bytes): about 650 bytes a particle in 2D and 1,300 in
+    /// 3D, measured with the `dam-break` example (docs/performance.md: 709 and 1,294 at
+    /// its peaks).
     pub memory: Real,
 }
 
@@ -199,7 +200,7 @@ impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
             first_dt,
             steps,
             particle_steps: steps * counts.total() as Real,
-            memory: 650.0 * counts.total() as Real,
+            memory: if D == 3 { 1300.0 } else { 650.0 } * counts.total() as Real,
         })
     }
 }

@@ -173,3 +173,20 @@ fn a_3d_run_does_not_depend_on_the_thread_count() {
         assert!(bytes == &b[name], "{name} differs between 1 and 2 threads");
     }
 }
+
+/// `check` builds the 3D case and reports it in 3D: h = coefh sqrt(3) dp (DualSPHysics's
+/// rule in 3D; sqrt(2) in 2D), c0 = coefsound sqrt(g d), the 3D memory per particle.
+#[test]
+fn check_reports_a_3d_case_in_3d() {
+    let case = tank();
+    let report = sphwave_cli::check(&case).unwrap();
+    assert_eq!(report.counts.total(), case.particles.len());
+    assert!(
+        (report.h / (1.2 * 3.0_f64.sqrt() * DP) - 1.0).abs() < 1e-12,
+        "h = {}",
+        report.h
+    );
+    let c0 = 10.0 * (case.parameters.gravity * DEPTH).sqrt();
+    assert!((report.c0 / c0 - 1.0).abs() < 1e-12, "c0 = {}", report.c0);
+    assert!(report.memory >= 1000.0 * case.particles.len() as Real);
+}
