@@ -7,7 +7,7 @@
 //! diffusion delta = 0.1, coefsound 20, CFL 0.2, symplectic, 0.5 s simulated.
 
 use sphwave::boundaries::{BodyShape, BoundaryShape, GhostNodes, TankFaces};
-use sphwave::core::{BodyId, Real, Vector};
+use sphwave::core::{BodyId, Real, from_xyz};
 use sphwave::fluid::{EquationOfState, Fourtakas2019, Lind2012Shifting, MonaghanArtificial, Tait};
 use sphwave::integrators::Symplectic;
 use sphwave::kernels::WendlandC2;
@@ -96,16 +96,16 @@ impl DamBreakCase {
         let eos = Tait::new(parameters.rho0, c0)?;
         let g = parameters.gravity;
         let mut particles = lattice.fluid_block(
-            corner::<D>(0.0, 0.0, 0.0),
-            corner::<D>(self.column_width, span, self.column_height),
+            from_xyz::<D>(0.0, 0.0, 0.0),
+            from_xyz::<D>(self.column_width, span, self.column_height),
             self.column_height,
             g,
             &eos,
             BodyId(0),
         )?;
         let mut walls = lattice.tank_walls(
-            corner::<D>(0.0, 0.0, 0.0),
-            corner::<D>(self.tank_length, span, self.tank_height),
+            from_xyz::<D>(0.0, 0.0, 0.0),
+            from_xyz::<D>(self.tank_length, span, self.tank_height),
             self.wall_layers,
             TankFaces::open_top(),
             eos.reference_density(),
@@ -116,8 +116,8 @@ impl DamBreakCase {
         let shapes = [BodyShape {
             body: BodyId(1),
             shape: BoundaryShape::Container {
-                min: corner::<D>(0.0, 0.0, 0.0),
-                max: corner::<D>(self.tank_length, span, self.tank_height),
+                min: from_xyz::<D>(0.0, 0.0, 0.0),
+                max: from_xyz::<D>(self.tank_length, span, self.tank_height),
             },
         }];
         let ghosts = match self.boundary {
@@ -128,8 +128,8 @@ impl DamBreakCase {
         let builder = SimulationBuilder::new(
             particles,
             parameters,
-            corner::<D>(-margin, -margin, -margin),
-            corner::<D>(
+            from_xyz::<D>(-margin, -margin, -margin),
+            from_xyz::<D>(
                 self.tank_length + margin,
                 span + margin,
                 self.tank_height + 1.0,
@@ -142,15 +142,4 @@ impl DamBreakCase {
             None => builder.build()?,
         })
     }
-}
-
-/// The point (x, z) in 2D, (x, y, z) in 3D.
-fn corner<const D: usize>(x: Real, y: Real, z: Real) -> Vector<D> {
-    let mut v = Vector::<D>::zeros();
-    v[0] = x;
-    if D == 3 {
-        v[1] = y;
-    }
-    v[D - 1] = z;
-    v
 }

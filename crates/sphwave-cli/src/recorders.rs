@@ -3,7 +3,7 @@
 
 use crate::cases::Case;
 use crate::errors::CliError;
-use sphwave::core::{Real, Vector};
+use sphwave::core::{Real, from_xyz};
 use sphwave::integrators::State;
 use sphwave::kernels::Kernel;
 use sphwave::{observers::Observer, observers::StepReport};
@@ -28,16 +28,6 @@ pub(crate) struct Recorders<const D: usize, K> {
 }
 
 /// A series' names and samples, as a run's summary keeps them.
-/// The foot of a gauge's vertical line: (x, 0) in 2D, (x, y, 0) in 3D.
-fn gauge_foot<const D: usize>(x: Real, y: Real) -> Vector<D> {
-    let mut foot = Vector::<D>::zeros();
-    foot[0] = x;
-    if D == 3 {
-        foot[1] = y;
-    }
-    foot
-}
-
 pub(crate) fn named(series: &SampledSeries) -> (Vec<String>, Vec<SeriesRow>) {
     (series.columns().to_vec(), series.samples().to_vec())
 }
@@ -55,7 +45,9 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
         let gauges = case
             .gauges
             .iter()
-            .map(|g| FreeSurfaceGauge::new(gauge_foot::<D>(g.x, g.y), g.z_min, g.z_max, dp / 4.0))
+            .map(|g| {
+                FreeSurfaceGauge::new(from_xyz::<D>(g.x, g.y, 0.0), g.z_min, g.z_max, dp / 4.0)
+            })
             .collect();
         let names: Vec<&str> = case.gauges.iter().map(|g| g.name.as_str()).collect();
         let gauges = GaugeRecorder::create(

@@ -34,3 +34,22 @@ pub type Vector2 = Vector<2>;
 
 /// A vector of x-y-z space, z up (3D cases).
 pub type Vector3 = Vector<3>;
+
+/// The point (x, y, z) in `D` dimensions: (x, z) in 2D, where there is no y, and
+/// (x, y, z) in 3D; the vertical coordinate z is the last component either way.
+///
+/// ```
+/// use sphwave_core::{Vector2, Vector3, from_xyz};
+/// assert_eq!(from_xyz::<2>(1.0, 2.0, 3.0), Vector2::new(1.0, 3.0));
+/// assert_eq!(from_xyz::<3>(1.0, 2.0, 3.0), Vector3::new(1.0, 2.0, 3.0));
+/// ```
+pub fn from_xyz<const D: usize>(x: Real, y: Real, z: Real) -> Vector<D> {
+    assert_supported_dimension::<D>();
+    let mut v = Vector::<D>::zeros();
+    v[0] = x;
+    if D == 3 {
+        v[1] = y;
+    }
+    v[D - 1] = z;
+    v
+}

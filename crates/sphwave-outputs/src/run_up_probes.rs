@@ -3,7 +3,7 @@
 use crate::Result;
 use crate::kernel_samplers::KernelSampler;
 use crate::probes::{Probe, ProbeRecorder};
-use sphwave_core::{Real, Vector, Vector2};
+use sphwave_core::{Real, Vector2};
 use sphwave_kernels::Kernel;
 
 /// A run-up probe along a polyline on a boundary's face (a beach, a sloping wall): the
@@ -127,25 +127,12 @@ impl RunUpProbe {
     }
 }
 
-impl RunUpProbe {
-    /// A point (x, z) of the polyline's plane in `D` dimensions: (x, z) in 2D,
-    /// (x, y, z) in 3D.
-    fn lift<const D: usize>(&self, p: &Vector2) -> Vector<D> {
-        let mut out = Vector::<D>::zeros();
-        out[0] = p.x;
-        out[D - 1] = p.y;
-        if D == 3 {
-            out[1] = self.y;
-        }
-        out
-    }
-}
-
 impl<const D: usize> Probe<D> for RunUpProbe {
     fn measure_in<K: Kernel<D>>(&self, sampler: &KernelSampler<D>, kernel: &K) -> Option<Real> {
         let reached = |on: &Vector2, left: &Vector2| {
             (1..=4).any(|k| {
-                let x = self.lift::<D>(&(on + left * (self.layer * k as Real / 4.0)));
+                let p = on + left * (self.layer * k as Real / 4.0);
+                let x = sphwave_core::from_xyz::<D>(p.x, self.y, p.y);
                 sampler.fractions(&x, kernel).wet_share() >= self.threshold
             })
         };
