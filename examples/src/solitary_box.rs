@@ -249,7 +249,7 @@ impl BoxCase {
     /// the walls pushed towards them: docs/validation.md, "Wall layers").
     pub fn layer_count(&self) -> usize {
         self.layers
-            .unwrap_or_else(|| sphwave_cli::cases::covering_wall_layers(&self.parameters()))
+            .unwrap_or_else(|| sphwave_cli::cases::covering_wall_layers::<2>(&self.parameters()))
     }
 
     /// The domain: the tank, its walls and a margin.

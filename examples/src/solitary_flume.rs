@@ -150,7 +150,7 @@ impl FlumeCase {
     /// (`Lattice::layers_covering`; 3 with h = 1.70 dp).
     pub fn wall_layer_count(&self) -> usize {
         self.wall_layers
-            .unwrap_or_else(|| sphwave_cli::cases::covering_wall_layers(&self.parameters()))
+            .unwrap_or_else(|| sphwave_cli::cases::covering_wall_layers::<2>(&self.parameters()))
     }
 
     /// The particle spacing dp (m): d0 over a whole number of layers, so that the lattice

@@ -1,17 +1,18 @@
-//! Paper case A at a CI-sized resolution (d/dp = 20): the Rayleigh piston makes the
-//! right solitary wave, and the gauge sees it.
+//! Paper case A at CI-sized resolutions (d/dp = 20 for H/d = 0.4, 14 for 0.1): the
+//! Rayleigh piston makes the right solitary wave, and the gauge sees it.
 //!
 //! Bounds. With the default model (h = 1.70 dp, Fourtakas diffusion, no diffusion next
 //! to walls; docs/validation.md, "Formulation and smoothing length") the small wave
-//! meets the paper's own error at d/dp = 20: L2 below its 0.005 (0.0019 measured on
-//! 2026-12-16 with walls two layers thick, before they became one kernel support
-//! thick, docs/validation.md "Wall layers"; 0.0057 with the earlier h = 1.41 dp and
-//! Molteni-Colagrossi diffusion, which this bound now fails). The high wave is held to L2 below 0.02 (0.0119 over 4 s
+//! meets the paper's own error at d/dp = 20 already at d/dp = 14, at a third of the
+//! cost: L2 below its 0.005 (0.0028 measured here on 2026-12-18, crest +2 %, arrival
+//! +0.4 %; 0.0024 in the documented run docs/data/case-a/d14, 0.0018 at d/dp = 20;
+//! 0.0057 at d/dp = 20 with the earlier h = 1.41 dp and Molteni-Colagrossi diffusion,
+//! which this bound fails). The high wave is held to L2 below 0.02 (0.0119 over 4 s
 //! measured) and to the crest within 10 % of H (it overshoots by 8.5 %, as at the
-//! paper's d/dp = 71 by 5.8 %); both to the arrival within 3 % of theory; and each L2
-//! bound is a fraction of what a wrong wave gives. Each L2 bound is checked against the L2 of two
-//! wrong answers computed from theory itself: no wave at all (a paddle that does not
-//! move), and the right wave 10 % late (a wrong celerity or a mis-timed paddle).
+//! paper's d/dp = 71 by 5.8 %); both to the arrival within 3 % of theory. Each L2 bound
+//! is checked against the L2 of two wrong answers computed from theory itself: no wave
+//! at all (a paddle that does not move), and the right wave 10 % late (a wrong celerity
+//! or a mis-timed paddle).
 
 use sphwave::core::Real;
 use sphwave_examples::solitary_flume::{FlumeCase, half_height_centre, l2_error};
@@ -19,7 +20,8 @@ use sphwave_examples::solitary_flume::{FlumeCase, half_height_centre, l2_error};
 fn case(ratio: Real, t_end: Real) -> FlumeCase {
     FlumeCase {
         ratio,
-        dp_ratio: 0.05,
+        // d/dp = 20 for the high wave, 14 for the small one (see the bounds above).
+        dp_ratio: if ratio > 0.2 { 0.05 } else { 1.0 / 14.0 },
         // 4 m keeps the reflection from the gauge until after t_end (see FlumeCase).
         length: 4.0,
         t_end,

@@ -292,12 +292,13 @@ impl<const D: usize> Case<D> {
 }
 
 /// The wall thickness, in particle layers, that fills the kernel support 2h of the fluid
-/// next to a wall for these parameters (`Lattice::layers_covering`; 3 with h = 1.70 dp,
-/// 2 with h = 1.41 dp). Two if the parameters give no valid dp or h (they are refused
-/// elsewhere, with the field named).
-pub fn covering_wall_layers(parameters: &Parameters) -> usize {
+/// next to a wall for these parameters in `D` dimensions (`Lattice::layers_covering`;
+/// in 2D 3 with h = 1.70 dp and 2 with h = 1.41 dp; in 3D, where DualSPHysics's rule
+/// gives h = coefh sqrt(3) dp, 4 with coefh 1.2). Two if the parameters give no valid
+/// dp or h (they are refused elsewhere, with the field named).
+pub fn covering_wall_layers<const D: usize>(parameters: &Parameters) -> usize {
     let dp = parameters.dp;
-    let support = 2.0 * parameters.smoothing_length::<2>().unwrap_or(dp);
+    let support = 2.0 * parameters.smoothing_length::<D>().unwrap_or(dp);
     sphwave::boundaries::Lattice::new(dp).map_or(2, |lattice| lattice.layers_covering(support))
 }
 

@@ -2,7 +2,9 @@
 //! runnable [`Case`] they and Rust code build, and the runner ([`runs`]) that writes
 //! gauge and load series, ParaView frames and a summary, with a progress bar.
 //!
-//! Scenarios are 2D (the x-z plane of a flume).
+//! Scenarios are 2D (the x-z plane of a flume) or 3D (x, y, z with z up), their
+//! dimension taken from their vectors (`Scenario::dimension`); the runner is one code
+//! for both (`run::<D>`).
 //!
 //! The default feature `cli` adds the `sphwave` binary and [`signals`] (its flags and
 //! a SIGINT/SIGTERM handler), with clap, anyhow and ctrlc; a program that embeds the

@@ -1,8 +1,10 @@
-//! The TOML scenario format: a flume or tank in the x-z plane, with fluid blocks, tank
-//! walls, fixed rectangular bodies, a piston wave maker, gauges, load probes, the
-//! physics and the outputs. [`Scenario::parse`] reads a file (a malformed one gets an
-//! error with its line and column, from toml's spans); [`Scenario::build`] checks every
-//! value before any particle is made, then builds the [`Case`].
+//! The TOML scenario format: a flume or tank in the x-z plane (2D) or in x, y, z with z
+//! up (3D), with fluid blocks, tank walls, fixed bodies, a piston wave maker, gauges,
+//! load probes, the physics and the outputs. [`Scenario::parse`] reads a file (a
+//! malformed one gets an error with its line and column, from toml's spans);
+//! [`Scenario::dimension`] takes the dimension from its vectors (`[x, z]` or
+//! `[x, y, z]`, all of one length); [`Scenario::build_in`] checks every value before any
+//! particle is made, then builds the [`Case`] in that dimension.
 //!
 //! `examples/solitary_box.toml` describes the paper's case B; `docs/scenarios.md`
 //! lists every field.
@@ -15,7 +17,7 @@ use crate::cases::{
 use crate::errors::CliError;
 use serde::{Deserialize, Serialize};
 use sphwave::boundaries::{Bed, BodyShape, BoundaryShape, Polygon, Polyline, Side, TankFaces};
-use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector2};
+use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, Vector2, from_xyz};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{parameters::Parameters, parameters::SmoothingLength, parameters::SoundSpeed};
@@ -82,32 +84,88 @@ pub struct Scenario {
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Domain {
-    /// The lower corner (x, z), m.
-    #[serde(deserialize_with = "vector2")]
-    pub min: [Real; 2],
-    /// The upper corner (x, z), m.
-    #[serde(deserialize_with = "vector2")]
-    pub max: [Real; 2],
+    /// The lower corner (x, z) or (x, y, z), m.
+    pub min: Coordinates,
+    /// The upper corner, m.
+    pub max: Coordinates,
 }
 
-/// The dimension of a scenario's vectors: 2 (x, z) until 3D scenarios exist.
-pub const SCENARIO_DIMENSION: usize = 2;
+/// A point or a corner of a scenario: (x, z) in 2D, (x, y, z) with z up in 3D. Every
+/// such vector of one file has the same length, which is the scenario's dimension
+/// ([`Scenario::dimension`]); any length but 2 or 3 is refused as the file is read.
+///
+/// ```
+/// use sphwave_cli::scenarios::Coordinates;
+///
+/// let corner = Coordinates::try_from(vec![1.0, 2.0, 3.0]).unwrap();
+/// assert_eq!(corner.dimension(), 3);
+/// assert_eq!(corner.vertical(), 3.0);
+/// assert_eq!(corner.vector::<3>(), sphwave::core::Vector3::new(1.0, 2.0, 3.0));
+/// assert!(Coordinates::try_from(vec![1.0]).is_err());
+/// ```
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(try_from = "Vec<Real>", into = "Vec<Real>")]
+pub struct Coordinates(Vec<Real>);
 
-/// Reads a vector of [`SCENARIO_DIMENSION`] components, refusing any other length (a
-/// 3-component vector is not cut to two: the case would silently be another one).
-fn vector2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[Real; 2], D::Error> {
-    let v = Vec::<Real>::deserialize(d)?;
-    <[Real; SCENARIO_DIMENSION]>::try_from(v.as_slice()).map_err(|_| {
-        serde::de::Error::invalid_length(
-            v.len(),
-            &"2 components (x, z): scenarios are 2D, in the x-z plane",
-        )
-    })
+impl TryFrom<Vec<Real>> for Coordinates {
+    type Error = String;
+
+    fn try_from(v: Vec<Real>) -> Result<Self, String> {
+        if v.len() == 2 || v.len() == 3 {
+            Ok(Self(v))
+        } else {
+            Err(format!(
+                "a vector of {} component(s): give 2, (x, z), for a 2D scenario or 3, (x, y, z) with z up, for a 3D one",
+                v.len()
+            ))
+        }
+    }
 }
 
-/// [`vector2`] for an optional field.
-fn optional_vector2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[Real; 2]>, D::Error> {
-    vector2(d).map(Some)
+impl From<Coordinates> for Vec<Real> {
+    fn from(c: Coordinates) -> Self {
+        c.0
+    }
+}
+
+impl From<[Real; 2]> for Coordinates {
+    fn from(a: [Real; 2]) -> Self {
+        Self(a.to_vec())
+    }
+}
+
+impl From<[Real; 3]> for Coordinates {
+    fn from(a: [Real; 3]) -> Self {
+        Self(a.to_vec())
+    }
+}
+
+impl Coordinates {
+    /// 2 or 3.
+    pub fn dimension(&self) -> usize {
+        self.0.len()
+    }
+
+    /// The components.
+    pub fn as_slice(&self) -> &[Real] {
+        &self.0
+    }
+
+    /// x (m).
+    pub fn x(&self) -> Real {
+        self.0[0]
+    }
+
+    /// The vertical coordinate z, the last (m).
+    pub fn vertical(&self) -> Real {
+        self.0[self.0.len() - 1]
+    }
+
+    /// As a vector of `D` components: the scenario's own dimension, which
+    /// [`Scenario::dimension`] has checked (missing components read 0).
+    pub fn vector<const D: usize>(&self) -> Vector<D> {
+        Vector::<D>::from_fn(|a, _| self.0.get(a).copied().unwrap_or(0.0))
+    }
 }
 
 /// [`points2`] for an optional field.
@@ -117,16 +175,18 @@ fn optional_points<'de, D: serde::Deserializer<'de>>(
     points2(d).map(Some)
 }
 
-/// A list of vectors of [`SCENARIO_DIMENSION`] components each.
+/// A list of points (x, z) of the x-z plane: a bed, a wall, a polygonal body or a
+/// run-up line, which are 2D only (a 3-component point is refused, not cut to two: the
+/// case would silently be another one).
 fn points2<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<[Real; 2]>, D::Error> {
     let points = Vec::<Vec<Real>>::deserialize(d)?;
     points
         .iter()
         .map(|p| {
-            <[Real; SCENARIO_DIMENSION]>::try_from(p.as_slice()).map_err(|_| {
+            <[Real; 2]>::try_from(p.as_slice()).map_err(|_| {
                 serde::de::Error::invalid_length(
                     p.len(),
-                    &"2 components (x, z) in every point: scenarios are 2D, in the x-z plane",
+                    &"2 components (x, z) in every point: beds, walls, polygons and run-up lines are 2D, in the x-z plane",
                 )
             })
         })
@@ -318,11 +378,9 @@ mod defaults {
 #[serde(deny_unknown_fields)]
 pub struct FluidBlock {
     /// The lower corner (m).
-    #[serde(deserialize_with = "vector2")]
-    pub min: [Real; 2],
+    pub min: Coordinates,
     /// The upper corner (m).
-    #[serde(deserialize_with = "vector2")]
-    pub max: [Real; 2],
+    pub max: Coordinates,
     /// The still-water level of the hydrostatic pressure (m; default: the block's top).
     pub level: Option<Real>,
 }
@@ -339,6 +397,10 @@ pub enum Face {
     Bottom,
     /// z = max.
     Top,
+    /// y = min (3D only).
+    Front,
+    /// y = max (3D only).
+    Back,
 }
 
 /// `[tank]`: walls of boundary particles around the inner box `min .. max`.
@@ -346,13 +408,11 @@ pub enum Face {
 #[serde(deny_unknown_fields)]
 pub struct Tank {
     /// The inner lower corner (m).
-    #[serde(deserialize_with = "vector2")]
-    pub min: [Real; 2],
+    pub min: Coordinates,
     /// The inner upper corner (m).
-    #[serde(deserialize_with = "vector2")]
-    pub max: [Real; 2],
+    pub max: Coordinates,
     /// The walls' thickness in particle layers (default: as many as fill the kernel
-    /// support, `Lattice::layers_covering`: 3 with h = 1.70 dp).
+    /// support, `Lattice::layers_covering`: 3 with coefh 1.2 in 2D, 4 in 3D).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub layers: Option<usize>,
     /// The faces without a wall (default: the top). A wave maker closes the left one.
@@ -388,27 +448,19 @@ impl BedSection {
     }
 }
 
-/// `[[body]]`: a fixed body of boundary particles filling the rectangle `min .. max`, or
-/// the polygon through `points`.
+/// `[[body]]`: a fixed body of boundary particles filling the rectangle (in 3D the box)
+/// `min .. max`, or the polygon through `points` (2D only).
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Body {
     /// Its name (for load probes).
     pub name: String,
     /// The lower corner of a rectangular body (m), with `max`.
-    #[serde(
-        default,
-        deserialize_with = "optional_vector2",
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub min: Option<[Real; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<Coordinates>,
     /// The upper corner of a rectangular body (m), with `min`.
-    #[serde(
-        default,
-        deserialize_with = "optional_vector2",
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub max: Option<[Real; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<Coordinates>,
     /// The vertices (x, z) of a polygonal body (m), in either orientation, the first not
     /// repeated at the end (`sphwave::boundaries::Polygon`); instead of `min` and `max`.
     #[serde(
@@ -423,8 +475,11 @@ impl Body {
     /// The body's outline: its rectangle or its polygon, with the field at fault and
     /// why if it has neither, both, or an invalid one.
     pub fn outline(&self) -> Result<Outline, (&'static str, String)> {
-        match (self.min, self.max, &self.points) {
-            (Some(min), Some(max), None) => Ok(Outline::Rectangle { min, max }),
+        match (&self.min, &self.max, &self.points) {
+            (Some(min), Some(max), None) => Ok(Outline::Rectangle {
+                min: min.clone(),
+                max: max.clone(),
+            }),
             (None, None, Some(points)) => {
                 let vertices = points.iter().map(|&p| v2(p)).collect();
                 Polygon::new(vertices)
@@ -474,45 +529,50 @@ pub struct Wall {
 /// A body's outline.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Outline {
-    /// The rectangle `min .. max` (m).
+    /// The rectangle (in 3D the box) `min .. max` (m).
     Rectangle {
         /// The lower corner.
-        min: [Real; 2],
+        min: Coordinates,
         /// The upper corner.
-        max: [Real; 2],
+        max: Coordinates,
     },
-    /// A simple polygon.
+    /// A simple polygon of the x-z plane (2D only).
     Polygon(Polygon),
 }
 
 impl Outline {
     /// The lower and upper corners of its bounding box.
-    pub fn bounds(&self) -> ([Real; 2], [Real; 2]) {
+    pub fn bounds(&self) -> (Vec<Real>, Vec<Real>) {
         match self {
-            Self::Rectangle { min, max } => (*min, *max),
+            Self::Rectangle { min, max } => (min.as_slice().to_vec(), max.as_slice().to_vec()),
             Self::Polygon(p) => {
                 let (lo, hi) = p.bounds();
-                ([lo.x, lo.y], [hi.x, hi.y])
+                (vec![lo.x, lo.y], vec![hi.x, hi.y])
             }
         }
     }
 
-    /// Its area (m^2).
-    pub fn area(&self) -> Real {
+    /// Its area in 2D (m^2), its volume in 3D (m^3).
+    pub fn measure(&self) -> Real {
         match self {
-            Self::Rectangle { min, max } => (max[0] - min[0]).abs() * (max[1] - min[1]).abs(),
+            Self::Rectangle { min, max } => extent(min.as_slice(), max.as_slice()),
             Self::Polygon(p) => p.area(),
         }
     }
 
     /// Whether a point lies strictly inside (fluid there is removed; boundary particles
     /// of the bed are not placed there).
-    fn holds(&self, x: &Vector2) -> bool {
+    fn holds(&self, x: &[Real]) -> bool {
         match self {
-            Self::Rectangle { min, max } => inside(x, *min, *max),
-            Self::Polygon(p) => p.contains(x),
+            Self::Rectangle { min, max } => inside(x, min.as_slice(), max.as_slice()),
+            Self::Polygon(p) => p.contains(&Vector2::new(x[0], x[x.len() - 1])),
         }
     }
+}
+
+/// The product of a box's side lengths: its area in 2D, its volume in 3D.
+fn extent(min: &[Real], max: &[Real]) -> Real {
+    min.iter().zip(max).map(|(a, b)| (b - a).abs()).product()
 }
 
 /// A solitary-wave law.
@@ -552,7 +612,7 @@ pub struct WaveMaker {
     pub duration_coefficient: Real,
 }
 
-/// `[[gauge]]`: a free-surface gauge on the vertical line at `x`.
+/// `[[gauge]]`: a free-surface gauge on the vertical line at `x` (in 3D at (x, y)).
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Gauge {
@@ -560,6 +620,9 @@ pub struct Gauge {
     pub name: String,
     /// Its x (m).
     pub x: Real,
+    /// Its y (m; 3D only; default: the middle of the tank's width, or the domain's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub y: Option<Real>,
     /// The lowest z sampled (m; default: the domain's bottom).
     pub z_min: Option<Real>,
     /// The highest z sampled (m; default: the domain's top).
@@ -574,7 +637,8 @@ pub struct Load {
     pub name: String,
     /// The body's name.
     pub body: String,
-    /// The reference area A of C = F / (rho0 g A) (m^2).
+    /// The reference area A of C = F / (rho0 g A): m^2 in 2D, where F is per unit width
+    /// (the paper's eq. 20); in 3D a volume (m^3), so that C stays dimensionless.
     pub area: Real,
 }
 
@@ -596,9 +660,8 @@ pub enum ReconstructionChoice {
 pub struct Pressure {
     /// Its name (its CSV column).
     pub name: String,
-    /// The point (x, z) (m).
-    #[serde(deserialize_with = "vector2")]
-    pub at: [Real; 2],
+    /// The point (x, z) or (x, y, z) (m).
+    pub at: Coordinates,
     /// The interpolation (default `linear`).
     #[serde(default)]
     pub reconstruction: ReconstructionChoice,
@@ -733,14 +796,14 @@ impl Checker<'_> {
         }
     }
 
-    fn rectangle(&self, field: &str, min: [Real; 2], max: [Real; 2]) -> Result<(), CliError> {
-        for a in 0..2 {
-            self.finite(&format!("{field}.min"), min[a])?;
-            self.finite(&format!("{field}.max"), max[a])?;
-            if !(max[a] > min[a]) {
+    fn rectangle(&self, field: &str, min: &Coordinates, max: &Coordinates) -> Result<(), CliError> {
+        for (lo, hi) in min.as_slice().iter().zip(max.as_slice()) {
+            self.finite(&format!("{field}.min"), *lo)?;
+            self.finite(&format!("{field}.max"), *hi)?;
+            if !(hi > lo) {
                 return Err(self.fail(
                     &format!("{field}.max"),
-                    format!("{:?}", max),
+                    format!("{:?}", max.as_slice()),
                     "each coordinate of max must exceed that of min",
                 ));
             }
@@ -754,30 +817,27 @@ impl Checker<'_> {
 pub const CROWDING: Real = 0.5;
 
 /// Removes the fluid particles nearer than `radius` to a boundary particle (cells of
-/// size `radius`, so each fluid particle checks its 3 x 3 neighbouring cells); returns
+/// size `radius`, so each fluid particle checks its 3^D neighbouring cells); returns
 /// how many.
-fn crowded_fluid_removed(particles: &mut Particles<2>, radius: Real) -> usize {
+fn crowded_fluid_removed<const D: usize>(particles: &mut Particles<D>, radius: Real) -> usize {
     use std::collections::HashMap;
-    let cell = |x: &Vector2| {
-        (
-            (x[0] / radius).floor() as i64,
-            (x[1] / radius).floor() as i64,
-        )
-    };
-    let mut boundary: HashMap<(i64, i64), Vec<Vector2>> = HashMap::new();
+    let cell =
+        |x: &Vector<D>| -> [i64; D] { std::array::from_fn(|a| (x[a] / radius).floor() as i64) };
+    let mut boundary: HashMap<[i64; D], Vec<Vector<D>>> = HashMap::new();
     for (x, k) in particles.position.iter().zip(&particles.kind) {
         if *k != ParticleKind::Fluid {
             boundary.entry(cell(x)).or_default().push(*x);
         }
     }
-    let crowded = |x: &Vector2| {
-        let (i, j) = cell(x);
-        (i - 1..=i + 1).any(|a| {
-            (j - 1..=j + 1).any(|b| {
-                boundary
-                    .get(&(a, b))
-                    .is_some_and(|v| v.iter().any(|y| (y - x).norm() < radius))
-            })
+    let neighbours = 3_usize.pow(D as u32);
+    let crowded = |x: &Vector<D>| {
+        let home = cell(x);
+        (0..neighbours).any(|n| {
+            let key: [i64; D] =
+                std::array::from_fn(|a| home[a] + (n / 3_usize.pow(a as u32) % 3) as i64 - 1);
+            boundary
+                .get(&key)
+                .is_some_and(|v| v.iter().any(|y| (y - x).norm() < radius))
         })
     };
     let keep: Vec<bool> = (0..particles.len())
@@ -788,7 +848,7 @@ fn crowded_fluid_removed(particles: &mut Particles<2>, radius: Real) -> usize {
 
 /// Whether no boundary particle of `particles` stands within `spacing` of `x`: a
 /// lattice point that a wall, the paddle or a body has not already claimed.
-fn unclaimed(particles: &Particles<2>, x: &Vector2, spacing: Real) -> bool {
+fn unclaimed<const D: usize>(particles: &Particles<D>, x: &Vector<D>, spacing: Real) -> bool {
     !particles
         .position
         .iter()
@@ -797,19 +857,19 @@ fn unclaimed(particles: &Particles<2>, x: &Vector2, spacing: Real) -> bool {
 }
 
 /// Fixed boundary particles of `body` at `points` (lattice points of an outline, a
-/// bed or a wall), density rho0 and mass rho0 dp^2.
-fn fixed_at(
+/// bed or a wall), density rho0 and mass rho0 dp^D.
+fn fixed_at<const D: usize>(
     lattice: &sphwave::boundaries::Lattice,
-    points: impl IntoIterator<Item = Vector2>,
+    points: impl IntoIterator<Item = Vector<D>>,
     rho0: Real,
     body: BodyId,
-) -> Particles<2> {
-    let mass = lattice.particle_mass::<2>(rho0);
+) -> Particles<D> {
+    let mass = lattice.particle_mass::<D>(rho0);
     let mut solid = Particles::new();
     for x in points {
         solid.push(
             x,
-            Vector2::zeros(),
+            Vector::<D>::zeros(),
             rho0,
             mass,
             ParticleKind::FixedBoundary,
@@ -823,12 +883,28 @@ fn v2(a: [Real; 2]) -> Vector2 {
     Vector2::new(a[0], a[1])
 }
 
-fn inside(x: &Vector2, min: [Real; 2], max: [Real; 2]) -> bool {
-    (0..2).all(|a| x[a] > min[a] && x[a] < max[a])
+/// A point (x, z) of the x-z plane in `D` dimensions (y = 0 in 3D): the 2D-only
+/// geometry (beds, walls, polygons) placed in the case's own vector type.
+fn from_xz<const D: usize>(p: &Vector2) -> Vector<D> {
+    from_xyz::<D>(p.x, 0.0, p.y)
 }
 
-fn overlaps(a_min: [Real; 2], a_max: [Real; 2], b_min: [Real; 2], b_max: [Real; 2]) -> bool {
-    (0..2).all(|k| a_min[k] < b_max[k] && b_min[k] < a_max[k])
+/// The point (x, z) of the x-z plane that `x` stands over (its first and last
+/// components).
+fn planar<const D: usize>(x: &Vector<D>) -> Vector2 {
+    Vector2::new(x[0], x[D - 1])
+}
+
+/// Whether `x` lies strictly inside the box `min .. max`, component by component.
+fn inside(x: &[Real], min: &[Real], max: &[Real]) -> bool {
+    x.iter()
+        .zip(min.iter().zip(max))
+        .all(|(x, (lo, hi))| x > lo && x < hi)
+}
+
+/// Whether two boxes overlap.
+fn overlaps(a_min: &[Real], a_max: &[Real], b_min: &[Real], b_max: &[Real]) -> bool {
+    (0..a_min.len()).all(|k| a_min[k] < b_max[k] && b_min[k] < a_max[k])
 }
 
 impl Scenario {
@@ -871,10 +947,57 @@ impl Scenario {
         })
     }
 
+    /// The scenario's dimension: the length of its vectors (2: `[x, z]`; 3: `[x, y, z]`,
+    /// z up), `domain.min` first, then the others in file order.
+    ///
+    /// # Errors
+    /// [`CliError::Invalid`] naming the first vector whose length differs from
+    /// `domain.min`'s, with its line.
+    pub fn dimension(&self, path: &str, text: &str) -> Result<usize, CliError> {
+        let mut vectors: Vec<(String, &Coordinates)> = vec![
+            ("domain.min".into(), &self.domain.min),
+            ("domain.max".into(), &self.domain.max),
+        ];
+        for (k, f) in self.fluid.iter().enumerate() {
+            vectors.push((format!("fluid[{k}].min"), &f.min));
+            vectors.push((format!("fluid[{k}].max"), &f.max));
+        }
+        if let Some(t) = &self.tank {
+            vectors.push(("tank.min".into(), &t.min));
+            vectors.push(("tank.max".into(), &t.max));
+        }
+        for (k, b) in self.body.iter().enumerate() {
+            for (name, v) in [("min", &b.min), ("max", &b.max)] {
+                if let Some(v) = v {
+                    vectors.push((format!("body[{k}].{name}"), v));
+                }
+            }
+        }
+        for (k, p) in self.pressure.iter().enumerate() {
+            vectors.push((format!("pressure[{k}].at"), &p.at));
+        }
+        let d = self.domain.min.dimension();
+        match vectors.iter().find(|(_, v)| v.dimension() != d) {
+            None => Ok(d),
+            Some((field, v)) => Err(Checker { path, text }.fail(
+                field,
+                format!("{:?}", v.as_slice()),
+                &format!(
+                    "{} components where domain.min has {d}: every vector of a scenario has the same length, 2 (x, z) in 2D or 3 (x, y, z) in 3D",
+                    v.dimension()
+                ),
+            )),
+        }
+    }
+
     /// The thickness in particle layers of a wall given `given` layers (`None`: as many
     /// as fill the kernel support 2h, `Lattice::layers_covering`).
     pub fn wall_layers(&self, given: Option<usize>) -> usize {
-        given.unwrap_or_else(|| crate::cases::covering_wall_layers(&self.parameters()))
+        let parameters = self.parameters();
+        given.unwrap_or_else(|| match self.domain.min.dimension() {
+            3 => crate::cases::covering_wall_layers::<3>(&parameters),
+            _ => crate::cases::covering_wall_layers::<2>(&parameters),
+        })
     }
 
     /// The bed's body id: after every `[[body]]`'s.
@@ -894,10 +1017,12 @@ impl Scenario {
     /// Why a wall's polyline is refused, or its side cannot be inferred: the field,
     /// the wall's name and the reason.
     pub fn walls(&self) -> Result<Vec<Polyline>, (&'static str, String, String)> {
-        let centre = self
-            .fluid
-            .first()
-            .map(|f| Vector2::new(0.5 * (f.min[0] + f.max[0]), 0.5 * (f.min[1] + f.max[1])));
+        let centre = self.fluid.first().map(|f| {
+            Vector2::new(
+                0.5 * (f.min.x() + f.max.x()),
+                0.5 * (f.min.vertical() + f.max.vertical()),
+            )
+        });
         self.wall
             .iter()
             .map(|w| {
@@ -955,8 +1080,8 @@ impl Scenario {
                 let (x0, x1) = self
                     .tank
                     .as_ref()
-                    .map_or((self.domain.min[0], self.domain.max[0]), |t| {
-                        (t.min[0], t.max[0])
+                    .map_or((self.domain.min.x(), self.domain.max.x()), |t| {
+                        (t.min.x(), t.max.x())
                     });
                 let mut line = vec![Vector2::new(x0, bed.height_at(x0))];
                 line.extend(bed.points().iter().filter(|p| p.x > x0 && p.x < x1));
@@ -1031,12 +1156,72 @@ impl Scenario {
         })
     }
 
+    /// The paddle's vertical span (m): from the tank's floor (the domain's bottom without
+    /// a tank) to its `top` (default: the tank's top, or the domain's).
+    pub fn paddle_span(&self, w: &WaveMaker) -> (Real, Real) {
+        let bottom = self
+            .tank
+            .as_ref()
+            .map_or(self.domain.min.vertical(), |t| t.min.vertical());
+        let top = w.top.unwrap_or(
+            self.tank
+                .as_ref()
+                .map_or(self.domain.max.vertical(), |t| t.max.vertical()),
+        );
+        (bottom, top)
+    }
+
+    /// Refuses what a `d`-dimensional scenario cannot hold: in 3D a bed, walls,
+    /// polygonal bodies and run-up probes (x-z plane geometry, 2D only for now); in 2D
+    /// the tank faces `front` and `back` and a gauge's `y`.
+    fn refuse_features_of_the_other_dimension(
+        &self,
+        c: &Checker,
+        d: usize,
+    ) -> Result<(), CliError> {
+        if d == 3 {
+            let only_2d = "a 2D feature (x-z plane geometry): a 3D scenario cannot hold it yet";
+            if let Some(b) = &self.bed {
+                return Err(c.fail("bed.points", format!("{:?}", b.points), only_2d));
+            }
+            if let Some(w) = self.wall.first() {
+                return Err(c.fail("wall.points", &w.name, only_2d));
+            }
+            if let Some(b) = self.body.iter().find(|b| b.points.is_some()) {
+                return Err(c.fail(
+                    "body.points",
+                    &b.name,
+                    &format!("{only_2d}; give a box by `min` and `max`"),
+                ));
+            }
+            if let Some(r) = self.run_up.first() {
+                return Err(c.fail("run_up.name", &r.name, only_2d));
+            }
+        } else {
+            let only_3d = "a 3D feature: a 2D scenario (vectors [x, z]) has no y";
+            if let Some(t) = &self.tank
+                && let Some(f) = t
+                    .open
+                    .iter()
+                    .find(|f| matches!(f, Face::Front | Face::Back))
+            {
+                return Err(c.fail("tank.open", format!("{f:?}").to_lowercase(), only_3d));
+            }
+            if let Some(g) = self.gauge.iter().find(|g| g.y.is_some()) {
+                return Err(c.fail("gauge.y", &g.name, only_3d));
+            }
+        }
+        Ok(())
+    }
+
     /// Checks every value; `path` names the file in errors. Nothing is built.
     ///
     /// # Errors
     /// [`CliError::Invalid`] naming the first field at fault, its line and why.
     pub fn validate(&self, path: &str, text: &str) -> Result<(), CliError> {
         let c = Checker { path, text };
+        let d = self.dimension(path, text)?;
+        self.refuse_features_of_the_other_dimension(&c, d)?;
         c.label("name", &self.name)?;
         let ph = &self.physics;
         c.positive("physics.dp", ph.dp)?;
@@ -1074,8 +1259,9 @@ impl Scenario {
                 "the Courant number must be in (0, 1]",
             ));
         }
-        let (dmin, dmax) = (self.domain.min, self.domain.max);
-        c.rectangle("domain", dmin, dmax)?;
+        let (dmin, dmax) = (self.domain.min.as_slice(), self.domain.max.as_slice());
+        let z = d - 1;
+        c.rectangle("domain", &self.domain.min, &self.domain.max)?;
         if self.fluid.is_empty() {
             return Err(c.fail(
                 "fluid",
@@ -1086,21 +1272,22 @@ impl Scenario {
         let mut particles = 0.0;
         for (k, f) in self.fluid.iter().enumerate() {
             let name = format!("fluid[{k}]");
-            c.rectangle(&name, f.min, f.max)?;
-            if !(0..2).all(|a| f.min[a] >= dmin[a] && f.max[a] <= dmax[a]) {
+            c.rectangle(&name, &f.min, &f.max)?;
+            let (lo, hi) = (f.min.as_slice(), f.max.as_slice());
+            if !(0..d).all(|a| lo[a] >= dmin[a] && hi[a] <= dmax[a]) {
                 return Err(c.fail(
                     &format!("{name}.max"),
-                    format!("{:?} .. {:?}", f.min, f.max),
+                    format!("{lo:?} .. {hi:?}"),
                     "the fluid block lies (partly) outside the domain",
                 ));
             }
             if let Some(level) = f.level {
                 c.finite(&format!("{name}.level"), level)?;
             }
-            particles += (f.max[0] - f.min[0]) * (f.max[1] - f.min[1]) / (ph.dp * ph.dp);
+            particles += extent(lo, hi) / ph.dp.powi(d as i32);
         }
         if let Some(t) = &self.tank {
-            c.rectangle("tank", t.min, t.max)?;
+            c.rectangle("tank", &t.min, &t.max)?;
             if let Some(l) = t.layers
                 && (l == 0 || l > 10)
             {
@@ -1108,18 +1295,20 @@ impl Scenario {
             }
             let layers = self.wall_layers(t.layers);
             let th = layers as Real * ph.dp;
-            if !(t.min[0] - th >= dmin[0]
-                && t.min[1] - th >= dmin[1]
-                && t.max[0] + th <= dmax[0]
-                && t.max[1] <= dmax[1])
+            let (lo, hi) = (t.min.as_slice(), t.max.as_slice());
+            if !((0..d).all(|a| lo[a] - th >= dmin[a])
+                && (0..z).all(|a| hi[a] + th <= dmax[a])
+                && hi[z] <= dmax[z])
             {
                 return Err(c.fail(
                     "tank.max",
-                    format!("{:?} .. {:?}", t.min, t.max),
+                    format!("{lo:?} .. {hi:?}"),
                     "the tank and its walls must lie inside the domain",
                 ));
             }
-            particles += 2.0 * (t.max[0] - t.min[0] + t.max[1] - t.min[1]) * layers as Real / ph.dp;
+            // Its faces' area (in 2D their length), layers deep.
+            let faces: Real = (0..d).map(|a| 2.0 * extent(lo, hi) / (hi[a] - lo[a])).sum();
+            particles += faces * layers as Real / ph.dp.powi(z as i32);
         }
         let mut outlines = Vec::with_capacity(self.body.len());
         for (k, b) in self.body.iter().enumerate() {
@@ -1127,9 +1316,9 @@ impl Scenario {
                 .outline()
                 .map_err(|(field, reason)| c.fail(&format!("body.{field}"), &b.name, &reason))?;
             if let Outline::Rectangle { min, max } = &outline {
-                c.rectangle(&format!("body[{k}]"), *min, *max)?;
+                c.rectangle(&format!("body[{k}]"), min, max)?;
             }
-            particles += outline.area() / (ph.dp * ph.dp);
+            particles += outline.measure() / ph.dp.powi(d as i32);
             outlines.push(outline);
         }
         if let Some(b) = &self.bed {
@@ -1137,7 +1326,9 @@ impl Scenario {
                 self.wall_layers(b.layers) as Real * 2.0 * (dmax[0] - dmin[0]).abs() / ph.dp;
         }
         if let Some(w) = &self.wave_maker {
-            particles += self.wall_layers(w.layers) as Real * (dmax[1] - dmin[1]).abs() / ph.dp;
+            // A plane across the domain, layers deep.
+            let across = extent(&dmin[1..], &dmax[1..]);
+            particles += self.wall_layers(w.layers) as Real * across / ph.dp.powi(z as i32);
         }
         if !(particles <= MAX_PARTICLES) {
             return Err(c.fail(
@@ -1152,7 +1343,7 @@ impl Scenario {
                 return Err(c.fail("body.name", &b.name, "two bodies share this name"));
             }
             let (lo, hi) = outline.bounds();
-            if !(0..2).all(|a| lo[a] >= dmin[a] && hi[a] <= dmax[a]) {
+            if !(0..d).all(|a| lo[a] >= dmin[a] && hi[a] <= dmax[a]) {
                 let field = if b.points.is_some() {
                     "body.points"
                 } else {
@@ -1198,7 +1389,7 @@ impl Scenario {
             let (lo, hi) = self
                 .tank
                 .as_ref()
-                .map_or((dmin[1], dmax[1]), |t| (t.min[1], t.max[1]));
+                .map_or((dmin[1], dmax[1]), |t| (t.min.vertical(), t.max.vertical()));
             if let Some(p) = bed.points().iter().find(|p| p.y < lo || p.y > hi) {
                 return Err(c.fail(
                     "bed.points",
@@ -1235,13 +1426,15 @@ impl Scenario {
             if w.x - th < dmin[0] {
                 return Err(c.fail("wave_maker.x", w.x, "the paddle lies outside the domain"));
             }
-            let h = self.parameters().smoothing_length::<2>().unwrap_or(ph.dp);
+            let h = if d == 3 {
+                self.parameters().smoothing_length::<3>()
+            } else {
+                self.parameters().smoothing_length::<2>()
+            }
+            .unwrap_or(ph.dp);
             let reach = [w.x - th, w.x + law.stroke() + 2.0 * h];
-            let bottom = self.tank.as_ref().map_or(dmin[1], |t| t.min[1]);
-            let top = w
-                .top
-                .unwrap_or(self.tank.as_ref().map_or(dmax[1], |t| t.max[1]));
-            if !(top > bottom && top <= dmax[1]) {
+            let (bottom, top) = self.paddle_span(w);
+            if !(top > bottom && top <= dmax[z]) {
                 return Err(c.fail(
                     "wave_maker.top",
                     top,
@@ -1250,7 +1443,11 @@ impl Scenario {
             }
             for (b, outline) in self.body.iter().zip(&outlines) {
                 let (lo, hi) = outline.bounds();
-                if overlaps([reach[0], bottom], [reach[1], top], lo, hi) {
+                // The stroke's box: its x, the whole width (3D), bottom to top.
+                let mut sweep = (dmin.to_vec(), dmax.to_vec());
+                (sweep.0[0], sweep.1[0], sweep.0[z], sweep.1[z]) =
+                    (reach[0], reach[1], bottom, top);
+                if overlaps(&sweep.0, &sweep.1, &lo, &hi) {
                     return Err(c.fail(
                         "wave_maker.x",
                         w.x,
@@ -1270,7 +1467,12 @@ impl Scenario {
             if !(g.x > dmin[0] && g.x < dmax[0]) {
                 return Err(c.fail("gauge.x", g.x, "the gauge lies outside the domain"));
             }
-            let (lo, hi) = (g.z_min.unwrap_or(dmin[1]), g.z_max.unwrap_or(dmax[1]));
+            if let Some(y) = g.y
+                && !(y > dmin[1] && y < dmax[1])
+            {
+                return Err(c.fail("gauge.y", y, "the gauge lies outside the domain"));
+            }
+            let (lo, hi) = (g.z_min.unwrap_or(dmin[z]), g.z_max.unwrap_or(dmax[z]));
             if !(lo.is_finite() && hi.is_finite() && hi > lo) {
                 return Err(c.fail("gauge.z_max", hi, "z_max must be finite and above z_min"));
             }
@@ -1290,10 +1492,10 @@ impl Scenario {
         }
         for p in &self.pressure {
             c.label("pressure.name", &p.name)?;
-            if !inside(&v2(p.at), dmin, dmax) {
+            if !inside(p.at.as_slice(), dmin, dmax) {
                 return Err(c.fail(
                     "pressure.at",
-                    format!("{:?}", p.at),
+                    format!("{:?}", p.at.as_slice()),
                     "the pressure probe lies outside the domain",
                 ));
             }
@@ -1303,7 +1505,7 @@ impl Scenario {
             let points = self
                 .run_up_points(r)
                 .map_err(|reason| c.fail("run_up.points", &r.name, &reason))?;
-            if let Some(p) = points.iter().find(|p| !inside(p, dmin, dmax)) {
+            if let Some(p) = points.iter().find(|p| !inside(&[p.x, p.y], dmin, dmax)) {
                 return Err(c.fail(
                     "run_up.points",
                     format!("[{}, {}]", p.x, p.y),
@@ -1362,35 +1564,102 @@ impl Scenario {
         Ok(())
     }
 
-    /// Validates the scenario, then builds its particles and the [`Case`].
+    /// Validates a 2D scenario, then builds its particles and the [`Case`]
+    /// ([`Scenario::build_in`] with D = 2).
+    ///
+    /// # Errors
+    /// [`Scenario::build_in`]'s, and a 3D scenario, which names its first vector.
+    pub fn build(&self, path: &str, text: &str) -> Result<Case, CliError> {
+        self.build_in::<2>(path, text)
+    }
+
+    /// Validates the scenario, then builds its particles and the [`Case`] in `D`
+    /// dimensions, which must be the file's ([`Scenario::dimension`]).
     ///
     /// The particles, in this order: the fluid blocks on the lattice of spacing dp (less
     /// the points inside bodies and behind the paddle's face), hydrostatic; the tank
     /// walls; the paddle; the bodies, each with the hydrostatic density of the highest
-    /// still-water level.
+    /// still-water level; the bed and the walls (2D).
     ///
     /// # Errors
-    /// [`Scenario::validate`]'s, or the builders'.
-    pub fn build(&self, path: &str, text: &str) -> Result<Case, CliError> {
+    /// [`Scenario::validate`]'s, a file of another dimension, or the builders'.
+    pub fn build_in<const D: usize>(&self, path: &str, text: &str) -> Result<Case<D>, CliError> {
+        if self.dimension(path, text)? != D {
+            return Err(Checker { path, text }.fail(
+                "domain.min",
+                format!("{:?}", self.domain.min.as_slice()),
+                &format!(
+                    "a {}D scenario, built as a {D}D case (`sphwave` chooses from the vectors' length)",
+                    self.domain.min.dimension()
+                ),
+            ));
+        }
         self.validate(path, text)?;
         let parameters = self.parameters();
         let dp = parameters.dp;
-        let g = parameters.gravity;
-        let lattice = start_lattice::<2>(&parameters, self.physics.kernel)?;
-        let levels: Vec<Real> = self
-            .fluid
-            .iter()
-            .map(|f| f.level.unwrap_or(f.max[1]))
-            .collect();
-        let level = levels.iter().copied().fold(Real::NEG_INFINITY, Real::max);
-        // The EOS of the initial densities, with the c0 the simulation will derive.
-        let mut fluid = Particles::new();
-        for (f, l) in self.fluid.iter().zip(&levels) {
-            let provisional = Tait::new(parameters.rho0, 1.0)?;
-            fluid.append(&lattice.fluid_block(v2(f.min), v2(f.max), *l, g, &provisional, FLUID)?);
-        }
-        let paddle_x = self.wave_maker.as_ref().map(|w| w.x);
+        let lattice = start_lattice::<D>(&parameters, self.physics.kernel)?;
         let outlines = self.outlines(path)?;
+        let planar = self.planar_boundaries(path)?;
+        let (fluid, eos, level) = self.fluid_in::<D>(path, &lattice, &outlines, &planar)?;
+        let mut particles = fluid;
+        let mut shapes = Vec::new();
+        let pistons = self.solid_boundaries(
+            &lattice,
+            &eos,
+            level,
+            &outlines,
+            &mut particles,
+            &mut shapes,
+        )?;
+        self.planar_boundaries_placed(
+            &lattice,
+            &eos,
+            level,
+            &outlines,
+            &planar,
+            &mut particles,
+            &mut shapes,
+        )?;
+        // A fluid particle crowding a boundary particle (a lattice point both claim on
+        // an outline, or an off-lattice shape) is removed; ids keep their values (gaps
+        // are allowed, as where bodies cut the fluid blocks).
+        let crowded = crowded_fluid_removed(&mut particles, CROWDING * dp);
+        let (dmin, dmax) = (self.domain.min.vector::<D>(), self.domain.max.vector::<D>());
+        let o = &self.output;
+        Ok(Case {
+            name: self.name.clone(),
+            particles,
+            parameters,
+            domain: (dmin, dmax),
+            physics: Physics {
+                kernel: self.physics.kernel,
+                viscosity: self.physics.viscosity,
+                diffusion: self.physics.diffusion,
+                integrator: self.physics.integrator,
+                boundary: self.physics.boundary,
+                boundary_velocity: self.physics.boundary_velocity,
+            },
+            shapes,
+            pistons,
+            gauges: self.gauge_specs::<D>(),
+            probes: self.load_probes(),
+            crowded,
+            pressures: self.pressure_specs::<D>(),
+            run_ups: self.run_up_specs(path, dp)?,
+            output: OutputSpec {
+                t_end: o.t_end,
+                sample_interval: o.sample_interval,
+                frame_interval: o.frame_interval,
+                frame_times: o.frame_times.clone(),
+                ranges_from: o
+                    .ranges_from
+                    .unwrap_or(self.wave_maker.as_ref().map_or(0.0, |w| w.start)),
+            },
+        })
+    }
+
+    /// The bed and the walls (2D only; none in 3D, where validation refuses them).
+    fn planar_boundaries(&self, path: &str) -> Result<(Option<Bed>, Vec<Polyline>), CliError> {
         let bed = match &self.bed {
             Some(b) => Some(b.bed()?),
             None => None,
@@ -1403,11 +1672,48 @@ impl Scenario {
                 value,
                 reason,
             })?;
+        Ok((bed, walls))
+    }
+
+    /// The fluid blocks on the lattice, less the points behind the paddle, inside bodies,
+    /// below the bed and on the walls' dry side, in hydrostatic balance with the c0 the
+    /// run will derive from their depth; with that equation of state and the highest
+    /// still-water level.
+    fn fluid_in<const D: usize>(
+        &self,
+        path: &str,
+        lattice: &sphwave::boundaries::Lattice,
+        outlines: &[Outline],
+        (bed, walls): &(Option<Bed>, Vec<Polyline>),
+    ) -> Result<(Particles<D>, Tait, Real), CliError> {
+        let parameters = self.parameters();
+        let (dp, g) = (parameters.dp, parameters.gravity);
+        let levels: Vec<Real> = self
+            .fluid
+            .iter()
+            .map(|f| f.level.unwrap_or(f.max.vertical()))
+            .collect();
+        let level = levels.iter().copied().fold(Real::NEG_INFINITY, Real::max);
+        // The EOS of the initial densities, with the c0 the simulation will derive.
+        let mut fluid = Particles::<D>::new();
+        let provisional = Tait::new(parameters.rho0, 1.0)?;
+        for (f, l) in self.fluid.iter().zip(&levels) {
+            let block = lattice.fluid_block(
+                f.min.vector::<D>(),
+                f.max.vector::<D>(),
+                *l,
+                g,
+                &provisional,
+                FLUID,
+            )?;
+            fluid.append(&block);
+        }
+        let paddle_x = self.wave_maker.as_ref().map(|w| w.x);
         fluid.retain_by_position(|x| {
             paddle_x.is_none_or(|px| x[0] > px)
-                && !outlines.iter().any(|o| o.holds(x))
-                && !bed.as_ref().is_some_and(|b| b.is_below(x))
-                && !walls.iter().any(|w| w.is_dry(x))
+                && !outlines.iter().any(|o| o.holds(x.as_slice()))
+                && !bed.as_ref().is_some_and(|b| b.is_below(&planar(x)))
+                && !walls.iter().any(|w| w.is_dry(&planar(x)))
         });
         if fluid.is_empty() {
             return Err(CliError::Invalid {
@@ -1417,72 +1723,87 @@ impl Scenario {
                 reason: String::from("no fluid particle is left outside the bodies and the paddle"),
             });
         }
-        let zs = fluid.position.iter().map(|x| x[1]);
+        let zs = fluid.position.iter().map(|x| x[D - 1]);
         let (zlo, zhi) = zs.fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), z| {
             (a.min(z), b.max(z))
         });
         let c0 = parameters.reference_sound_speed(zhi - zlo + dp)?;
         let eos = Tait::new(parameters.rho0, c0)?;
         for (f, l) in self.fluid.iter().zip(&levels) {
-            let lo = v2(f.min);
-            let hi = v2(f.max);
+            let lo: Vec<Real> = f.min.as_slice().iter().map(|v| v - 1e-12).collect();
+            let hi: Vec<Real> = f.max.as_slice().iter().map(|v| v + 1e-12).collect();
             for i in 0..fluid.len() {
-                if inside(
-                    &fluid.position[i],
-                    [lo[0] - 1e-12, lo[1] - 1e-12],
-                    [hi[0] + 1e-12, hi[1] + 1e-12],
-                ) {
+                if inside(fluid.position[i].as_slice(), &lo, &hi) {
                     let (rho, mass) =
-                        lattice.hydrostatic_state::<2, _>(&eos, g, *l, fluid.position[i][1])?;
+                        lattice.hydrostatic_state::<D, _>(&eos, g, *l, fluid.position[i][D - 1])?;
                     fluid.density[i] = rho;
                     fluid.mass[i] = mass;
                     fluid.pressure[i] = eos.pressure(rho);
                 }
             }
         }
-        let mut particles = fluid;
-        let mut shapes = Vec::new();
+        Ok((fluid, eos, level))
+    }
+
+    /// Appends the tank's walls, the paddle and the bodies, with their shapes; returns
+    /// the wave maker.
+    fn solid_boundaries<const D: usize>(
+        &self,
+        lattice: &sphwave::boundaries::Lattice,
+        eos: &Tait,
+        level: Real,
+        outlines: &[Outline],
+        particles: &mut Particles<D>,
+        shapes: &mut Vec<BodyShape<D>>,
+    ) -> Result<Vec<PistonSpec>, CliError> {
+        let (dp, g) = (self.physics.dp, self.physics.gravity);
         let rho0 = eos.reference_density();
         if let Some(t) = &self.tank {
+            let (min, max) = (t.min.vector::<D>(), t.max.vector::<D>());
             shapes.push(BodyShape {
                 body: WALLS,
-                shape: BoundaryShape::Container {
-                    min: v2(t.min),
-                    max: v2(t.max),
-                },
+                shape: BoundaryShape::Container { min, max },
             });
             // A bed replaces the floor.
-            let open = |f: Face| t.open.contains(&f) || (f == Face::Bottom && bed.is_some());
+            let open = |f: Face| t.open.contains(&f) || (f == Face::Bottom && self.bed.is_some());
+            let (front, back) = if D == 3 {
+                (Face::Front, Face::Back)
+            } else {
+                (Face::Bottom, Face::Top)
+            };
             let faces = TankFaces {
-                lower: [!open(Face::Left), !open(Face::Bottom), !open(Face::Bottom)],
-                upper: [!open(Face::Right), !open(Face::Top), !open(Face::Top)],
+                lower: [!open(Face::Left), !open(front), !open(Face::Bottom)],
+                upper: [!open(Face::Right), !open(back), !open(Face::Top)],
             };
             let layers = self.wall_layers(t.layers);
-            let mut walls = lattice.tank_walls(v2(t.min), v2(t.max), layers, faces, rho0, WALLS);
-            lattice.set_hydrostatic(&mut walls, &eos, g, level)?;
+            let mut walls = lattice.tank_walls(min, max, layers, faces, rho0, WALLS);
+            lattice.set_hydrostatic(&mut walls, eos, g, level)?;
             particles.append(&walls);
         }
         let mut pistons = Vec::new();
         if let Some(w) = &self.wave_maker {
             let th = self.wall_layers(w.layers) as Real * dp;
-            let bottom = self.tank.as_ref().map_or(self.domain.min[1], |t| t.min[1]);
-            let top = w
-                .top
-                .unwrap_or(self.tank.as_ref().map_or(self.domain.max[1], |t| t.max[1]));
+            let (bottom, top) = self.paddle_span(w);
+            // Across the tank's width in 3D (the domain's without a tank).
+            let (y0, y1) = match (&self.tank, D) {
+                (_, 2) => (0.0, 0.0),
+                (Some(t), _) => (t.min.as_slice()[1], t.max.as_slice()[1]),
+                (None, _) => (self.domain.min.as_slice()[1], self.domain.max.as_slice()[1]),
+            };
             let mut paddle = lattice.solid_box(
-                Vector2::new(w.x - th, bottom),
-                Vector2::new(w.x, top),
+                from_xyz::<D>(w.x - th, y0, bottom),
+                from_xyz::<D>(w.x, y1, top),
                 ParticleKind::MovingBoundary,
                 rho0,
                 PADDLE,
             );
-            lattice.set_hydrostatic(&mut paddle, &eos, g, level)?;
+            lattice.set_hydrostatic(&mut paddle, eos, g, level)?;
             particles.append(&paddle);
             shapes.push(BodyShape {
                 body: PADDLE,
                 shape: BoundaryShape::HalfSpace {
-                    point: Vector2::new(w.x, bottom),
-                    normal: Vector2::new(1.0, 0.0),
+                    point: from_xyz::<D>(w.x, y0, bottom),
+                    normal: from_xyz::<D>(1.0, 0.0, 0.0),
                 },
             });
             pistons.push(PistonSpec {
@@ -1495,45 +1816,71 @@ impl Scenario {
         for (k, outline) in outlines.iter().enumerate() {
             let id = BodyId(FIRST_BODY + k as u32);
             let (mut body, shape) = match outline {
-                Outline::Rectangle { min, max } => (
-                    lattice.solid_box(v2(*min), v2(*max), ParticleKind::FixedBoundary, rho0, id),
-                    BoundaryShape::Solid {
-                        min: v2(*min),
-                        max: v2(*max),
-                    },
-                ),
+                Outline::Rectangle { min, max } => {
+                    let (min, max) = (min.vector::<D>(), max.vector::<D>());
+                    (
+                        lattice.solid_box(min, max, ParticleKind::FixedBoundary, rho0, id),
+                        BoundaryShape::Solid { min, max },
+                    )
+                }
                 Outline::Polygon(polygon) => (
-                    fixed_at(&lattice, polygon.lattice_points(&lattice, None), rho0, id),
+                    fixed_at(
+                        lattice,
+                        polygon
+                            .lattice_points(lattice, None)
+                            .iter()
+                            .map(from_xz::<D>),
+                        rho0,
+                        id,
+                    ),
                     BoundaryShape::Polygon(polygon.clone()),
                 ),
             };
             shapes.push(BodyShape { body: id, shape });
-            lattice.set_hydrostatic(&mut body, &eos, g, level)?;
+            lattice.set_hydrostatic(&mut body, eos, g, level)?;
             particles.append(&body);
         }
-        if let (Some(b), Some(section)) = (&bed, &self.bed) {
+        Ok(pistons)
+    }
+
+    /// Appends the bed's and the walls' particles, with their shapes (2D only).
+    #[allow(clippy::too_many_arguments)]
+    fn planar_boundaries_placed<const D: usize>(
+        &self,
+        lattice: &sphwave::boundaries::Lattice,
+        eos: &Tait,
+        level: Real,
+        outlines: &[Outline],
+        (bed, walls): &(Option<Bed>, Vec<Polyline>),
+        particles: &mut Particles<D>,
+        shapes: &mut Vec<BodyShape<D>>,
+    ) -> Result<(), CliError> {
+        let (dp, g) = (self.physics.dp, self.physics.gravity);
+        let rho0 = eos.reference_density();
+        if let (Some(b), Some(section)) = (bed, &self.bed) {
             let id = self.bed_body();
             let layers = self.wall_layers(section.layers);
             // Under the side walls too, so that the corners are filled.
             let (x_min, x_max) =
                 self.tank
                     .as_ref()
-                    .map_or((self.domain.min[0], self.domain.max[0]), |t| {
+                    .map_or((self.domain.min.x(), self.domain.max.x()), |t| {
                         let th = self.wall_layers(t.layers) as Real * dp;
                         let open = |f: Face| t.open.contains(&f);
                         (
-                            t.min[0] - if open(Face::Left) { 0.0 } else { th },
-                            t.max[0] + if open(Face::Right) { 0.0 } else { th },
+                            t.min.x() - if open(Face::Left) { 0.0 } else { th },
+                            t.max.x() + if open(Face::Right) { 0.0 } else { th },
                         )
                     });
-            let points = b.lattice_points(&lattice, layers, x_min, x_max);
+            let points = b.lattice_points(lattice, layers, x_min, x_max);
             // Not inside a body, nor where a wall, the paddle or a body already has a
             // particle (under the paddle the bed goes on: nothing leaks below it).
-            let free = |x: &Vector2| {
-                !outlines.iter().any(|o| o.holds(x)) && unclaimed(&particles, x, 0.5 * dp)
+            let free = |x: &Vector<D>| {
+                !outlines.iter().any(|o| o.holds(x.as_slice())) && unclaimed(particles, x, 0.5 * dp)
             };
-            let mut solid = fixed_at(&lattice, points.into_iter().filter(free), rho0, id);
-            lattice.set_hydrostatic(&mut solid, &eos, g, level)?;
+            let points: Vec<Vector<D>> = points.iter().map(from_xz::<D>).filter(free).collect();
+            let mut solid = fixed_at(lattice, points, rho0, id);
+            lattice.set_hydrostatic(&mut solid, eos, g, level)?;
             particles.append(&solid);
             shapes.push(BodyShape {
                 body: id,
@@ -1542,21 +1889,23 @@ impl Scenario {
         }
         for (k, (wall, section)) in walls.iter().zip(&self.wall).enumerate() {
             let id = self.wall_body(k);
-            let points = wall.lattice_points(&lattice, self.wall_layers(section.layers));
+            let points = wall.lattice_points(lattice, self.wall_layers(section.layers));
             // Not where another boundary particle already stands.
-            let free = |x: &Vector2| unclaimed(&particles, x, 0.5 * dp);
-            let mut solid = fixed_at(&lattice, points.into_iter().filter(free), rho0, id);
-            lattice.set_hydrostatic(&mut solid, &eos, g, level)?;
+            let free = |x: &Vector<D>| unclaimed(particles, x, 0.5 * dp);
+            let points: Vec<Vector<D>> = points.iter().map(from_xz::<D>).filter(free).collect();
+            let mut solid = fixed_at(lattice, points, rho0, id);
+            lattice.set_hydrostatic(&mut solid, eos, g, level)?;
             particles.append(&solid);
             shapes.push(BodyShape {
                 body: id,
                 shape: BoundaryShape::Polyline(wall.clone()),
             });
         }
-        // A fluid particle crowding a boundary particle (a lattice point both claim on
-        // an outline, or an off-lattice shape) is removed; ids keep their values (gaps
-        // are allowed, as where bodies cut the fluid blocks).
-        let crowded = crowded_fluid_removed(&mut particles, CROWDING * dp);
+        Ok(())
+    }
+
+    /// The load probes, each on its body or wall.
+    fn load_probes(&self) -> Vec<LoadProbe> {
         let body_id = |name: &str| {
             self.body
                 .iter()
@@ -1569,8 +1918,7 @@ impl Scenario {
                         .map(|k| self.wall_body(k))
                 })
         };
-        let probes = self
-            .load
+        self.load
             .iter()
             .filter_map(|l| {
                 body_id(&l.body).map(|body| LoadProbe {
@@ -1579,80 +1927,64 @@ impl Scenario {
                     area: l.area,
                 })
             })
-            .collect();
-        let (dmin, dmax) = (self.domain.min, self.domain.max);
-        let gauges = self
-            .gauge
+            .collect()
+    }
+
+    /// The gauges; in 3D a gauge without `y` stands in the middle of the tank's width
+    /// (the domain's without a tank).
+    fn gauge_specs<const D: usize>(&self) -> Vec<GaugeSpec> {
+        let (dmin, dmax) = (self.domain.min.as_slice(), self.domain.max.as_slice());
+        let middle = match (&self.tank, D) {
+            (_, 2) => 0.0,
+            (Some(t), _) => 0.5 * (t.min.as_slice()[1] + t.max.as_slice()[1]),
+            (None, _) => 0.5 * (dmin[1] + dmax[1]),
+        };
+        self.gauge
             .iter()
             .map(|g| GaugeSpec {
                 name: g.name.clone(),
                 x: g.x,
-                y: 0.0,
-                z_min: g.z_min.unwrap_or(dmin[1]),
-                z_max: g.z_max.unwrap_or(dmax[1]),
+                y: g.y.unwrap_or(middle),
+                z_min: g.z_min.unwrap_or(dmin[D - 1]),
+                z_max: g.z_max.unwrap_or(dmax[D - 1]),
             })
-            .collect();
-        let pressures = self
-            .pressure
+            .collect()
+    }
+
+    /// The pressure probes.
+    fn pressure_specs<const D: usize>(&self) -> Vec<PressureSpec<D>> {
+        use sphwave_outputs::kernel_samplers::Reconstruction;
+        self.pressure
             .iter()
             .map(|p| PressureSpec {
                 name: p.name.clone(),
-                at: v2(p.at),
+                at: p.at.vector::<D>(),
                 reconstruction: match p.reconstruction {
-                    ReconstructionChoice::Linear => {
-                        sphwave_outputs::kernel_samplers::Reconstruction::Linear
-                    }
-                    ReconstructionChoice::Shepard => {
-                        sphwave_outputs::kernel_samplers::Reconstruction::Shepard
-                    }
+                    ReconstructionChoice::Linear => Reconstruction::Linear,
+                    ReconstructionChoice::Shepard => Reconstruction::Shepard,
                 },
             })
-            .collect();
-        let mut run_ups = Vec::new();
-        for r in &self.run_up {
-            run_ups.push(RunUpSpec {
-                name: r.name.clone(),
-                points: self.run_up_points(r).map_err(|reason| CliError::Invalid {
-                    path: path.to_owned(),
-                    field: String::from("run_up.points"),
-                    value: r.name.clone(),
-                    reason,
-                })?,
-                layer: r.layer.unwrap_or(2.0 * dp),
-                threshold: r.threshold,
-                y: 0.0,
-            });
-        }
-        let o = &self.output;
-        Ok(Case {
-            name: self.name.clone(),
-            particles,
-            parameters,
-            domain: (v2(dmin), v2(dmax)),
-            physics: Physics {
-                kernel: self.physics.kernel,
-                viscosity: self.physics.viscosity,
-                diffusion: self.physics.diffusion,
-                integrator: self.physics.integrator,
-                boundary: self.physics.boundary,
-                boundary_velocity: self.physics.boundary_velocity,
-            },
-            shapes,
-            pistons,
-            gauges,
-            probes,
-            crowded,
-            pressures,
-            run_ups,
-            output: OutputSpec {
-                t_end: o.t_end,
-                sample_interval: o.sample_interval,
-                frame_interval: o.frame_interval,
-                frame_times: o.frame_times.clone(),
-                ranges_from: o
-                    .ranges_from
-                    .unwrap_or(self.wave_maker.as_ref().map_or(0.0, |w| w.start)),
-            },
-        })
+            .collect()
+    }
+
+    /// The run-up probes (2D only).
+    fn run_up_specs(&self, path: &str, dp: Real) -> Result<Vec<RunUpSpec>, CliError> {
+        self.run_up
+            .iter()
+            .map(|r| {
+                Ok(RunUpSpec {
+                    name: r.name.clone(),
+                    points: self.run_up_points(r).map_err(|reason| CliError::Invalid {
+                        path: path.to_owned(),
+                        field: String::from("run_up.points"),
+                        value: r.name.clone(),
+                        reason,
+                    })?,
+                    layer: r.layer.unwrap_or(2.0 * dp),
+                    threshold: r.threshold,
+                    y: 0.0,
+                })
+            })
+            .collect()
     }
 }

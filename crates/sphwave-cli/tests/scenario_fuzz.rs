@@ -21,7 +21,10 @@ fn try_everything(text: &str) {
     let area: f64 = scenario
         .fluid
         .iter()
-        .map(|f| (f.max[0] - f.min[0]) * (f.max[1] - f.min[1]))
+        .map(|f| {
+            let (lo, hi) = (f.min.as_slice(), f.max.as_slice());
+            lo.iter().zip(hi).map(|(a, b)| b - a).product::<f64>()
+        })
         .sum();
     if area / (ph.dp * ph.dp) < 40_000.0 {
         let _ = scenario.build("fuzz.toml", text);
@@ -98,7 +101,9 @@ proptest! {
         }
     }
 
-    /// A vector of any length in any place: only two components are accepted.
+    /// A vector of any length in any place of a 2D file: a length other than 2 or 3 is
+    /// refused as the file is read; 3 components are read, then refused for not being
+    /// the length of domain.min's (or, put in domain.min, of the others').
     #[test]
     fn vectors_of_other_lengths_are_refused(which in 0usize..16, length in 0usize..5) {
         let at: Vec<usize> = CASE_B.match_indices("min = [").chain(CASE_B.match_indices("max = [")).map(|(i, _)| i).collect();
@@ -107,9 +112,14 @@ proptest! {
         let vector = format!("[{}]", vec!["1.0"; length].join(", "));
         let text = format!("{}{}{}", &CASE_B[..start], vector, &CASE_B[end..]);
         let parsed = Scenario::parse(&text, "fuzz.toml");
-        prop_assert_eq!(parsed.is_ok(), length == 2);
-        if let Err(e) = parsed {
-            prop_assert!(e.to_string().contains(&format!("invalid length {length}")), "{}", e);
+        prop_assert_eq!(parsed.is_ok(), length == 2 || length == 3);
+        match parsed {
+            Err(e) => prop_assert!(e.to_string().contains(&format!("a vector of {length} component(s)")), "{}", e),
+            Ok(s) if length == 3 => {
+                let e = s.dimension("fuzz.toml", &text).unwrap_err().to_string();
+                prop_assert!(e.contains("components where domain.min has"), "{}", e);
+            }
+            Ok(s) => prop_assert_eq!(s.dimension("fuzz.toml", &text).unwrap(), 2),
         }
     }
 }

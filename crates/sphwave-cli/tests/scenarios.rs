@@ -206,11 +206,11 @@ fn the_start_is_read_and_sets_the_masses() {
 }
 
 /// Issue 14: case B written with 3-component vectors everywhere was once reported valid
-/// and run as a 2D case with its vectors cut to two. It is refused at one of its
-/// vectors (serde reads the tables in its own order), with that vector's line and the
-/// lengths found and expected.
+/// and run as a 2D case with its vectors cut to two. Since issue 16 such a file is a 3D
+/// scenario ([`Scenario::dimension`]): built as a 2D case it is refused at its first
+/// vector, with the dimension found, and never cut to two.
 #[test]
-fn three_component_vectors_are_refused_with_their_line() {
+fn three_component_vectors_make_a_3d_scenario_never_a_cut_2d_one() {
     let mut text = String::new();
     for line in CASE_B.lines() {
         let l = match (line.find("= ["), line.find(']')) {
@@ -225,14 +225,24 @@ fn three_component_vectors_are_refused_with_their_line() {
         text.push('\n');
     }
     assert!(text.contains("min = [19.65, 0.0, -0.35]"), "{text}");
-    let err = Scenario::parse(&text, "case.toml").unwrap_err();
-    let CliError::Parse { line, message, .. } = &err else {
+    let scenario = Scenario::parse(&text, "case.toml").unwrap();
+    assert_eq!(scenario.dimension("case.toml", &text).unwrap(), 3);
+    let err = scenario.build("case.toml", &text).unwrap_err();
+    let CliError::Invalid { path, field, .. } = &err else {
         panic!("{err}")
     };
-    let named = text.lines().nth(line - 1).unwrap();
-    assert!(named.contains(", 0.0,"), "line {line} is {named:?}: {err}");
+    let line = 1 + text
+        .lines()
+        .position(|l| l.starts_with("min = [19.65"))
+        .unwrap();
+    assert_eq!(
+        (path.as_str(), field.as_str()),
+        (format!("case.toml:{line}").as_str(), "domain.min"),
+        "{err}"
+    );
     assert!(
-        message.contains("invalid length 3, expected 2 components (x, z)"),
+        err.to_string()
+            .contains("a 3D scenario, built as a 2D case"),
         "{err}"
     );
 }

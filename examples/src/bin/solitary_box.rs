@@ -202,8 +202,12 @@ fn main() -> Result<()> {
             REFERENCE_SPEED,
             if args.paper {
                 " -- the paper's case takes hours to days; a many-core machine is advised"
+                    .to_string()
             } else {
-                "; finer: --dp 0.025 (4x the particles, 8x the time), the paper's --paper"
+                format!(
+                    "; finer: --dp {} (4x the particles, 8x the time), the paper's --paper",
+                    args.dp / 2.0
+                )
             }
         );
         let options = RunOptions {

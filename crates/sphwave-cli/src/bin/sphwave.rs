@@ -51,48 +51,35 @@ enum Command {
     },
 }
 
-fn load(path: &Path) -> Result<(Scenario, sphwave_cli::Case)> {
+/// Reads a scenario file and takes its dimension from its vectors.
+fn load(path: &Path) -> Result<(Scenario, String, usize)> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
     let name = path.display().to_string();
     let scenario = Scenario::parse(&text, &name)?;
-    let case = scenario.build(&name, &text)?;
-    Ok((scenario, case))
+    let dimension = scenario.dimension(&name, &text)?;
+    Ok((scenario, text, dimension))
+}
+
+/// The options of `sphwave run`.
+struct RunArgs {
+    out: Option<PathBuf>,
+    force: bool,
+    resume: Option<PathBuf>,
+    checkpoints: CheckpointArgs,
+    max_excluded_fraction: f64,
+    threads: usize,
 }
 
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Check { case } => {
-            let (_, case) = load(&case)?;
-            let r = check(&case)?;
-            println!("{}: valid", case.name);
-            println!(
-                "  particles: {} ({} fluid, {} fixed boundary, {} moving boundary)",
-                r.counts.total(),
-                r.counts.fluid,
-                r.counts.fixed,
-                r.counts.moving
-            );
-            if case.crowded > 0 {
-                println!(
-                    "  {} fluid particle(s) removed for crowding a boundary particle (nearer than dp/2)",
-                    case.crowded
-                );
+            let (scenario, text, dimension) = load(&case)?;
+            let name = case.display().to_string();
+            match dimension {
+                3 => check_case(&scenario.build_in::<3>(&name, &text)?),
+                _ => check_case(&scenario.build_in::<2>(&name, &text)?),
             }
-            println!(
-                "  dp = {} m, h = {:.5} m, c0 = {:.3} m/s",
-                case.parameters.dp, r.h, r.c0
-            );
-            println!("  first dt = {:.3e} s", r.first_dt);
-            println!(
-                "  cost: about {:.3e} steps to t = {} s, {:.3e} particle-steps (about {:.1} min at {:.0e} particle-steps/s)",
-                r.steps,
-                case.output.t_end,
-                r.particle_steps,
-                r.particle_steps / REFERENCE_SPEED / 60.0,
-                REFERENCE_SPEED
-            );
-            println!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
         }
         Command::Run {
             case,
@@ -103,63 +90,122 @@ fn main() -> Result<()> {
             max_excluded_fraction,
             threads,
         } => {
-            let (_, case) = load(&case)?;
-            let out = match (&resume, out) {
-                (Some(dir), _) => dir.clone(),
-                (None, Some(dir)) => dir,
-                (None, None) => PathBuf::from("out").join(&case.name),
-            };
-            if resume.is_none() {
-                prepare_output(&out, force)?;
-            }
-            let interrupt = stop_on_signals()?;
-            let options = RunOptions {
-                checkpoint_steps: checkpoints.checkpoint_steps,
-                checkpoint_seconds: checkpoints.checkpoint_seconds,
+            let (scenario, text, dimension) = load(&case)?;
+            let name = case.display().to_string();
+            let args = RunArgs {
+                out,
+                force,
+                resume,
+                checkpoints,
                 max_excluded_fraction,
-                stop_after_steps: checkpoints.stop_after_steps,
-                resume: resume.is_some(),
-                interrupt: Some(interrupt),
+                threads,
             };
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()?;
-            let mut bar = ProgressBar::new(case.output.t_end, &case.name);
-            let summary = pool.install(|| run(&case, &out, &options, &mut bar, &mut NoHook));
-            bar.finish();
-            let summary = summary.with_context(|| format!("running {}", case.name))?;
-            if !summary.complete {
-                println!(
-                    "{}: stopped after step {} with a checkpoint; go on with --resume {}",
-                    case.name,
-                    summary.steps,
-                    out.display()
-                );
-                return Ok(());
+            match dimension {
+                3 => run_case(&scenario.build_in::<3>(&name, &text)?, args),
+                _ => run_case(&scenario.build_in::<2>(&name, &text)?, args),
             }
-            println!(
-                "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s), {} excluded; outputs in {}",
-                case.name,
-                summary.counts.total(),
-                summary.steps,
-                summary.wall_time,
-                summary.speed,
-                summary.excluded,
-                out.display()
-            );
-            for name in &summary.run_up_names {
-                let highest = summary
-                    .run_up(name)
-                    .unwrap_or_default()
-                    .into_iter()
-                    .reduce(|a, b| if b.1 > a.1 { b } else { a });
-                match highest {
-                    Some((t, z)) => {
-                        println!("  run-up `{name}`: highest z = {z:.4} m at t = {t:.3} s")
-                    }
-                    None => println!("  run-up `{name}`: no water reached it"),
-                }
+        }
+    }
+}
+
+/// `sphwave check`: the case's size, time step, cost and memory.
+fn check_case<const D: usize>(case: &sphwave_cli::Case<D>) -> Result<()> {
+    let r = check(case)?;
+    println!("{}: valid ({D}D)", case.name);
+    println!(
+        "  particles: {} ({} fluid, {} fixed boundary, {} moving boundary)",
+        r.counts.total(),
+        r.counts.fluid,
+        r.counts.fixed,
+        r.counts.moving
+    );
+    if case.crowded > 0 {
+        println!(
+            "  {} fluid particle(s) removed for crowding a boundary particle (nearer than dp/2)",
+            case.crowded
+        );
+    }
+    println!(
+        "  dp = {} m, h = {:.5} m, c0 = {:.3} m/s",
+        case.parameters.dp, r.h, r.c0
+    );
+    println!("  first dt = {:.3e} s", r.first_dt);
+    println!(
+        "  cost: about {:.3e} steps to t = {} s, {:.3e} particle-steps (about {:.1} min at {:.0e} particle-steps/s)",
+        r.steps,
+        case.output.t_end,
+        r.particle_steps,
+        r.particle_steps / REFERENCE_SPEED / 60.0,
+        REFERENCE_SPEED
+    );
+    println!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
+    Ok(())
+}
+
+/// `sphwave run`: runs the case to its end or to a checkpoint.
+fn run_case<const D: usize>(case: &sphwave_cli::Case<D>, args: RunArgs) -> Result<()> {
+    let RunArgs {
+        out,
+        force,
+        resume,
+        checkpoints,
+        max_excluded_fraction,
+        threads,
+    } = args;
+    let out = match (&resume, out) {
+        (Some(dir), _) => dir.clone(),
+        (None, Some(dir)) => dir,
+        (None, None) => PathBuf::from("out").join(&case.name),
+    };
+    if resume.is_none() {
+        prepare_output(&out, force)?;
+    }
+    let interrupt = stop_on_signals()?;
+    let options = RunOptions {
+        checkpoint_steps: checkpoints.checkpoint_steps,
+        checkpoint_seconds: checkpoints.checkpoint_seconds,
+        max_excluded_fraction,
+        stop_after_steps: checkpoints.stop_after_steps,
+        resume: resume.is_some(),
+        interrupt: Some(interrupt),
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?;
+    let mut bar = ProgressBar::new(case.output.t_end, &case.name);
+    let summary = pool.install(|| run(case, &out, &options, &mut bar, &mut NoHook));
+    bar.finish();
+    let summary = summary.with_context(|| format!("running {}", case.name))?;
+    if !summary.complete {
+        println!(
+            "{}: stopped after step {} with a checkpoint; go on with --resume {}",
+            case.name,
+            summary.steps,
+            out.display()
+        );
+        return Ok(());
+    }
+    println!(
+        "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s), {} excluded; outputs in {}",
+        case.name,
+        summary.counts.total(),
+        summary.steps,
+        summary.wall_time,
+        summary.speed,
+        summary.excluded,
+        out.display()
+    );
+    for name in &summary.run_up_names {
+        let highest = summary
+            .run_up(name)
+            .unwrap_or_default()
+            .into_iter()
+            .reduce(|a, b| if b.1 > a.1 { b } else { a });
+        match highest {
+            Some((t, z)) => {
+                println!("  run-up `{name}`: highest z = {z:.4} m at t = {t:.3} s")
             }
+            None => println!("  run-up `{name}`: no water reached it"),
         }
     }
     Ok(())
