@@ -341,11 +341,7 @@ impl BoxCase {
                     z_max: self.domain().1[1],
                 })
                 .collect(),
-            probes: vec![LoadProbe {
-                name: String::from("box"),
-                body: BOX,
-                area,
-            }],
+            probes: vec![LoadProbe::new("box", BOX, area)],
             crowded: 0,
             pressures: Vec::new(),
             run_ups: Vec::new(),

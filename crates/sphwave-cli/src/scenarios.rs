@@ -640,6 +640,10 @@ pub struct Load {
     /// The reference area A of C = F / (rho0 g A): m^2 in 2D, where F is per unit width
     /// (the paper's eq. 20); in 3D a volume (m^3), so that C stays dimensionless.
     pub area: Real,
+    /// The point the moment is taken about (m; `[x, z]` or `[x, y, z]`): adds the
+    /// columns `<name>_My` (2D, N m/m) or `_Mx`, `_My`, `_Mz` (3D, N m); none without.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moment_about: Option<Coordinates>,
 }
 
 /// How a pressure probe interpolates (`sphwave_outputs::kernel_samplers::Reconstruction`).
@@ -975,6 +979,11 @@ impl Scenario {
         }
         for (k, p) in self.pressure.iter().enumerate() {
             vectors.push((format!("pressure[{k}].at"), &p.at));
+        }
+        for (k, l) in self.load.iter().enumerate() {
+            if let Some(v) = &l.moment_about {
+                vectors.push((format!("load[{k}].moment_about"), v));
+            }
         }
         let d = self.domain.min.dimension();
         match vectors.iter().find(|(_, v)| v.dimension() != d) {
@@ -1480,6 +1489,11 @@ impl Scenario {
         for l in &self.load {
             c.label("load.name", &l.name)?;
             c.positive("load.area", l.area)?;
+            if let Some(p) = &l.moment_about {
+                for v in p.as_slice() {
+                    c.finite("load.moment_about", *v)?;
+                }
+            }
             if !self.body.iter().any(|b| b.name == l.body)
                 && !self.wall.iter().any(|w| w.name == l.body)
             {
@@ -1922,9 +1936,12 @@ impl Scenario {
             .iter()
             .filter_map(|l| {
                 body_id(&l.body).map(|body| LoadProbe {
-                    name: l.name.clone(),
-                    body,
-                    area: l.area,
+                    moment_about: l.moment_about.as_ref().map(|c| {
+                        let v = c.as_slice();
+                        let y = if v.len() == 3 { v[1] } else { 0.0 };
+                        [v[0], y, c.vertical()]
+                    }),
+                    ..LoadProbe::new(l.name.clone(), body, l.area)
                 })
             })
             .collect()

@@ -16,6 +16,10 @@ const DEPTH: Real = 0.1;
 const LENGTH: Real = 0.3;
 const WIDTH: Real = 0.2;
 const WALLS: BodyId = BodyId(1);
+/// The moment point's offset from the tank's centre along x (m).
+const A: Real = 0.05;
+/// Its offset along y (m).
+const B: Real = 0.03;
 
 /// A 0.3 m x 0.2 m tank, 0.1 m of still water at dp = 0.02 m (d/dp = 5), coefh 1.2,
 /// walls one kernel support thick, to t = 0.3 s.
@@ -75,11 +79,14 @@ fn tank() -> Case<3> {
             z_min: 0.0,
             z_max: 0.25,
         }],
-        probes: vec![LoadProbe {
-            name: String::from("walls"),
-            body: WALLS,
-            area: LENGTH * WIDTH,
-        }],
+        probes: vec![
+            LoadProbe::new("walls", WALLS, LENGTH * WIDTH),
+            // The moment about a point of the floor off the tank's centre by (A, B).
+            LoadProbe {
+                moment_about: Some([0.5 * LENGTH - A, 0.5 * WIDTH - B, 0.0]),
+                ..LoadProbe::new("off", WALLS, LENGTH * WIDTH)
+            },
+        ],
         crowded: 0,
         pressures: Vec::new(),
         run_ups: Vec::new(),
@@ -131,7 +138,7 @@ fn still_water_in_a_3d_tank_through_the_runner() {
 
     // The walls carry the water's weight: F_z = -M g within 1 % (0.08 % measured on
     // 2026-12-18), with no net horizontal load.
-    assert_eq!(summary.load_names.len(), 6, "{:?}", summary.load_names);
+    assert_eq!(summary.load_names.len(), 15, "{:?}", summary.load_names);
     let case = tank();
     let fluid_mass: Real = (0..case.particles.len())
         .filter(|&i| case.particles.kind[i] == sphwave::core::ParticleKind::Fluid)
@@ -147,6 +154,24 @@ fn still_water_in_a_3d_tank_through_the_runner() {
         let f = mean_from(&summary.load(axis).unwrap(), 0.1);
         assert!(f.abs() < 0.01 * weight, "{axis} {f} N, weight {weight} N");
     }
+    // The weight acts through the tank's centre, and the pressures on opposite walls
+    // cancel in moment too: about a floor point off the centre by (A, B, 0),
+    // M = r x F with r = (A, B, 0) and F = (0, 0, F_z), so M = (B F_z, -A F_z, 0)
+    // (measured on 2026-12-18: (-1.7759, 2.9598, 0) N m for (-1.7759, 2.9598, 0)).
+    let moment = |axis: &str| mean_from(&summary.load(axis).unwrap(), 0.1);
+    let (mx, my, mz) = (moment("off_Mx"), moment("off_My"), moment("off_Mz"));
+    eprintln!("M about the off-centre point: ({mx:.4}, {my:.4}, {mz:.2e}) N m; F_z {fz:.3} N");
+    assert!(
+        (mx / (B * fz) - 1.0).abs() < 0.01,
+        "M_x {mx}, B F_z {}",
+        B * fz
+    );
+    assert!(
+        (my / (-A * fz) - 1.0).abs() < 0.01,
+        "M_y {my}, -A F_z {}",
+        -A * fz
+    );
+    assert!(mz.abs() < 0.01 * A * fz.abs(), "M_z {mz}");
 
     // The frames are 3D: the points span the tank's width in y.
     let frame = summary.frames.last().unwrap().1.clone();

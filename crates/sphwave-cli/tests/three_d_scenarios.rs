@@ -277,6 +277,7 @@ fn the_3d_box_example_builds() {
     assert_eq!(solid, 100 * 20 * 12);
     assert_eq!(case.probes.len(), 1);
     assert_eq!(case.probes[0].body, box_id);
+    assert_eq!(case.probes[0].moment_about, Some([2.5, 0.2, 0.12]));
     let beside = case
         .gauges
         .iter()

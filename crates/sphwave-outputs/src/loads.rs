@@ -4,7 +4,7 @@
 use crate::series::{SampledSeries, SeriesRow};
 use crate::{Error, Result};
 use sphwave::observers::{Observer, StepReport};
-use sphwave_core::{BodyId, Particles, Real, Vector};
+use sphwave_core::{BodyId, Particles, Real, Vector, Vector3};
 use sphwave_integrators::State;
 use std::path::Path;
 
@@ -30,7 +30,48 @@ pub fn body_force<const D: usize>(
     f
 }
 
-/// A load probe: a body and the reference area of its coefficients.
+/// The moment of the fluid's force on `body` about the point `about` (N m, or N m/m in
+/// 2D): M = sum_i (x_i - about) x m_i a_i over the body's boundary particles, the
+/// particle forces of [`body_force`], summed in particle order. Always three
+/// components, (x, y, z); in 2D, where positions and forces lie in the x-z plane, only
+/// M_y = (z_i - z_p) F_x,i - (x_i - x_p) F_z,i is non-zero (the moment about the axis
+/// normal to the plane, positive from z towards x).
+///
+/// ```
+/// use sphwave_core::{BodyId, ParticleKind, Particles, Vector2};
+/// use sphwave_outputs::loads::body_moment;
+///
+/// // One particle of 2 kg at (1, 0) pushed up at 3 m/s^2: M_y = -(1 m) (6 N) about 0.
+/// let mut p = Particles::<2>::new();
+/// p.push(Vector2::new(1.0, 0.0), Vector2::zeros(), 1000.0, 2.0, ParticleKind::FixedBoundary, BodyId(1));
+/// let m = body_moment(&p, &[Vector2::new(0.0, 3.0)], BodyId(1), &Vector2::zeros());
+/// assert_eq!((m.x, m.y, m.z), (0.0, -6.0, 0.0));
+/// ```
+pub fn body_moment<const D: usize>(
+    particles: &Particles<D>,
+    acceleration: &[Vector<D>],
+    body: BodyId,
+    about: &Vector<D>,
+) -> Vector3 {
+    let spatial = |v: Vector<D>| {
+        if D == 2 {
+            Vector3::new(v[0], 0.0, v[1])
+        } else {
+            Vector3::from_fn(|a, _| v[a])
+        }
+    };
+    let mut m = Vector3::zeros();
+    for i in 0..particles.len().min(acceleration.len()) {
+        if particles.body[i] == body && particles.kind[i].is_boundary() {
+            let r = spatial(particles.position[i] - about);
+            m += r.cross(&spatial(acceleration[i] * particles.mass[i]));
+        }
+    }
+    m
+}
+
+/// A load probe: a body, the reference area of its coefficients and, optionally, the
+/// point its moment is taken about.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LoadProbe {
     /// The probe's name (the prefix of its CSV columns).
@@ -38,8 +79,30 @@ pub struct LoadProbe {
     /// The body whose load is measured.
     pub body: BodyId,
     /// The reference area A of the coefficients (m^2; in 2D, m^2 per metre of width
-    /// times a metre: the paper's case B takes A = 0.6 m x 5 m = 3 m^2).
+    /// times a metre: the paper's case B takes A = 0.6 m x 5 m = 3 m^2; in 3D a volume,
+    /// m^3, so that C stays dimensionless).
     pub area: Real,
+    /// The point (x, y, z) the moment is taken about ([`body_moment`]; y unused in 2D),
+    /// or `None` for no moment columns.
+    pub moment_about: Option<[Real; 3]>,
+}
+
+impl LoadProbe {
+    /// A probe of `body`'s force, without a moment.
+    pub fn new(name: impl Into<String>, body: BodyId, area: Real) -> Self {
+        Self {
+            name: name.into(),
+            body,
+            area,
+            moment_about: None,
+        }
+    }
+
+    /// The moment point as a vector of `D` components ((x, z) in 2D).
+    fn moment_point<const D: usize>(&self) -> Option<Vector<D>> {
+        self.moment_about
+            .map(|[x, y, z]| Vector::<D>::from_fn(|a, _| [x, if D == 2 { z } else { y }, z][a]))
+    }
 }
 
 /// Load coefficients C = F / (rho0 g A) (Lin et al. 2022, eq. 20), one per axis.
@@ -54,7 +117,8 @@ pub fn load_coefficients<const D: usize>(
 
 /// An observer that samples the loads on bodies at a fixed interval of simulated time
 /// and streams them to CSV: per probe the force components (`<name>_Fx`, `<name>_Fz`;
-/// `_Fy` too in 3D) and the coefficients (`<name>_Cx`, ...).
+/// `_Fy` too in 3D), the coefficients (`<name>_Cx`, ...) and, for a probe with a
+/// moment point, the moment (`<name>_My` in 2D; `_Mx`, `_My`, `_Mz` in 3D).
 #[derive(Debug)]
 pub struct LoadRecorder {
     probes: Vec<LoadProbe>,
@@ -128,6 +192,12 @@ impl LoadRecorder {
                     columns.push(format!("{}_{q}{a}", p.name));
                 }
             }
+            if p.moment_about.is_some() {
+                let axes: &[&str] = if dim == 2 { &["y"] } else { &["x", "y", "z"] };
+                for a in axes {
+                    columns.push(format!("{}_M{a}", p.name));
+                }
+            }
         }
         let names: Vec<&str> = columns.iter().map(String::as_str).collect();
         Ok(Self {
@@ -149,6 +219,14 @@ impl LoadRecorder {
             let c = load_coefficients(&f, self.rho0, self.gravity, p.area);
             values.extend(f.iter().map(|&v| Some(v)));
             values.extend(c.iter().map(|&v| Some(v)));
+            if let Some(about) = p.moment_point::<D>() {
+                let m = body_moment(&state.particles, &state.acceleration, p.body, &about);
+                if D == 2 {
+                    values.push(Some(m.y));
+                } else {
+                    values.extend(m.iter().map(|&v| Some(v)));
+                }
+            }
         }
         self.series.record(time, values)
     }

@@ -45,15 +45,21 @@ fn a_box_in_still_water_feels_its_buoyancy() {
         .build()
         .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let probe = LoadProbe {
-        name: "box".into(),
-        body: BOX,
-        area: 0.3 * 0.1,
+    let probe = LoadProbe::new("box", BOX, 0.3 * 0.1);
+    // The moment about the box's lower left corner and about its centre line's point
+    // at the waterline.
+    let corner = LoadProbe {
+        moment_about: Some([0.35, 0.0, 0.2]),
+        ..LoadProbe::new("corner", BOX, 0.3 * 0.1)
+    };
+    let centre = LoadProbe {
+        moment_about: Some([0.5, 0.0, 0.3]),
+        ..LoadProbe::new("centre", BOX, 0.3 * 0.1)
     };
     let mut loads = LoadRecorder::create(
         dir.path().join("loads.csv"),
         2,
-        vec![probe],
+        vec![probe, corner, centre],
         1000.0,
         9.81,
         0.01,
@@ -72,10 +78,45 @@ fn a_box_in_still_water_feels_its_buoyancy() {
     assert!(fx.abs() < 0.01 * buoyancy, "F_x = {fx} N/m");
     // The coefficient with the submerged area as reference is 1.
     assert!((cz - 1.0).abs() < 0.04, "C_z = {cz}");
+    // The buoyancy acts through the centre of buoyancy, under the box's centre x = 0.5;
+    // the pressures on its two sides cancel in force and in moment. So about its lower
+    // left corner M_y = -(0.15 m) F_z (M_y = (z - z_p) F_x - (x - x_p) F_z), and about a
+    // point on the centre line it vanishes: a lever arm or a cross product the wrong
+    // way round fails by the whole of it (measured on 2026-12-18: -44.185 N m/m against
+    // -0.15 F_z = -44.185, and -1.5e-10 about the centre).
+    let (m_corner, m_centre) = (mean(8), mean(13));
+    eprintln!("M_y about the corner {m_corner:.4} N m/m, about the centre {m_centre:.2e}");
+    assert!(
+        (m_corner / (-0.15 * fz) - 1.0).abs() < 0.01,
+        "M_y = {m_corner} N m/m against -0.15 F_z = {}",
+        -0.15 * fz
+    );
+    assert!(
+        m_centre.abs() < 0.01 * 0.15 * fz,
+        "M_y about the centre {m_centre}"
+    );
     // The recorder streamed what body_force gives.
     let f = body_force(&sim.state().particles, &sim.state().acceleration, BOX);
     let (names, rows) = sphwave_outputs::series::read_csv_series(loads.path().unwrap()).unwrap();
-    assert_eq!(names, ["box_Fx", "box_Fz", "box_Cx", "box_Cz"]);
+    assert_eq!(
+        names,
+        [
+            "box_Fx",
+            "box_Fz",
+            "box_Cx",
+            "box_Cz",
+            "corner_Fx",
+            "corner_Fz",
+            "corner_Cx",
+            "corner_Cz",
+            "corner_My",
+            "centre_Fx",
+            "centre_Fz",
+            "centre_Cx",
+            "centre_Cz",
+            "centre_My"
+        ]
+    );
     assert_eq!(rows.len(), loads.samples().len());
     assert!(f[1] > 0.5 * buoyancy);
 }
