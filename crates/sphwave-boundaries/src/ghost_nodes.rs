@@ -12,9 +12,10 @@
 //! of a tank ([`BoundaryShape::Container`]), a solid rectangle or cuboid
 //! ([`BoundaryShape::Solid`]), a plane with the fluid on one side
 //! ([`BoundaryShape::HalfSpace`], a paddle's face), or a solid of any outline in the
-//! x-z plane ([`BoundaryShape::Polygon`]).
+//! x-z plane ([`BoundaryShape::Polygon`]), a circular cylinder
+//! ([`BoundaryShape::Cylinder`]), a closed triangle mesh ([`BoundaryShape::Mesh`]).
 
-use crate::{Bed, Polygon, Polyline};
+use crate::{Bed, Cylinder, Polygon, Polyline, TriangleMesh};
 use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector, Vector2};
 
 /// The geometry a body's boundary particles were placed from, which fixes their ghost
@@ -56,6 +57,14 @@ pub enum BoundaryShape<const D: usize> {
     /// A wall along an open polyline ([`Polyline`]): a particle on its dry side is
     /// mirrored across it ([`Polyline::ghost_offset`]). 2D only.
     Polyline(Polyline),
+    /// A solid circular cylinder, the fluid outside (a pile, a pipe; in 2D a circle):
+    /// a particle is mirrored across the nearest part of its surface
+    /// ([`Cylinder::ghost_offset`]).
+    Cylinder(Cylinder<D>),
+    /// A solid inside a closed triangle mesh, the fluid outside (an STL body): a
+    /// particle is mirrored through the nearest point of the surface
+    /// ([`TriangleMesh::ghost_offset`]). 3D only.
+    Mesh(TriangleMesh),
 }
 
 /// `x` in the x-z plane (its first two components).
@@ -135,6 +144,14 @@ impl<const D: usize> BoundaryShape<D> {
                 let offset = wall.ghost_offset(&planar(x)?)?;
                 Some(Vector::<D>::from_fn(|a, _| offset[a]))
             }
+            Self::Cylinder(cylinder) => cylinder.ghost_offset(x),
+            Self::Mesh(mesh) => {
+                if D != 3 {
+                    return None;
+                }
+                let offset = mesh.ghost_offset(&sphwave_core::Vector3::from_fn(|a, _| x[a]))?;
+                Some(Vector::<D>::from_fn(|a, _| offset[a]))
+            }
         }
     }
 
@@ -163,6 +180,13 @@ impl<const D: usize> BoundaryShape<D> {
                 }
                 if normal.norm() == 0.0 {
                     return Err(bad("a half space's normal must not be zero"));
+                }
+            }
+            // A cylinder is validated when it is made, for its dimension.
+            Self::Cylinder(_) => {}
+            Self::Mesh(_) => {
+                if D != 3 {
+                    return Err(bad("a triangle mesh is a 3D shape"));
                 }
             }
             // A polygon, a bed or a polyline is validated when it is made; it must be in

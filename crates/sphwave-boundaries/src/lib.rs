@@ -36,20 +36,24 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 mod beds;
+mod cylinders;
 mod ghost_interpolations;
 mod ghost_nodes;
 mod lattices;
+mod meshes;
 mod motions;
 mod polygons;
 mod polylines;
 mod segments;
 
 pub use beds::Bed;
+pub use cylinders::{Axis, Cylinder};
 pub use ghost_interpolations::{
     CORRECTION_DETERMINANT_THRESHOLD, GhostEstimate, GhostInterpolation,
 };
 pub use ghost_nodes::{BodyShape, BoundaryShape, GhostNodes};
 pub use lattices::{Lattice, TankFaces};
+pub use meshes::TriangleMesh;
 pub use motions::{ConstantVelocity, Motion, Stationary};
 pub use polygons::Polygon;
 pub use polylines::{Polyline, Side};

@@ -178,6 +178,23 @@ pub struct CheckReport {
 /// slower with the baseline build; the estimate takes 4.5 x 10^6.
 pub const REFERENCE_SPEED: Real = 4.5e6;
 
+/// The 2-thread speed of a 3D case, used for its time estimates (particle-steps per
+/// second): `examples/still_tank_3d.toml` (coefh 1.2, about 300 neighbours in a
+/// support, 63 % of the particles in walls) ran at 2.7 x 10^5 on the 2-core development
+/// machine (2026-12-18); the 3D dam break with fewer neighbours at 1.2 x 10^6
+/// (docs/performance.md).
+pub const REFERENCE_SPEED_3D: Real = 3.0e5;
+
+/// The reference speed of a `D`-dimensional case ([`REFERENCE_SPEED`],
+/// [`REFERENCE_SPEED_3D`]).
+pub fn reference_speed<const D: usize>() -> Real {
+    if D == 3 {
+        REFERENCE_SPEED_3D
+    } else {
+        REFERENCE_SPEED
+    }
+}
+
 struct CheckJob<'a, const D: usize>(&'a Case<D>);
 
 impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {

@@ -16,7 +16,9 @@ use crate::cases::{
 };
 use crate::errors::CliError;
 use serde::{Deserialize, Serialize};
-use sphwave::boundaries::{Bed, BodyShape, BoundaryShape, Polygon, Polyline, Side, TankFaces};
+use sphwave::boundaries::{
+    Axis, Bed, BodyShape, BoundaryShape, Cylinder, Polygon, Polyline, Side, TankFaces, TriangleMesh,
+};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, Vector2, from_xyz};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
@@ -29,6 +31,10 @@ pub const FLUID: BodyId = BodyId(0);
 pub const WALLS: BodyId = BodyId(1);
 /// The wave maker's body id.
 pub const PADDLE: BodyId = BodyId(2);
+/// The name by which a load probe takes the tank's walls (no body or wall may have it).
+pub const RESERVED_TANK: &str = "tank";
+/// The name by which a load probe takes the paddle (no body or wall may have it).
+pub const RESERVED_WAVE_MAKER: &str = "wave_maker";
 /// The first fixed body's id; body k (from 0, in file order) is `BodyId(3 + k)`.
 pub const FIRST_BODY: u32 = 3;
 
@@ -449,8 +455,10 @@ impl BedSection {
 }
 
 /// `[[body]]`: a fixed body of boundary particles filling the rectangle (in 3D the box)
-/// `min .. max`, or the polygon through `points` (2D only).
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+/// `min .. max`, the polygon through `points` (2D only), or the circular cylinder of
+/// `radius` from `base` along `axis` (`sphwave::boundaries::Cylinder`; in 2D the circle
+/// of `radius` about `base`).
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Body {
     /// Its name (for load probes).
@@ -469,12 +477,105 @@ pub struct Body {
         skip_serializing_if = "Option::is_none"
     )]
     pub points: Option<Vec<[Real; 2]>>,
+    /// A cylinder's radius (m), with `base`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<Real>,
+    /// A cylinder's base (m): the centre of its lower end cap along the axis; in 2D the
+    /// circle's centre.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<Coordinates>,
+    /// A cylinder's axis: `"z"` (vertical, a pile), `"x"` or `"y"` (horizontal); in 2D
+    /// only `"y"`, across the x-z plane (the default there).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axis: Option<AxisName>,
+    /// A cylinder's length along its axis (m; 3D only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length: Option<Real>,
+    /// A closed triangle mesh's STL file (binary or ASCII; 3D only), its path relative
+    /// to the scenario file's folder (`sphwave::boundaries::TriangleMesh`): refused
+    /// unless watertight.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stl: Option<String>,
+    /// The factor from the STL file's units to metres (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<Real>,
+    /// Where the STL file's origin is placed (m; default the origin).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub offset: Option<Coordinates>,
+}
+
+/// The direction of a cylinder's axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AxisName {
+    /// Along the flume.
+    X,
+    /// Across the flume.
+    Y,
+    /// Vertical.
+    Z,
+}
+
+impl From<AxisName> for Axis {
+    fn from(a: AxisName) -> Self {
+        match a {
+            AxisName::X => Axis::X,
+            AxisName::Y => Axis::Y,
+            AxisName::Z => Axis::Z,
+        }
+    }
 }
 
 impl Body {
-    /// The body's outline: its rectangle or its polygon, with the field at fault and
-    /// why if it has neither, both, or an invalid one.
-    pub fn outline(&self) -> Result<Outline, (&'static str, String)> {
+    /// The body's outline: its rectangle, its polygon, its cylinder or its mesh (an STL
+    /// file's path taken from `dir`, the scenario file's folder), with the field at fault
+    /// and why if it has none, more than one, or an invalid one.
+    pub fn outline(&self, dir: &std::path::Path) -> Result<Outline, (&'static str, String)> {
+        let cylinder = self.radius.is_some() || self.base.is_some();
+        let rectangle = self.min.is_some() || self.max.is_some();
+        let given = [
+            rectangle,
+            self.points.is_some(),
+            cylinder,
+            self.stl.is_some(),
+        ];
+        if given.iter().filter(|&&g| g).count() > 1 {
+            let field = if self.stl.is_some() {
+                "stl"
+            } else if cylinder {
+                "radius"
+            } else {
+                "points"
+            };
+            return Err((
+                field,
+                String::from(
+                    "give one shape: `min` and `max` (a box), `points` (a polygon), `radius` and `base` (a cylinder), or `stl` (a mesh)",
+                ),
+            ));
+        }
+        if !cylinder && (self.axis.is_some() || self.length.is_some()) {
+            let field = if self.axis.is_some() {
+                "axis"
+            } else {
+                "length"
+            };
+            return Err((
+                field,
+                String::from("only a cylinder (`radius` and `base`) has this"),
+            ));
+        }
+        if self.stl.is_none() && (self.scale.is_some() || self.offset.is_some()) {
+            let field = if self.scale.is_some() {
+                "scale"
+            } else {
+                "offset"
+            };
+            return Err((field, String::from("only a mesh (`stl`) has this")));
+        }
+        if let Some(file) = &self.stl {
+            return self.mesh(&dir.join(file));
+        }
         match (&self.min, &self.max, &self.points) {
             (Some(min), Some(max), None) => Ok(Outline::Rectangle {
                 min: min.clone(),
@@ -486,15 +587,98 @@ impl Body {
                     .map(Outline::Polygon)
                     .map_err(|e| ("points", e.to_string()))
             }
-            (_, _, Some(_)) => Err((
-                "points",
-                String::from("give `points` or `min` and `max`, not both"),
-            )),
+            _ if cylinder => self.cylinder(),
             _ => Err((
-                "min",
-                String::from("a body needs `min` and `max` (a rectangle) or `points` (a polygon)"),
+                if self.min.is_some() { "max" } else { "min" },
+                String::from(
+                    "a body needs `min` and `max` (a box), `points` (a polygon), `radius` and `base` (a cylinder), or `stl` (a mesh)",
+                ),
             )),
         }
+    }
+
+    /// A mesh's outline, read from the STL file at `path`, scaled and placed.
+    fn mesh(&self, path: &std::path::Path) -> Result<Outline, (&'static str, String)> {
+        let scale = self.scale.unwrap_or(1.0);
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err((
+                "scale",
+                format!("must be a finite number above 0, not {scale}"),
+            ));
+        }
+        let offset = self
+            .offset
+            .as_ref()
+            .map_or_else(sphwave::core::Vector3::zeros, |o| o.vector::<3>());
+        if offset.iter().any(|c| !c.is_finite()) {
+            return Err(("offset", String::from("must be finite")));
+        }
+        let file =
+            std::fs::File::open(path).map_err(|e| ("stl", format!("{}: {e}", path.display())))?;
+        TriangleMesh::read_stl(&mut std::io::BufReader::new(file), scale, offset)
+            .map(Outline::Mesh)
+            .map_err(|e| ("stl", format!("{}: {e}", path.display())))
+    }
+
+    /// A cylinder's outline, checked for the dimension of its base.
+    fn cylinder(&self) -> Result<Outline, (&'static str, String)> {
+        let (Some(radius), Some(base)) = (self.radius, &self.base) else {
+            let field = if self.radius.is_some() {
+                "base"
+            } else {
+                "radius"
+            };
+            return Err((
+                field,
+                String::from("a cylinder needs both `radius` and `base`"),
+            ));
+        };
+        let d = base.dimension();
+        let axis = match (self.axis, d) {
+            (Some(a), _) => a,
+            (None, 2) => AxisName::Y,
+            (None, _) => {
+                return Err((
+                    "axis",
+                    String::from("a 3D cylinder needs its `axis`: \"x\", \"y\" or \"z\""),
+                ));
+            }
+        };
+        let length = match (self.length, d) {
+            (Some(_), 2) => {
+                return Err((
+                    "length",
+                    String::from(
+                        "a 2D cylinder is a circle across the x-z plane: it has no length",
+                    ),
+                ));
+            }
+            (Some(l), _) => l,
+            (None, 2) => Real::INFINITY,
+            (None, _) => return Err(("length", String::from("a 3D cylinder needs its `length`"))),
+        };
+        let outline = Outline::Cylinder {
+            axis: axis.into(),
+            base: base.clone(),
+            radius,
+            length,
+        };
+        // Checked now, for the base's dimension (a mismatch with the domain's is refused
+        // by `Scenario::dimension`).
+        let checked = match d {
+            2 => outline.cylinder::<2>().map(|_| ()),
+            _ => outline.cylinder::<3>().map(|_| ()),
+        };
+        let field = if d == 2 && axis != AxisName::Y {
+            "axis"
+        } else if !(radius.is_finite() && radius > 0.0) {
+            "radius"
+        } else if d == 3 && !(length.is_finite() && length > 0.0) {
+            "length"
+        } else {
+            "base"
+        };
+        checked.map(|_| outline).map_err(|e| (field, e.to_string()))
     }
 }
 
@@ -538,6 +722,19 @@ pub enum Outline {
     },
     /// A simple polygon of the x-z plane (2D only).
     Polygon(Polygon),
+    /// A closed triangle mesh (3D only).
+    Mesh(TriangleMesh),
+    /// A circular cylinder (`sphwave::boundaries::Cylinder`; in 2D a circle).
+    Cylinder {
+        /// Its axis.
+        axis: Axis,
+        /// The centre of its lower end cap (in 2D the circle's centre).
+        base: Coordinates,
+        /// Its radius (m).
+        radius: Real,
+        /// Its length along the axis (m; infinite in 2D).
+        length: Real,
+    },
 }
 
 impl Outline {
@@ -549,6 +746,24 @@ impl Outline {
                 let (lo, hi) = p.bounds();
                 (vec![lo.x, lo.y], vec![hi.x, hi.y])
             }
+            Self::Cylinder { base, .. } => match base.dimension() {
+                2 => self.cylinder_bounds::<2>(),
+                _ => self.cylinder_bounds::<3>(),
+            },
+            Self::Mesh(mesh) => {
+                let (lo, hi) = mesh.bounds();
+                (lo.as_slice().to_vec(), hi.as_slice().to_vec())
+            }
+        }
+    }
+
+    fn cylinder_bounds<const D: usize>(&self) -> (Vec<Real>, Vec<Real>) {
+        match self.cylinder::<D>() {
+            Ok(c) => {
+                let (lo, hi) = c.bounds();
+                (lo.as_slice().to_vec(), hi.as_slice().to_vec())
+            }
+            Err(_) => (vec![Real::NAN; D], vec![Real::NAN; D]),
         }
     }
 
@@ -557,6 +772,38 @@ impl Outline {
         match self {
             Self::Rectangle { min, max } => extent(min.as_slice(), max.as_slice()),
             Self::Polygon(p) => p.area(),
+            Self::Cylinder {
+                base,
+                radius,
+                length,
+                ..
+            } => {
+                let area = std::f64::consts::PI as Real * radius * radius;
+                if base.dimension() == 2 {
+                    area
+                } else {
+                    area * length
+                }
+            }
+            Self::Mesh(mesh) => mesh.volume(),
+        }
+    }
+
+    /// The cylinder in `D` dimensions.
+    ///
+    /// # Errors
+    /// Not a cylinder, or one that `Cylinder::new` refuses.
+    pub fn cylinder<const D: usize>(&self) -> sphwave::core::Result<Cylinder<D>> {
+        match self {
+            Self::Cylinder {
+                axis,
+                base,
+                radius,
+                length,
+            } => Cylinder::new(*axis, base.vector::<D>(), *radius, *length),
+            _ => Err(sphwave::core::Error::InvalidGeometry {
+                reason: String::from("this body is not a cylinder"),
+            }),
         }
     }
 
@@ -566,8 +813,25 @@ impl Outline {
         match self {
             Self::Rectangle { min, max } => inside(x, min.as_slice(), max.as_slice()),
             Self::Polygon(p) => p.contains(&Vector2::new(x[0], x[x.len() - 1])),
+            Self::Cylinder { .. } => match x.len() {
+                2 => self
+                    .cylinder::<2>()
+                    .is_ok_and(|c| c.contains(&Vector2::new(x[0], x[1]))),
+                _ => self
+                    .cylinder::<3>()
+                    .is_ok_and(|c| c.contains(&Vector::<3>::from_column_slice(x))),
+            },
+            Self::Mesh(mesh) => x.len() == 3 && mesh.contains(&Vector::<3>::from_column_slice(x)),
         }
     }
+}
+
+/// The folder of the scenario file at `path` (STL files are found from it).
+fn folder_of(path: &str) -> std::path::PathBuf {
+    std::path::Path::new(path).parent().map_or_else(
+        || std::path::PathBuf::from("."),
+        std::path::Path::to_path_buf,
+    )
 }
 
 /// The product of a box's side lengths: its area in 2D, its volume in 3D.
@@ -635,7 +899,8 @@ pub struct Gauge {
 pub struct Load {
     /// Its name (the prefix of its CSV columns).
     pub name: String,
-    /// The body's name.
+    /// The body's name: a `[[body]]`'s or a `[[wall]]`'s, or `"tank"` (the tank's walls)
+    /// or `"wave_maker"` (the paddle), the two names no body or wall may take.
     pub body: String,
     /// The reference area A of C = F / (rho0 g A): m^2 in 2D, where F is per unit width
     /// (the paper's eq. 20); in 3D a volume (m^3), so that C stays dimensionless.
@@ -971,7 +1236,12 @@ impl Scenario {
             vectors.push(("tank.max".into(), &t.max));
         }
         for (k, b) in self.body.iter().enumerate() {
-            for (name, v) in [("min", &b.min), ("max", &b.max)] {
+            for (name, v) in [
+                ("min", &b.min),
+                ("max", &b.max),
+                ("base", &b.base),
+                ("offset", &b.offset),
+            ] {
                 if let Some(v) = v {
                     vectors.push((format!("body[{k}].{name}"), v));
                 }
@@ -1065,12 +1335,13 @@ impl Scenario {
         self.body
             .iter()
             .map(|b| {
-                b.outline().map_err(|(field, reason)| CliError::Invalid {
-                    path: path.to_owned(),
-                    field: format!("body.{field}"),
-                    value: b.name.clone(),
-                    reason,
-                })
+                b.outline(&folder_of(path))
+                    .map_err(|(field, reason)| CliError::Invalid {
+                        path: path.to_owned(),
+                        field: format!("body.{field}"),
+                        value: b.name.clone(),
+                        reason,
+                    })
             })
             .collect()
     }
@@ -1219,6 +1490,9 @@ impl Scenario {
             if let Some(g) = self.gauge.iter().find(|g| g.y.is_some()) {
                 return Err(c.fail("gauge.y", &g.name, only_3d));
             }
+            if let Some(b) = self.body.iter().find(|b| b.stl.is_some()) {
+                return Err(c.fail("body.stl", &b.name, only_3d));
+            }
         }
         Ok(())
     }
@@ -1322,7 +1596,7 @@ impl Scenario {
         let mut outlines = Vec::with_capacity(self.body.len());
         for (k, b) in self.body.iter().enumerate() {
             let outline = b
-                .outline()
+                .outline(&folder_of(path))
                 .map_err(|(field, reason)| c.fail(&format!("body.{field}"), &b.name, &reason))?;
             if let Outline::Rectangle { min, max } = &outline {
                 c.rectangle(&format!("body[{k}]"), min, max)?;
@@ -1351,12 +1625,20 @@ impl Scenario {
             if !names.insert(b.name.as_str()) {
                 return Err(c.fail("body.name", &b.name, "two bodies share this name"));
             }
+            if [RESERVED_TANK, RESERVED_WAVE_MAKER].contains(&b.name.as_str()) {
+                return Err(c.fail(
+                    "body.name",
+                    &b.name,
+                    "a reserved name (a load probe's name for the tank or the paddle)",
+                ));
+            }
             let (lo, hi) = outline.bounds();
             if !(0..d).all(|a| lo[a] >= dmin[a] && hi[a] <= dmax[a]) {
-                let field = if b.points.is_some() {
-                    "body.points"
-                } else {
-                    "body.max"
+                let field = match outline {
+                    Outline::Polygon(_) => "body.points",
+                    Outline::Mesh(_) => "body.stl",
+                    Outline::Cylinder { .. } => "body.base",
+                    Outline::Rectangle { .. } => "body.max",
                 };
                 return Err(c.fail(
                     field,
@@ -1371,6 +1653,13 @@ impl Scenario {
         for (w, line) in self.wall.iter().zip(&walls) {
             if !names.insert(w.name.as_str()) {
                 return Err(c.fail("wall.name", &w.name, "a body or another wall has this name"));
+            }
+            if [RESERVED_TANK, RESERVED_WAVE_MAKER].contains(&w.name.as_str()) {
+                return Err(c.fail(
+                    "wall.name",
+                    &w.name,
+                    "a reserved name (a load probe's name for the tank or the paddle)",
+                ));
             }
             if let Some(l) = w.layers
                 && (l == 0 || l > 10)
@@ -1494,14 +1783,15 @@ impl Scenario {
                     c.finite("load.moment_about", *v)?;
                 }
             }
-            if !self.body.iter().any(|b| b.name == l.body)
-                && !self.wall.iter().any(|w| w.name == l.body)
-            {
-                return Err(c.fail(
-                    "load.body",
-                    &l.body,
-                    "no [[body]] or [[wall]] has this name",
-                ));
+            if self.load_target(&l.body).is_none() {
+                let reason = match l.body.as_str() {
+                    "tank" => "the scenario has no [tank]",
+                    "wave_maker" => "the scenario has no [wave_maker]",
+                    _ => {
+                        "no [[body]] or [[wall]] has this name (nor is it \"tank\" or \"wave_maker\")"
+                    }
+                };
+                return Err(c.fail("load.body", &l.body, reason));
             }
         }
         for p in &self.pressure {
@@ -1849,6 +2139,25 @@ impl Scenario {
                     ),
                     BoundaryShape::Polygon(polygon.clone()),
                 ),
+                Outline::Cylinder { .. } => {
+                    let cylinder = outline.cylinder::<D>()?;
+                    (
+                        fixed_at(lattice, cylinder.lattice_points(lattice), rho0, id),
+                        BoundaryShape::Cylinder(cylinder),
+                    )
+                }
+                // 3D only (refused in 2D by `refuse_features_of_the_other_dimension`).
+                Outline::Mesh(mesh) => (
+                    fixed_at(
+                        lattice,
+                        mesh.lattice_points(lattice)
+                            .iter()
+                            .map(|x| Vector::<D>::from_fn(|a, _| x[a])),
+                        rho0,
+                        id,
+                    ),
+                    BoundaryShape::Mesh(mesh.clone()),
+                ),
             };
             shapes.push(BodyShape { body: id, shape });
             lattice.set_hydrostatic(&mut body, eos, g, level)?;
@@ -1918,10 +2227,14 @@ impl Scenario {
         Ok(())
     }
 
-    /// The load probes, each on its body or wall.
-    fn load_probes(&self) -> Vec<LoadProbe> {
-        let body_id = |name: &str| {
-            self.body
+    /// The body a load probe's `body` names: a `[[body]]`, a `[[wall]]`, the tank's
+    /// walls (`"tank"`) or the paddle (`"wave_maker"`), if the scenario has it.
+    fn load_target(&self, name: &str) -> Option<BodyId> {
+        match name {
+            RESERVED_TANK => self.tank.as_ref().map(|_| WALLS),
+            RESERVED_WAVE_MAKER => self.wave_maker.as_ref().map(|_| PADDLE),
+            _ => self
+                .body
                 .iter()
                 .position(|b| b.name == name)
                 .map(|k| BodyId(FIRST_BODY + k as u32))
@@ -1930,12 +2243,16 @@ impl Scenario {
                         .iter()
                         .position(|w| w.name == name)
                         .map(|k| self.wall_body(k))
-                })
-        };
+                }),
+        }
+    }
+
+    /// The load probes, each on its body or wall.
+    fn load_probes(&self) -> Vec<LoadProbe> {
         self.load
             .iter()
             .filter_map(|l| {
-                body_id(&l.body).map(|body| LoadProbe {
+                self.load_target(&l.body).map(|body| LoadProbe {
                     moment_about: l.moment_about.as_ref().map(|c| {
                         let v = c.as_slice();
                         let y = if v.len() == 3 { v[1] } else { 0.0 };

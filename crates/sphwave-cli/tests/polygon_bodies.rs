@@ -187,9 +187,8 @@ fn the_rust_api_builds_the_breakwater_as_the_file_does() {
     scenario.run_up.clear();
     scenario.body.push(Body {
         name: "bar".into(),
-        min: None,
-        max: None,
         points: Some(vec![[1.5, 0.0], [2.5, 0.0], [2.2, 0.18], [1.8, 0.18]]),
+        ..Body::default()
     });
     let seawall = vec![[4.6, 0.0], [5.4, 0.4], [5.4, 0.8]];
     scenario.wall.push(Wall {

@@ -7,7 +7,7 @@
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
-use sphwave_cli::runs::{NoHook, ProgressBar, REFERENCE_SPEED, RunOptions};
+use sphwave_cli::runs::{NoHook, ProgressBar, RunOptions, reference_speed};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use sphwave_cli::{Scenario, check, run};
 use std::path::{Path, PathBuf};
@@ -135,8 +135,8 @@ fn check_case<const D: usize>(case: &sphwave_cli::Case<D>) -> Result<()> {
         r.steps,
         case.output.t_end,
         r.particle_steps,
-        r.particle_steps / REFERENCE_SPEED / 60.0,
-        REFERENCE_SPEED
+        r.particle_steps / reference_speed::<D>() / 60.0,
+        reference_speed::<D>()
     );
     println!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
     Ok(())
