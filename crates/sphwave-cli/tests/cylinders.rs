@@ -7,9 +7,11 @@
 
 use sphwave::boundaries::{Axis, BoundaryShape};
 use sphwave::core::{ParticleKind, Real};
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
 use sphwave_cli::scenarios::FIRST_BODY;
 use sphwave_cli::{Case, Scenario};
+
+mod common;
+use common::mean_from;
 
 const FILE: &str = include_str!("../../../examples/still_tank_3d.toml");
 /// The cylinder's radius and length (m), as in the file.
@@ -23,16 +25,6 @@ fn still_tank(t_end: Real) -> Case<3> {
         .unwrap()
         .build_in::<3>("still_tank_3d.toml", &text)
         .unwrap()
-}
-
-/// The mean of a series over `from <= t`.
-fn mean_from(series: &[(Real, Real)], from: Real) -> Real {
-    let tail: Vec<Real> = series
-        .iter()
-        .filter(|(t, _)| *t >= from)
-        .map(|p| p.1)
-        .collect();
-    tail.iter().sum::<Real>() / tail.len() as Real
 }
 
 #[test]
@@ -72,14 +64,7 @@ fn the_cylinder_is_filled_on_the_lattice_with_its_shape() {
 fn still_water_holds_the_bodies_with_their_hydrostatic_loads() {
     let case = still_tank(0.15);
     let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
-        &case,
-        dir.path(),
-        &RunOptions::default(),
-        &mut Quiet,
-        &mut NoHook,
-    )
-    .unwrap();
+    let summary = common::run_quietly(&case, dir.path());
     assert!(summary.complete);
     assert_eq!(summary.excluded, 0);
     let (g, rho0) = (case.parameters.gravity, case.parameters.rho0);
@@ -181,14 +166,7 @@ fn a_circle_under_still_water_carries_its_buoyancy() {
         .build("circle.toml", CIRCLE)
         .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
-        &case,
-        dir.path(),
-        &RunOptions::default(),
-        &mut Quiet,
-        &mut NoHook,
-    )
-    .unwrap();
+    let summary = common::run_quietly(&case, dir.path());
     // rho0 g pi r^2 per unit width within 2 % (-0.38 % measured on 2026-12-18, where the
     // lattice holds -1.0 % of its area),
     // and no horizontal load.

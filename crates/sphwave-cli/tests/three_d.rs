@@ -11,6 +11,9 @@ use sphwave_cli::cases::{Case, GaugeSpec, KernelChoice, OutputSpec, Physics, sta
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions, output_files};
 use sphwave_outputs::loads::LoadProbe;
 
+mod common;
+use common::mean_from;
+
 const DP: Real = 0.02;
 const DEPTH: Real = 0.1;
 const LENGTH: Real = 0.3;
@@ -110,16 +113,6 @@ fn run_with(threads: usize, out: &std::path::Path) -> sphwave_cli::RunSummary {
         .unwrap()
 }
 
-/// The mean of a series over t >= `from`.
-fn mean_from(series: &[(Real, Real)], from: Real) -> Real {
-    let tail: Vec<Real> = series
-        .iter()
-        .filter(|(t, _)| *t >= from)
-        .map(|p| p.1)
-        .collect();
-    tail.iter().sum::<Real>() / tail.len() as Real
-}
-
 #[test]
 fn still_water_in_a_3d_tank_through_the_runner() {
     let dir = tempfile::tempdir().unwrap();
@@ -214,4 +207,47 @@ fn check_reports_a_3d_case_in_3d() {
     let c0 = 10.0 * (case.parameters.gravity * DEPTH).sqrt();
     assert!((report.c0 / c0 - 1.0).abs() < 1e-12, "c0 = {}", report.c0);
     assert!(report.memory >= 1000.0 * case.particles.len() as Real);
+}
+
+/// A 3D run stopped half way on one thread and resumed from its checkpoint on two
+/// writes the same bytes (series, frames, final checkpoint) as one run straight
+/// through on two.
+#[test]
+fn a_3d_run_resumes_from_its_checkpoint_exactly() {
+    let case = tank();
+    let pool = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+    };
+    let run = |dir: &std::path::Path, options: RunOptions, threads| {
+        pool(threads)
+            .install(|| sphwave_cli::run(&case, dir, &options, &mut Quiet, &mut NoHook))
+            .unwrap()
+    };
+    let straight = tempfile::tempdir().unwrap();
+    let s = run(straight.path(), RunOptions::default(), 2);
+    assert!(s.complete && s.steps > 100, "{} steps", s.steps);
+    let chunked = tempfile::tempdir().unwrap();
+    let half = RunOptions {
+        stop_after_steps: Some(s.steps / 2),
+        ..RunOptions::default()
+    };
+    assert!(!run(chunked.path(), half, 1).complete);
+    let resume = RunOptions {
+        resume: true,
+        ..RunOptions::default()
+    };
+    let second = run(chunked.path(), resume, 2);
+    assert!(second.complete);
+    assert_eq!(second.steps, s.steps);
+    let (a, b) = (
+        output_files(straight.path()).unwrap(),
+        output_files(chunked.path()).unwrap(),
+    );
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for (name, bytes) in &a {
+        assert!(bytes == &b[name], "{name} differs after the resume");
+    }
 }

@@ -4,9 +4,10 @@
 //! spans the flume's width, and the wave it makes is the same across the width.
 
 use sphwave::core::{ParticleKind, Real};
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
 use sphwave_cli::scenarios::PADDLE;
 use sphwave_cli::{CliError, Scenario};
+
+mod common;
 
 /// A flume 1 m long and 0.12 m wide, 0.1 m deep, dp = 0.02 m (d/dp = 5), a Rayleigh
 /// piston at x = 0 making H/d = 0.3, gauges at x = 0.45 m a quarter of the width from
@@ -200,14 +201,7 @@ fn the_3d_piston_makes_a_wave_uniform_across_the_flume() {
     use sphwave::wavemakers::SolitaryLaw;
     let case = build3(FLUME).unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
-        &case,
-        dir.path(),
-        &RunOptions::default(),
-        &mut Quiet,
-        &mut NoHook,
-    )
-    .unwrap();
+    let summary = common::run_quietly(&case, dir.path());
     assert!(summary.complete);
     assert_eq!(summary.excluded, 0);
     let (front, back, middle) = (
@@ -232,14 +226,7 @@ fn the_3d_piston_makes_a_wave_uniform_across_the_flume() {
         .build("flume2d.toml", &section)
         .unwrap();
     let dir2 = tempfile::tempdir().unwrap();
-    let summary2 = sphwave_cli::run(
-        &case2,
-        dir2.path(),
-        &RunOptions::default(),
-        &mut Quiet,
-        &mut NoHook,
-    )
-    .unwrap();
+    let summary2 = common::run_quietly(&case2, dir2.path());
     let (crest_time2, crest2) = crest_of(&summary2.gauge("middle").unwrap());
     let law = case.pistons[0].law;
     let expected = 0.5 * law.duration() + (0.45 - 0.5 * law.stroke()) / (9.81 * (d + h)).sqrt();
