@@ -35,6 +35,9 @@ use std::collections::HashMap;
 pub struct TriangleMesh {
     vertices: Vec<Vector3>,
     triangles: Vec<[usize; 3]>,
+    /// The bounding box's lower and upper corners, kept for the inside test's early
+    /// exit (called for every lattice point near the body).
+    bounds: (Vector3, Vector3),
 }
 
 fn invalid(reason: String) -> Error {
@@ -73,9 +76,16 @@ impl TriangleMesh {
             }
         }
         Self::check_closed(&vertices, &triangles)?;
+        let mut lo = Vector3::repeat(Real::INFINITY);
+        let mut hi = Vector3::repeat(Real::NEG_INFINITY);
+        for v in &vertices {
+            lo = lo.inf(v);
+            hi = hi.sup(v);
+        }
         let mut mesh = Self {
             vertices,
             triangles: std::mem::take(&mut triangles),
+            bounds: (lo, hi),
         };
         if mesh.signed_volume() < 0.0 {
             for t in &mut mesh.triangles {
@@ -208,13 +218,7 @@ impl TriangleMesh {
 
     /// The lower and upper corners of its bounding box.
     pub fn bounds(&self) -> (Vector3, Vector3) {
-        let mut lo = Vector3::repeat(Real::INFINITY);
-        let mut hi = Vector3::repeat(Real::NEG_INFINITY);
-        for v in &self.vertices {
-            lo = lo.inf(v);
-            hi = hi.sup(v);
-        }
-        (lo, hi)
+        self.bounds
     }
 
     /// The generalised winding number at `x`: 1 inside, 0 outside, 1/2 on a face.
