@@ -319,6 +319,7 @@ impl BoxCase {
             particles,
             parameters,
             domain: self.domain(),
+            periodic: [false; 2],
             physics: Physics {
                 diffusion: self.diffusion,
                 boundary: self.boundary,

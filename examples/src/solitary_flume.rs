@@ -286,6 +286,7 @@ impl FlumeCase {
             particles,
             parameters: self.parameters(),
             domain: (lo, hi),
+            periodic: [false; 2],
             physics: Physics {
                 diffusion: self.diffusion,
                 boundary: self.boundary,

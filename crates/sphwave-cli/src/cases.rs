@@ -231,8 +231,11 @@ pub struct Case<const D: usize = 2> {
     pub particles: Particles<D>,
     /// The parameters.
     pub parameters: Parameters,
-    /// The domain: a fluid particle that leaves it is excluded.
+    /// The domain: a fluid particle that leaves it is excluded (along a periodic axis,
+    /// the period).
     pub domain: (Vector<D>, Vector<D>),
+    /// Whether each axis is periodic (`SimulationBuilder::periodic_axes`).
+    pub periodic: [bool; D],
     /// The models.
     pub physics: Physics,
     /// The geometry each boundary body was placed from, which gives its particles their

@@ -132,7 +132,8 @@ where
         .kernel::<K>()
         .viscosity::<V>()
         .diffusion::<Df>()
-        .integrator(AnyIntegrator::from(case.physics.integrator));
+        .integrator(AnyIntegrator::from(case.physics.integrator))
+        .periodic_axes(case.periodic);
     for p in &case.pistons {
         builder = builder.motion(p.body, Box::new(Piston::new(p.law, p.start)));
     }

@@ -94,6 +94,23 @@ pub struct Domain {
     pub min: Coordinates,
     /// The upper corner, m.
     pub max: Coordinates,
+    /// The periodic axes (default none): `["y"]` makes a 3D flume periodic across its
+    /// width, the 3D twin of a 2D case (`x` or `z` in 2D). Along such an axis the
+    /// domain's extent is one period (its ends whole numbers of dp, so that the lattice
+    /// fills it evenly), a particle that crosses one end comes back at the other, the
+    /// tank spans the period and has no walls across it, and mDBC ghost nodes are
+    /// mirrored across the other faces only (`SimulationBuilder::periodic_axes`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub periodic: Vec<AxisName>,
+}
+
+/// The index of a named axis in `d` dimensions (z is the last; 2D has no y).
+fn axis_index(axis: AxisName, d: usize) -> Option<usize> {
+    match axis {
+        AxisName::X => Some(0),
+        AxisName::Y => (d == 3).then_some(1),
+        AxisName::Z => Some(d - 1),
+    }
 }
 
 /// A point or a corner of a scenario: (x, z) in 2D, (x, y, z) with z up in 3D. Every
@@ -1497,6 +1514,47 @@ impl Scenario {
         Ok(())
     }
 
+    /// Whether each axis of a `D`-dimensional case is periodic (`domain.periodic`).
+    pub fn periodic_axes<const D: usize>(&self) -> [bool; D] {
+        std::array::from_fn(|a| {
+            self.domain
+                .periodic
+                .iter()
+                .any(|&axis| axis_index(axis, D) == Some(a))
+        })
+    }
+
+    /// The periodic axes of a `d`-dimensional file, checked: an axis the dimension has,
+    /// and a period whose ends are whole numbers of dp.
+    fn periodic_in(&self, c: &Checker<'_>, d: usize) -> Result<Vec<bool>, CliError> {
+        let (dmin, dmax) = (self.domain.min.as_slice(), self.domain.max.as_slice());
+        let mut periodic = vec![false; d];
+        for &axis in &self.domain.periodic {
+            let name = format!("{axis:?}").to_lowercase();
+            let Some(a) = axis_index(axis, d) else {
+                return Err(c.fail(
+                    "domain.periodic",
+                    name,
+                    "a 2D scenario has no y axis (its vectors are x, z)",
+                ));
+            };
+            for v in [dmin[a], dmax[a]] {
+                let cells = v / self.physics.dp;
+                if (cells - cells.round()).abs() > 1e-6 {
+                    return Err(c.fail(
+                        "domain.periodic",
+                        &name,
+                        &format!(
+                            "along a periodic axis the domain's ends must be whole numbers of dp, so that the lattice fills the period evenly: {v} m is {cells} dp"
+                        ),
+                    ));
+                }
+            }
+            periodic[a] = true;
+        }
+        Ok(periodic)
+    }
+
     /// Checks every value; `path` names the file in errors. Nothing is built.
     ///
     /// # Errors
@@ -1545,6 +1603,7 @@ impl Scenario {
         let (dmin, dmax) = (self.domain.min.as_slice(), self.domain.max.as_slice());
         let z = d - 1;
         c.rectangle("domain", &self.domain.min, &self.domain.max)?;
+        let periodic = self.periodic_in(&c, d)?;
         if self.fluid.is_empty() {
             return Err(c.fail(
                 "fluid",
@@ -1579,8 +1638,24 @@ impl Scenario {
             let layers = self.wall_layers(t.layers);
             let th = layers as Real * ph.dp;
             let (lo, hi) = (t.min.as_slice(), t.max.as_slice());
-            if !((0..d).all(|a| lo[a] - th >= dmin[a])
-                && (0..z).all(|a| hi[a] + th <= dmax[a])
+            let spans = |a: usize| {
+                let tolerance = 1e-9 * (dmax[a] - dmin[a]);
+                (lo[a] - dmin[a]).abs() <= tolerance && (hi[a] - dmax[a]).abs() <= tolerance
+            };
+            if let Some(a) = (0..d).find(|&a| periodic[a] && !spans(a)) {
+                return Err(c.fail(
+                    "tank.max",
+                    format!("{lo:?} .. {hi:?}"),
+                    &format!(
+                        "along the periodic axis {} the tank spans the domain's period exactly ({} .. {} m), with no walls across it",
+                        ["x", "y", "z"][if d == 2 && a == 1 { 2 } else { a }],
+                        dmin[a],
+                        dmax[a]
+                    ),
+                ));
+            }
+            if !((0..d).all(|a| periodic[a] || lo[a] - th >= dmin[a])
+                && (0..z).all(|a| periodic[a] || hi[a] + th <= dmax[a])
                 && hi[z] <= dmax[z])
             {
                 return Err(c.fail(
@@ -1935,6 +2010,7 @@ impl Scenario {
             particles,
             parameters,
             domain: (dmin, dmax),
+            periodic: self.periodic_axes::<D>(),
             physics: Physics {
                 kernel: self.physics.kernel,
                 viscosity: self.physics.viscosity,
@@ -2064,12 +2140,35 @@ impl Scenario {
         let rho0 = eos.reference_density();
         if let Some(t) = &self.tank {
             let (min, max) = (t.min.vector::<D>(), t.max.vector::<D>());
+            // Along a periodic axis the tank has no faces: its ghost nodes are mirrored
+            // across the others only, as by a container far wider there.
+            let periodic = self.periodic_axes::<D>();
+            let wide = |a: usize| {
+                if periodic[a] {
+                    1e3 * (max[a] - min[a])
+                } else {
+                    0.0
+                }
+            };
             shapes.push(BodyShape {
                 body: WALLS,
-                shape: BoundaryShape::Container { min, max },
+                shape: BoundaryShape::Container {
+                    min: Vector::<D>::from_fn(|a, _| min[a] - wide(a)),
+                    max: Vector::<D>::from_fn(|a, _| max[a] + wide(a)),
+                },
             });
+            let across_period = |f: Face| {
+                let axis = match f {
+                    Face::Left | Face::Right => AxisName::X,
+                    Face::Front | Face::Back => AxisName::Y,
+                    Face::Bottom | Face::Top => AxisName::Z,
+                };
+                self.domain.periodic.contains(&axis)
+            };
             // A bed replaces the floor.
-            let open = |f: Face| t.open.contains(&f) || (f == Face::Bottom && self.bed.is_some());
+            let open = |f: Face| {
+                t.open.contains(&f) || across_period(f) || (f == Face::Bottom && self.bed.is_some())
+            };
             let (front, back) = if D == 3 {
                 (Face::Front, Face::Back)
             } else {

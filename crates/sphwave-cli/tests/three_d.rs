@@ -66,6 +66,7 @@ fn tank() -> Case<3> {
         particles,
         parameters,
         domain: (Vector3::repeat(-margin), top + Vector3::repeat(margin)),
+        periodic: [false; 3],
         physics: Physics::default(),
         shapes: vec![BodyShape {
             body: WALLS,

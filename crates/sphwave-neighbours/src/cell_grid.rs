@@ -1,6 +1,7 @@
 //! The cell-linked-list grid.
 
 use crate::CandidateRanges;
+use crate::candidate_ranges::NO_SHIFT;
 use rayon::prelude::*;
 use sphwave_core::{Error, Real, Result, Vector, assert_supported_dimension};
 
@@ -36,8 +37,14 @@ pub struct CellGrid<const D: usize> {
     max: Vector<D>,
     radius: Real,
     skin: Real,
-    inv_cell: Real,
+    /// 1 / the cell side along each axis (the side is `radius + skin`, or a little more
+    /// along a periodic axis, so that a whole number of cells spans the period).
+    inv_cell: [Real; D],
     dims: [usize; D],
+    /// Whether each axis is periodic.
+    periodic: [bool; D],
+    /// The image shift of each image code (see [`CellGrid::shift`]).
+    shifts: Vec<Vector<D>>,
     /// `cell_start[c] .. cell_start[c + 1]` are the sorted indices of cell `c`.
     cell_start: Vec<usize>,
     /// The cell of each sorted particle.
@@ -116,8 +123,10 @@ impl<const D: usize> CellGrid<D> {
             max,
             radius,
             skin,
-            inv_cell: 1.0 / cell_side,
+            inv_cell: [1.0 / cell_side; D],
             dims,
+            periodic: [false; D],
+            shifts: vec![Vector::zeros(); 3usize.pow(D as u32)],
             cell_start: vec![0; cells as usize + 1],
             sorted_cell: Vec::new(),
             order: Vec::new(),
@@ -125,6 +134,125 @@ impl<const D: usize> CellGrid<D> {
             sorted_positions: Vec::new(),
             keys: Vec::new(),
         })
+    }
+
+    /// The same grid with the given axes made periodic: along such an axis the box
+    /// `min .. max` is one period, L = max - min, and a particle near one end has
+    /// neighbours near the other, seen as their images one period away (the minimum
+    /// image and, where the period is shorter than two supports, the other image too).
+    ///
+    /// A periodic axis has a whole number of cells across the period, each at least
+    /// `radius + skin` wide, so that the skin rule of [`CellGrid::with_skin`] holds
+    /// across the seam; along x (the slab axis) that number is even, or one, so that
+    /// the slabs of one parity still never touch (see [`CellGrid::slab_count`]). A
+    /// period is at least one cell wide, so a particle is never its own neighbour.
+    ///
+    /// Positions must lie in the box on every axis, as for any grid:
+    /// [`CellGrid::wrap`] brings particles that crossed the seam back into the period.
+    ///
+    /// Errors: a period shorter than `radius + skin`.
+    pub fn with_periodic_axes(mut self, periodic: [bool; D]) -> Result<Self> {
+        let side = self.radius + self.skin;
+        for a in (0..D).filter(|&a| periodic[a]) {
+            let period = self.max[a] - self.min[a];
+            let mut n = (period / side).floor();
+            if n < 1.0 {
+                return Err(Error::InvalidParameter {
+                    name: "period",
+                    value: period,
+                    reason: "a periodic axis must be at least one cell (the neighbour radius plus the skin) long",
+                });
+            }
+            if a == 0 && n > 1.0 && n % 2.0 == 1.0 {
+                n -= 1.0;
+            }
+            self.dims[a] = n as usize;
+            self.inv_cell[a] = n / period;
+        }
+        let cells: usize = self.dims.iter().product();
+        self.cell_start = vec![0; cells + 1];
+        self.periodic = periodic;
+        // Image code: digit a (base 3) is 0 for no shift, 1 for +L_a, 2 for -L_a.
+        for (code, shift) in self.shifts.iter_mut().enumerate() {
+            for a in 0..D {
+                let period = self.max[a] - self.min[a];
+                shift[a] = match Self::digit(code, a) {
+                    1 if periodic[a] => period,
+                    2 if periodic[a] => -period,
+                    _ => 0.0,
+                };
+            }
+        }
+        self.clear();
+        Ok(self)
+    }
+
+    /// Digit `a` of an image code.
+    #[inline]
+    fn digit(code: usize, a: usize) -> usize {
+        code / 3usize.pow(a as u32) % 3
+    }
+
+    /// Whether each axis is periodic.
+    #[inline]
+    pub fn periodic_axes(&self) -> [bool; D] {
+        self.periodic
+    }
+
+    /// Whether any axis is periodic.
+    #[inline]
+    pub fn is_periodic(&self) -> bool {
+        self.periodic.iter().any(|&p| p)
+    }
+
+    /// The shift of an image code (from [`CandidateRanges::iter`] or a neighbour list):
+    /// the neighbour is the image of particle j at `x_j + shift(code)`. Zero for
+    /// [`crate::NO_SHIFT`].
+    #[inline]
+    pub fn shift(&self, code: u8) -> Vector<D> {
+        self.shifts[code as usize]
+    }
+
+    /// The shifts of all image codes, indexed by code.
+    #[inline]
+    pub fn shifts(&self) -> &[Vector<D>] {
+        &self.shifts
+    }
+
+    /// The image's offset along `axis` in periods: +1, 0 or -1.
+    #[inline]
+    pub fn periods_along(code: u8, axis: usize) -> i8 {
+        match Self::digit(code as usize, axis) {
+            1 => 1,
+            2 => -1,
+            _ => 0,
+        }
+    }
+
+    /// Brings every position that has crossed a periodic axis's seam back into the
+    /// period (by adding or subtracting whole periods); other positions and other axes
+    /// are left bit for bit as they are.
+    pub fn wrap(&self, positions: &mut [Vector<D>]) {
+        if !self.is_periodic() {
+            return;
+        }
+        positions
+            .par_iter_mut()
+            .with_min_len(PARALLEL_CHUNK)
+            .for_each(|x| self.wrap_point(x));
+    }
+
+    /// [`CellGrid::wrap`] for one point.
+    #[inline]
+    pub fn wrap_point(&self, x: &mut Vector<D>) {
+        for a in (0..D).filter(|&a| self.periodic[a]) {
+            let (lo, hi) = (self.min[a], self.max[a]);
+            // A non-finite coordinate is left as it is (and refused by `build`).
+            if x[a].is_finite() && (x[a] < lo || x[a] >= hi) {
+                let wrapped = lo + (x[a] - lo).rem_euclid(hi - lo);
+                x[a] = if wrapped < hi { wrapped } else { lo };
+            }
+        }
     }
 
     /// The neighbour radius.
@@ -217,7 +345,7 @@ impl<const D: usize> CellGrid<D> {
             if !(x[a] >= self.min[a] && x[a] <= self.max[a]) {
                 return None;
             }
-            let c = (((x[a] - self.min[a]) * self.inv_cell) as usize).min(self.dims[a] - 1);
+            let c = (((x[a] - self.min[a]) * self.inv_cell[a]) as usize).min(self.dims[a] - 1);
             index += c * stride;
             stride *= self.dims[a];
         }
@@ -319,33 +447,102 @@ impl<const D: usize> CellGrid<D> {
 
     /// The contiguous ranges of sorted indices that hold every particle of cell `c`'s
     /// block of 3^D cells, one range per column of cells along z (the fastest axis), in
-    /// increasing order of sorted index.
+    /// a fixed order: by column, then by z. Without periodic axes the ranges ascend in
+    /// sorted index. Along a periodic axis the block wraps across the seam, and the
+    /// cells it reaches there come as their own ranges with the image code of the
+    /// shift that brings them next to `c` ([`CandidateRanges::iter`]).
     pub fn candidate_ranges(&self, c: usize) -> CandidateRanges {
         let coords = self.cell_coordinates(c);
         let last = D - 1;
-        let z_lo = coords[last].saturating_sub(1);
-        let z_hi = (coords[last] + 1).min(self.dims[last] - 1);
         let mut ranges = CandidateRanges::new();
         // Offsets over the axes 0..D-1, each in -1, 0, 1, x slowest.
         let columns = 3usize.pow(D as u32 - 1);
         'columns: for column in 0..columns {
             let mut base = 0usize;
+            let mut code = 0usize;
             let mut digits = column;
             let mut place = columns;
             for a in 0..last {
                 place /= 3;
                 let offset = (digits / place) as isize - 1;
                 digits %= place;
-                let ca = coords[a] as isize + offset;
-                if ca < 0 || ca >= self.dims[a] as isize {
+                let Some((ca, digit)) = self.neighbour_coordinate(coords[a], offset, a) else {
                     continue 'columns;
-                }
-                base = base * self.dims[a] + ca as usize;
+                };
+                base = base * self.dims[a] + ca;
+                code += digit * 3usize.pow(a as u32);
             }
             let base = base * self.dims[last];
-            ranges.push(self.cell_start[base + z_lo]..self.cell_start[base + z_hi + 1]);
+            // The column's cells along z, merged where they are contiguous with the same
+            // shift (always, without a periodic z).
+            let mut piece: Option<(usize, usize, usize)> = None;
+            for offset in -1..=1 {
+                let Some((cz, digit)) = self.neighbour_coordinate(coords[last], offset, last)
+                else {
+                    continue;
+                };
+                piece = match piece {
+                    Some((lo, hi, d)) if d == digit && cz == hi + 1 => Some((lo, cz, d)),
+                    Some((lo, hi, d)) => {
+                        self.push_column(
+                            &mut ranges,
+                            base,
+                            lo,
+                            hi,
+                            code + d * 3usize.pow(last as u32),
+                        );
+                        Some((cz, cz, digit))
+                    }
+                    None => Some((cz, cz, digit)),
+                };
+            }
+            if let Some((lo, hi, d)) = piece {
+                self.push_column(
+                    &mut ranges,
+                    base,
+                    lo,
+                    hi,
+                    code + d * 3usize.pow(last as u32),
+                );
+            }
         }
         ranges
+    }
+
+    /// The cells `lo ..= hi` along z of the column starting at cell `base`, as one range.
+    #[inline]
+    fn push_column(
+        &self,
+        ranges: &mut CandidateRanges,
+        base: usize,
+        lo: usize,
+        hi: usize,
+        code: usize,
+    ) {
+        ranges.push(
+            self.cell_start[base + lo]..self.cell_start[base + hi + 1],
+            code as u8,
+        );
+    }
+
+    /// The coordinate along `axis` of the cell `offset` (-1, 0 or 1) from coordinate
+    /// `c`, and the image digit that reaches it (0: none, 1: its particles shifted by
+    /// +L, 2: by -L), or `None` past the end of a non-periodic axis.
+    #[inline]
+    fn neighbour_coordinate(&self, c: usize, offset: isize, axis: usize) -> Option<(usize, usize)> {
+        let n = self.dims[axis] as isize;
+        let ca = c as isize + offset;
+        if (0..n).contains(&ca) {
+            Some((ca as usize, NO_SHIFT as usize))
+        } else if !self.periodic[axis] {
+            None
+        } else if ca < 0 {
+            // The last cells, seen one period below.
+            Some(((ca + n) as usize, 2))
+        } else {
+            // The first cells, seen one period above.
+            Some(((ca - n) as usize, 1))
+        }
     }
 
     /// The integer coordinates of cell `c` (x slowest, z fastest).
@@ -379,24 +576,14 @@ impl<const D: usize> CellGrid<D> {
 
     /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of sorted particle
     /// `k` (closer than the radius, `j != k`), in a fixed order: by candidate range, then
-    /// by sorted index.
+    /// by sorted index. Across a periodic seam, x_j is the image of j next to k, and a
+    /// particle nearer than a period may be visited twice, once per image within reach.
     #[inline]
-    pub fn for_each_neighbour<F>(&self, k: usize, mut f: F)
+    pub fn for_each_neighbour<F>(&self, k: usize, f: F)
     where
         F: FnMut(usize, Vector<D>, Real),
     {
-        let xk = self.sorted_positions[k];
-        let r2max = self.radius * self.radius;
-        let ranges = self.candidate_ranges(self.cell_of(k));
-        for range in ranges.as_slice() {
-            for j in range.clone() {
-                let r = xk - self.sorted_positions[j];
-                let r2 = r.norm_squared();
-                if r2 < r2max && j != k {
-                    f(j, r, r2);
-                }
-            }
-        }
+        self.for_each_neighbour_at(k, &self.sorted_positions, f);
     }
 
     /// Whether the grid is still exact for `positions` (in sorted order, one per
@@ -428,11 +615,17 @@ impl<const D: usize> CellGrid<D> {
     {
         let xk = positions[k];
         let r2max = self.radius * self.radius;
-        let ranges = self.candidate_ranges(self.cell_of(k));
-        for range in ranges.as_slice() {
+        for (range, code) in self.candidate_ranges(self.cell_of(k)).iter() {
+            let shift = self.shift(code);
             for (j, xj) in positions[range.clone()].iter().enumerate() {
                 let j = j + range.start;
-                let r = xk - xj;
+                // (x_k - x_j) - shift: the separation from j's image in this range, in
+                // the order of operations every pair loop uses.
+                let r = if code == NO_SHIFT {
+                    xk - xj
+                } else {
+                    (xk - xj) - shift
+                };
                 let r2 = r.norm_squared();
                 if r2 < r2max && j != k {
                     f(j, r, r2);

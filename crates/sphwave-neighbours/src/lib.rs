@@ -30,6 +30,6 @@ mod candidate_ranges;
 mod cell_grid;
 mod neighbour_lists;
 
-pub use candidate_ranges::CandidateRanges;
+pub use candidate_ranges::{CandidateRanges, NO_SHIFT};
 pub use cell_grid::CellGrid;
 pub use neighbour_lists::NeighbourList;

@@ -1,7 +1,7 @@
 //! Verlet neighbour lists: each particle's neighbours within the radius plus the skin,
 //! stored once per grid build and reused until the grid must be rebuilt.
 
-use crate::CellGrid;
+use crate::{CellGrid, NO_SHIFT};
 use rayon::prelude::*;
 use sphwave_core::{Real, Vector};
 
@@ -22,10 +22,16 @@ const CHUNK: usize = 1024;
 /// A half list ([`NeighbourList::rebuild_half_with`]) keeps each pair once, in the row of
 /// its particle of lower sorted index, for loops that evaluate a pair once and add its
 /// terms to both particles.
+///
+/// On a grid with periodic axes each entry also has an image code
+/// ([`NeighbourList::candidate_shifts`]): the neighbour is the image of j at
+/// `x_j + grid.shift(code)`, and the pair's separation is `(x_k - x_j) - shift`.
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourList {
     stride: usize,
     indices: Vec<u32>,
+    /// The image code of each entry (empty without periodic axes).
+    shifts: Vec<u8>,
     counts: Vec<u32>,
     radius: Real,
     half: bool,
@@ -59,6 +65,11 @@ impl NeighbourList {
     /// its lower sorted index: row k holds the kept neighbours j > k. Because the grid
     /// numbers cells with x slowest, every j in row k lies in k's slab or the next one
     /// ([`CellGrid::slab_count`]).
+    ///
+    /// Across a periodic x seam the next slab of the last one is the first: such a pair
+    /// (its image one period up or down along x) is stored in the row of its particle in
+    /// the last slab, whose neighbour is then the image one period up. Pairs across
+    /// other seams follow the rule j > k, as pairs that cross none.
     pub fn rebuild_half_with<const D: usize, P>(&mut self, grid: &CellGrid<D>, keep: P)
     where
         P: Fn(usize, usize) -> bool + Sync,
@@ -72,28 +83,41 @@ impl NeighbourList {
         self.half
     }
 
-    /// Fills the rows (a half list when `self.half` is set: only j > k).
+    /// Fills the rows (a half list when `self.half` is set: see
+    /// [`NeighbourList::rebuild_half_with`]).
     fn fill<const D: usize, P>(&mut self, grid: &CellGrid<D>, keep: P)
     where
         P: Fn(usize, usize) -> bool + Sync,
     {
         let half = self.half;
+        let periodic = grid.is_periodic();
         let n = grid.len();
         let cutoff = grid.radius() + grid.skin();
         let c2 = cutoff * cutoff;
         let x = grid.sorted_positions();
-        let within = |k: usize, f: &mut dyn FnMut(usize)| {
+        let within = |k: usize, f: &mut dyn FnMut(usize, u8)| {
             let xk = x[k];
-            for range in grid.candidate_ranges(grid.cell_of(k)).as_slice() {
-                // Ranges ascend in sorted index, so a half row starts past k.
-                let start = if half {
-                    range.start.max(k + 1)
-                } else {
+            for (range, code) in grid.candidate_ranges(grid.cell_of(k)).iter() {
+                let start = if !half {
                     range.start
+                } else if CellGrid::<D>::periods_along(code, 0) == 0 {
+                    // Ranges that cross no x seam hold j > k from past k (they ascend).
+                    range.start.max(k + 1)
+                } else if CellGrid::<D>::periods_along(code, 0) == 1 {
+                    // k is in the last slab and these j in the first, one period up.
+                    range.start
+                } else {
+                    continue;
                 };
+                let shift = grid.shift(code);
                 for j in start..range.end {
-                    if j != k && (xk - x[j]).norm_squared() < c2 && keep(k, j) {
-                        f(j);
+                    let r = if code == NO_SHIFT {
+                        xk - x[j]
+                    } else {
+                        (xk - x[j]) - shift
+                    };
+                    if j != k && r.norm_squared() < c2 && keep(k, j) {
+                        f(j, code);
                     }
                 }
             }
@@ -105,21 +129,35 @@ impl NeighbourList {
         let mut stride = self.stride.max(1);
         loop {
             self.indices.resize(n * stride, 0);
-            self.indices
-                .par_chunks_mut(stride)
-                .zip(self.counts.par_iter_mut())
-                .enumerate()
-                .with_min_len(CHUNK / 8)
-                .for_each(|(k, (row, count))| {
-                    let mut m = 0;
-                    within(k, &mut |j| {
-                        if let Some(slot) = row.get_mut(m) {
-                            *slot = j as u32;
+            self.shifts
+                .resize(if periodic { n * stride } else { 0 }, NO_SHIFT);
+            let rows = self.indices.par_chunks_mut(stride);
+            let counts = self.counts.par_iter_mut();
+            let fill_row = |k: usize, row: &mut [u32], codes: &mut [u8], count: &mut u32| {
+                let mut m = 0;
+                within(k, &mut |j, code| {
+                    if let Some(slot) = row.get_mut(m) {
+                        *slot = j as u32;
+                        if let Some(c) = codes.get_mut(m) {
+                            *c = code;
                         }
-                        m += 1;
-                    });
-                    *count = m as u32;
+                    }
+                    m += 1;
                 });
+                *count = m as u32;
+            };
+            if periodic {
+                rows.zip(self.shifts.par_chunks_mut(stride))
+                    .zip(counts)
+                    .enumerate()
+                    .with_min_len(CHUNK / 8)
+                    .for_each(|(k, ((row, codes), count))| fill_row(k, row, codes, count));
+            } else {
+                rows.zip(counts)
+                    .enumerate()
+                    .with_min_len(CHUNK / 8)
+                    .for_each(|(k, (row, count))| fill_row(k, row, &mut [], count));
+            }
             let longest = self.counts.par_iter().copied().max().unwrap_or(0) as usize;
             if longest <= stride {
                 break;
@@ -148,6 +186,24 @@ impl NeighbourList {
         &self.indices[start..start + self.counts[k] as usize]
     }
 
+    /// The image codes of particle `k`'s candidates, one per entry of
+    /// [`NeighbourList::candidates`]; empty if the grid had no periodic axis (every
+    /// candidate is then seen where it is).
+    #[inline]
+    pub fn candidate_shifts(&self, k: usize) -> &[u8] {
+        if self.shifts.is_empty() {
+            return &[];
+        }
+        let start = k * self.stride;
+        &self.shifts[start..start + self.counts[k] as usize]
+    }
+
+    /// Whether the entries carry image codes (the grid had a periodic axis).
+    #[inline]
+    pub fn has_shifts(&self) -> bool {
+        !self.shifts.is_empty()
+    }
+
     /// The total number of stored entries: the number of pairs in a half list, twice
     /// it in a full one.
     pub fn pairs(&self) -> usize {
@@ -168,21 +224,28 @@ impl NeighbourList {
     }
 
     /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of particle `k`
-    /// closer than the grid's radius at the current `positions`, in the list's order.
+    /// closer than the grid's radius at the current `positions`, in the list's order
+    /// (with x_j the image of j next to k across a periodic seam; `grid` is the grid
+    /// the list was built on, for its image shifts).
     #[inline]
     pub fn for_each_neighbour_at<const D: usize, F>(
         &self,
         k: usize,
         positions: &[Vector<D>],
+        grid: &CellGrid<D>,
         mut f: F,
     ) where
         F: FnMut(usize, Vector<D>, Real),
     {
         let xk = positions[k];
         let r2max = self.radius * self.radius;
-        for &j in self.candidates(k) {
+        let codes = self.candidate_shifts(k);
+        for (m, &j) in self.candidates(k).iter().enumerate() {
             let j = j as usize;
-            let r = xk - positions[j];
+            let r = match codes.get(m) {
+                Some(&code) if code != NO_SHIFT => (xk - positions[j]) - grid.shift(code),
+                _ => xk - positions[j],
+            };
             let r2 = r.norm_squared();
             if r2 < r2max {
                 f(j, r, r2);

@@ -232,13 +232,13 @@ proptest! {
         let moved = moved_within_half_skin(&grid, &moves, skin);
         for k in 0..moved.len() {
             let (mut a, mut b) = (Vec::new(), Vec::new());
-            list.for_each_neighbour_at(k, &moved, |j, _, _| a.push(j));
+            list.for_each_neighbour_at(k, &moved, &grid, |j, _, _| a.push(j));
             grid.for_each_neighbour_at(k, &moved, |j, _, _| b.push(j));
             prop_assert_eq!(&a, &b);
         }
         let mut lists: Vec<Vec<usize>> = vec![Vec::new(); moved.len()];
         for (k, l) in lists.iter_mut().enumerate() {
-            list.for_each_neighbour_at(k, &moved, |j, _, _| l.push(j));
+            list.for_each_neighbour_at(k, &moved, &grid, |j, _, _| l.push(j));
             l.sort_unstable();
         }
         prop_assert_eq!(lists, brute_force::neighbour_lists(&moved, radius));

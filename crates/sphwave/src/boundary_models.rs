@@ -18,7 +18,7 @@
 use rayon::prelude::*;
 use sphwave_boundaries::{GhostInterpolation, GhostNodes, dbc_density_floor};
 use sphwave_core::{ParticleKind, Particles, Real, Vector};
-use sphwave_neighbours::CellGrid;
+use sphwave_neighbours::{CellGrid, NO_SHIFT};
 
 /// Particles below this count form one rayon task.
 const CHUNK: usize = 256;
@@ -161,16 +161,23 @@ impl<const D: usize> English2022Mdbc<D> {
             return None;
         }
         let offset = self.ghosts.offset(p.id[i])?;
-        let ghost = p.position[i] + offset;
+        let mut ghost = p.position[i] + offset;
+        // Across a periodic seam the ghost node is sampled where it lies in the period.
+        input.grid.wrap_point(&mut ghost);
         let mut sums = GhostInterpolation::new();
         let r2max = input.support * input.support;
         if let Some(c) = input.grid.cell_index(&ghost) {
-            for range in input.grid.candidate_ranges(c).as_slice() {
-                for j in range.clone() {
+            for (range, code) in input.grid.candidate_ranges(c).iter() {
+                let shift = input.grid.shift(code);
+                for j in range {
                     if p.kind[j] != ParticleKind::Fluid {
                         continue;
                     }
-                    let r = p.position[j] - ghost;
+                    let r = if code == NO_SHIFT {
+                        p.position[j] - ghost
+                    } else {
+                        (p.position[j] - ghost) + shift
+                    };
                     let r2 = r.norm_squared();
                     if r2 >= r2max {
                         continue;

@@ -196,9 +196,13 @@ where
 
     /// Rebuilds the grid and the neighbour lists, and reorders the state into the grid's
     /// cell order, unless the grid is still exact for the current positions (no particle
-    /// has moved half the skin since the last build).
+    /// has moved half the skin since the last build, none has left the grid's box). A
+    /// rebuild first wraps the positions that crossed a periodic seam.
     pub(crate) fn update_grid(&mut self, state: &mut State<D>) -> Result<()> {
         if !self.grid.is_valid_for(&state.particles.position) {
+            // Particles that crossed a periodic seam since the last build come back into
+            // the period (only now: the lists' image codes hold until the next build).
+            self.grid.wrap(&mut state.particles.position);
             self.grid
                 .build(&state.particles.position, Some(&state.particles.id))?;
             state.permute(self.grid.order());

@@ -80,14 +80,22 @@ where
             };
             return;
         }
-        self.sweep_slab_portable(s, window);
+        if self.list.has_shifts() {
+            self.sweep_slab_portable::<true>(s, window);
+        } else {
+            self.sweep_slab_portable::<false>(s, window);
+        }
     }
 
     /// [`Self::sweep_slab_portable`] compiled for AVX-512.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512vl,avx512dq")]
     fn sweep_slab_avx512(&self, s: usize, window: &mut RateWindow<'_, D>) {
-        self.sweep_slab_portable(s, window);
+        if self.list.has_shifts() {
+            self.sweep_slab_portable::<true>(s, window);
+        } else {
+            self.sweep_slab_portable::<false>(s, window);
+        }
     }
 
     /// The pair loop of slab `s`, in baseline instructions (inlined into the AVX-512
@@ -102,8 +110,15 @@ where
     /// mark on every fluid particle that meets a boundary particle. i's sums are added
     /// after its row, so a particle receives its contributions in an order fixed by the
     /// lists alone.
+    ///
+    /// `PERIODIC`: the list carries image codes, and a pair's separation is taken to j's
+    /// image, r = (x_i - x_j) - shift; without, the loop is compiled with no trace of it.
     #[inline(always)]
-    pub(crate) fn sweep_slab_portable(&self, s: usize, window: &mut RateWindow<'_, D>) {
+    pub(crate) fn sweep_slab_portable<const PERIODIC: bool>(
+        &self,
+        s: usize,
+        window: &mut RateWindow<'_, D>,
+    ) {
         let Self {
             x,
             v,
@@ -125,6 +140,7 @@ where
             eta2,
         } = *self;
         let r2max = list.radius() * list.radius();
+        let shifts = grid.shifts();
         for i in grid.slab_particles(s) {
             let fluid_i = kind[i] == ParticleKind::Fluid;
             let (vi, rho_i, p2_i, m_i, vol_i) = (v[i], rho[i], p_over_rho2[i], mass[i], volume[i]);
@@ -139,9 +155,14 @@ where
             // `NeighbourList::for_each_neighbour_at`, so that the whole pair loop is one
             // function body: a callee the compiler chose not to inline would be compiled
             // for the baseline only, even when called from the AVX-512 build.
-            for &j in list.candidates(i) {
+            let codes = list.candidate_shifts(i);
+            for (m, &j) in list.candidates(i).iter().enumerate() {
                 let j = j as usize;
-                let r = xi - x[j];
+                let r = if PERIODIC {
+                    (xi - x[j]) - shifts[codes[m] as usize]
+                } else {
+                    xi - x[j]
+                };
                 let r2 = r.norm_squared();
                 // The list holds the candidates within the radius plus the skin.
                 if r2 >= r2max {
@@ -315,7 +336,7 @@ mod tests {
                     pairs.sweep_slab_avx512(s, &mut window)
                 };
             } else {
-                pairs.sweep_slab_portable(s, &mut window);
+                pairs.sweep_slab_portable::<false>(s, &mut window);
             }
         }
         let largest = window.largest();

@@ -5,7 +5,7 @@ use rayon::prelude::*;
 use sphwave_core::{ParticleKind, Particles, Real, Vector};
 use sphwave_fluid::Lind2012Shifting;
 use sphwave_kernels::Kernel;
-use sphwave_neighbours::CellGrid;
+use sphwave_neighbours::{CellGrid, NO_SHIFT};
 
 /// Particles below this count form one rayon task.
 const CHUNK: usize = 512;
@@ -23,9 +23,14 @@ pub fn concentration_gradient<const D: usize, K: Kernel<D>>(
     let (mut grad, mut div) = (Vector::<D>::zeros(), 0.0);
     let (x, mass, rho) = (&particles.position, &particles.mass, &particles.density);
     let r2max = kernel.support_radius().powi(2);
-    for range in grid.candidate_ranges(grid.cell_of(k)).as_slice() {
-        for j in range.clone() {
-            let r = x[k] - x[j];
+    for (range, code) in grid.candidate_ranges(grid.cell_of(k)).iter() {
+        let shift = grid.shift(code);
+        for j in range {
+            let r = if code == NO_SHIFT {
+                x[k] - x[j]
+            } else {
+                (x[k] - x[j]) - shift
+            };
             let r2 = r.norm_squared();
             if j == k || r2 >= r2max {
                 continue;
@@ -121,11 +126,12 @@ impl<const D: usize> ParticleShifter<D> {
                 if near_surface {
                     normal += grad;
                 }
-                for range in grid.candidate_ranges(grid.cell_of(k)).as_slice() {
-                    for j in range.clone() {
+                for (range, code) in grid.candidate_ranges(grid.cell_of(k)).iter() {
+                    let shift = grid.shift(code);
+                    for j in range {
                         if j != k
                             && gradients[j].1 < threshold
-                            && (p.position[k] - p.position[j]).norm_squared() < r2max
+                            && ((p.position[k] - p.position[j]) - shift).norm_squared() < r2max
                         {
                             near_surface = true;
                             normal += gradients[j].0;

@@ -142,6 +142,8 @@ where
 
     fn exclude_failed(&mut self) -> Result<usize> {
         let (lo, hi) = self.domain;
+        // Along a periodic axis a particle past the seam is wrapped, never excluded.
+        let periodic = self.forces.grid.periodic_axes();
         let (rho_lo, rho_hi) = self.derived.parameters.density_limits;
         let p = &self.state.particles;
         let mut verdicts = std::mem::take(&mut self.verdicts);
@@ -157,7 +159,7 @@ where
                     && rho.is_finite())
                 {
                     Verdict::NonFinite
-                } else if (0..D).any(|a| x[a] < lo[a] || x[a] > hi[a]) {
+                } else if (0..D).any(|a| !periodic[a] && (x[a] < lo[a] || x[a] > hi[a])) {
                     Verdict::Outside
                 } else if p.kind[i] == ParticleKind::Fluid && (rho < rho_lo || rho > rho_hi) {
                     Verdict::Density
@@ -309,9 +311,15 @@ where
         &self.forces
     }
 
-    /// The domain: a fluid particle outside it is excluded.
+    /// The domain: a fluid particle outside it is excluded (along a periodic axis, the
+    /// period: a particle that crosses it comes back at the other end).
     pub fn domain(&self) -> (Vector<D>, Vector<D>) {
         self.domain
+    }
+
+    /// Whether each axis is periodic ([`SimulationBuilder::periodic`]).
+    pub fn periodic_axes(&self) -> [bool; D] {
+        self.forces.grid.periodic_axes()
     }
 
     /// The time step the next step would take from the current state, found by one rate
@@ -363,6 +371,7 @@ pub struct SimulationBuilder<
     motions: Vec<BodyMotion<D>>,
     fixed_dt: Option<Real>,
     boundary_model: Box<dyn BoundaryModel<D>>,
+    periodic: [bool; D],
     models: PhantomData<(K, E, V, Df)>,
 }
 
@@ -383,6 +392,7 @@ impl<const D: usize> SimulationBuilder<D> {
             motions: Vec::new(),
             fixed_dt: None,
             boundary_model: Box::new(Crespo2007Dbc),
+            periodic: [false; D],
             models: PhantomData,
         }
     }
@@ -398,6 +408,7 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             motions: self.motions,
             fixed_dt: self.fixed_dt,
             boundary_model: self.boundary_model,
+            periodic: self.periodic,
             models: PhantomData,
         }
     }
@@ -432,6 +443,7 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             motions: self.motions,
             fixed_dt: self.fixed_dt,
             boundary_model: self.boundary_model,
+            periodic: self.periodic,
             models: PhantomData,
         }
     }
@@ -446,6 +458,22 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     /// [`crate::boundary_models::English2022Mdbc`] (mDBC), or one of the user's own.
     pub fn boundary_model(mut self, model: impl BoundaryModel<D> + 'static) -> Self {
         self.boundary_model = Box::new(model);
+        self
+    }
+
+    /// Makes the axes marked `true` periodic (x first, z last; for instance
+    /// `[false, true, false]` for a 3D flume periodic across its width): the domain's
+    /// extent along such an axis is one period, and the particles near one end interact
+    /// with the images of those near the other, one period away
+    /// ([`CellGrid::with_periodic_axes`]). A particle that crosses an end comes back at
+    /// the other instead of being excluded. Leave no wall across a periodic axis's ends,
+    /// and fill the period evenly: with a lattice of spacing dp, a period that is a
+    /// whole number of dp.
+    ///
+    /// The period must be at least one cell (2h plus the skin) long; [`Self::build`]
+    /// says so otherwise.
+    pub fn periodic_axes(mut self, axes: [bool; D]) -> Self {
+        self.periodic = axes;
         self
     }
 
@@ -528,11 +556,14 @@ where
         let support = kernel.support_radius();
         let skin = parameters.skin_fraction * support;
         // The grid reaches one cell beyond the domain, so that a particle that leaves the
-        // domain during a step is still sorted and then excluded after the step.
+        // domain during a step is still sorted and then excluded after the step; along a
+        // periodic axis it spans the period exactly.
         let margin = support + skin;
-        let grid_lo = lo.map(|c| c - margin);
-        let grid_hi = hi.map(|c| c + margin);
-        let grid = CellGrid::with_skin(grid_lo, grid_hi, support, skin)?;
+        let periodic = self.periodic;
+        let grid_lo = Vector::<D>::from_fn(|a, _| lo[a] - if periodic[a] { 0.0 } else { margin });
+        let grid_hi = Vector::<D>::from_fn(|a, _| hi[a] + if periodic[a] { 0.0 } else { margin });
+        let grid =
+            CellGrid::with_skin(grid_lo, grid_hi, support, skin)?.with_periodic_axes(periodic)?;
         let mut gravity = Vector::<D>::zeros();
         gravity[D - 1] = -parameters.gravity;
 

@@ -229,20 +229,38 @@ where
 /// each calls `start` on its two slabs before sweeping; the odd units are the last to
 /// write to their slabs, so each calls `finish` on them after sweeping, and slab 0 (in
 /// no odd unit) is finished at the end.
+///
+/// With a periodic x axis the last slab's rows also write to the first slab; the grid
+/// then has an even number of slabs (or one), and the last odd unit, the only one that
+/// reaches both ends, is swept after the others of its pass, before slab 0 is finished.
 pub(crate) fn sweep_slabs<const D: usize, T: SweepParts<D>>(
     grid: &CellGrid<D>,
     window: RateWindow<'_, D>,
     parts: &T,
 ) -> [Real; 2] {
     let slabs = grid.slab_count();
+    // Along a periodic x the last slab's rows reach the first slab, one period up (the
+    // grid then has an even number of slabs, or one): the last odd unit writes to slabs
+    // at both ends and is swept alone, after the others of its pass.
+    let wraps = grid.periodic_axes()[0] && slabs > 1;
     let mut window = window;
     let mut maxima: [Real; 2] = [0.0; 2];
     for parity in 0..2 {
-        let units = (slabs + 1 - parity) / 2;
+        let mut units = (slabs + 1 - parity) / 2;
+        if wraps && parity == 1 {
+            units -= 1;
+        }
         maxima = combine(
             maxima,
             sweep_units(grid, parity, 0..units, window.reborrow(), parts),
         );
+    }
+    if wraps {
+        let last = slabs - 1;
+        let mut whole = window.reborrow();
+        parts.sweep(last, &mut whole);
+        let done = parts.finish(grid.slab_particles(last), &mut whole);
+        maxima = combine(maxima, [done, whole.largest]);
     }
     let first = parts.finish(grid.slab_particles(0), &mut window);
     combine(maxima, [first, 0.0])
