@@ -31,6 +31,14 @@
 //! - `results-table convergence SUMMARY.csv...`: one run per file at H/d = 0.3 and
 //!   different dp, refined by a constant ratio, with Richardson's estimate of the
 //!   converged value of each quantity from the three finest (see `richardson`).
+//! - `results-table twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX`: a 2D run and its
+//!   3D twin, periodic across its width (`examples/periodic`): for C_x and C_z of the
+//!   load probe `box` (the 3D one per unit width, by its area), the series' largest and
+//!   smallest values and range from FROM to TO s after a moving average over WINDOW s,
+//!   the 3D value's change from the 2D one (per cent of the 2D range), and the RMS
+//!   difference of the two filtered series over the 2D range; the gauges' crests above
+//!   their first reading. Writes PICTURE_PREFIX_Cx.png and PICTURE_PREFIX_Cz.png, both
+//!   series on one chart.
 
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
@@ -49,6 +57,19 @@ fn main() -> Result<()> {
             still_box(&args[1..].iter().map(PathBuf::from).collect::<Vec<_>>())
         }
         Some("convergence") if args.len() >= 4 => convergence(&args[1..]),
+        Some("twin") if args.len() == 7 => {
+            let number = |k: usize| -> Result<f64> {
+                args[k]
+                    .parse::<f64>()
+                    .with_context(|| format!("argument {k}: {:?} is not a number", args[k]))
+            };
+            twin(
+                number(1)?,
+                number(2)?..=number(3)?,
+                [Path::new(&args[4]), Path::new(&args[5])],
+                &args[6],
+            )
+        }
         Some("filters") if args.len() >= 3 => {
             let windows = args[1]
                 .split(',')
@@ -64,7 +85,7 @@ fn main() -> Result<()> {
             )
         }
         _ => bail!(
-            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | filters WINDOWS DIR..."
+            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
         ),
     }
 }
@@ -515,6 +536,113 @@ fn convergence(files: &[String]) -> Result<()> {
             None => print!(" (not monotone) | - | - | - |"),
         }
         println!(" {} |", percent(values[n - 2], values[n - 1]));
+    }
+    Ok(())
+}
+
+/// The series of `column` in the run folder's `*_SUFFIX.csv`.
+fn run_column(dir: &Path, suffix: &str, column: &str) -> Result<Vec<(f64, f64)>> {
+    let file = std::fs::read_dir(dir)
+        .with_context(|| format!("reading {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .find(|p| p.to_string_lossy().ends_with(suffix))
+        .with_context(|| format!("{}: no *{suffix}", dir.display()))?;
+    let (names, rows) = sphwave_outputs::series::read_csv_series(&file)?;
+    let c = names
+        .iter()
+        .position(|n| n == column)
+        .with_context(|| format!("{}: no column {column}", file.display()))?;
+    Ok(rows
+        .iter()
+        .filter_map(|r| r.1[c].map(|v| (r.0, v)))
+        .collect())
+}
+
+/// The `twin` table and pictures: a 2D run against its periodic 3D twin.
+fn twin(
+    window: f64,
+    event: std::ops::RangeInclusive<f64>,
+    dirs: [&Path; 2],
+    prefix: &str,
+) -> Result<()> {
+    println!("| quantity | 2D | 3D periodic | 3D - 2D (% of the 2D range) |");
+    println!("| --- | --- | --- | --- |");
+    for c in ["box_Cx", "box_Cz"] {
+        let series: Vec<Vec<(f64, f64)>> = dirs
+            .iter()
+            .map(|d| {
+                run_column(d, "_loads.csv", c)
+                    .map(|s| sphwave_outputs::loads::moving_average(&s, window))
+            })
+            .collect::<Result<_>>()?;
+        let within = |s: &[(f64, f64)]| -> Vec<f64> {
+            s.iter()
+                .filter(|(t, _)| event.contains(t))
+                .map(|p| p.1)
+                .collect()
+        };
+        let (a, b) = (within(&series[0]), within(&series[1]));
+        let max = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+        let range = max(&a) - min(&a);
+        let name = c.trim_start_matches("box_");
+        for (what, x, y) in [
+            ("largest", max(&a), max(&b)),
+            ("smallest", min(&a), min(&b)),
+            ("range", range, max(&b) - min(&b)),
+        ] {
+            println!(
+                "| {name} {what} | {x:.4} | {y:.4} | {:+.1} % |",
+                100.0 * (y - x) / range
+            );
+        }
+        // The samples are on one clock (the same sample interval from t = 0).
+        let n = a.len().min(b.len());
+        let rms = (a[..n]
+            .iter()
+            .zip(&b[..n])
+            .map(|(x, y)| (x - y).powi(2))
+            .sum::<f64>()
+            / n as f64)
+            .sqrt();
+        println!(
+            "| {name} RMS difference | | | {:.1} % |",
+            100.0 * rms / range
+        );
+        let picture = format!("{prefix}_{name}.png");
+        sphwave_examples::plots::line_chart(
+            Path::new(&picture),
+            &format!(
+                "{name} of the box: 2D and 3D periodic across 8 dp (moving average {window} s)"
+            ),
+            "t (s)",
+            name,
+            &[
+                sphwave_examples::plots::Curve {
+                    label: "2D",
+                    points: &series[0],
+                    markers: false,
+                },
+                sphwave_examples::plots::Curve {
+                    label: "3D, periodic in y",
+                    points: &series[1],
+                    markers: false,
+                },
+            ],
+        )
+        .with_context(|| format!("writing {picture}"))?;
+    }
+    for gauge in ["x35", "x52.5", "x60"] {
+        let crest = |d: &Path| -> Result<f64> {
+            let s = run_column(d, "_gauges.csv", gauge)?;
+            let first = s.first().map_or(f64::NAN, |p| p.1);
+            Ok(s.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max) - first)
+        };
+        let (x, y) = (crest(dirs[0])?, crest(dirs[1])?);
+        println!(
+            "| crest at {gauge} (m) | {x:.4} | {y:.4} | {:+.1} % of the 2D crest |",
+            100.0 * (y / x - 1.0)
+        );
     }
     Ok(())
 }

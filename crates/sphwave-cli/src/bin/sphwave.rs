@@ -119,6 +119,27 @@ fn check_case<const D: usize>(case: &sphwave_cli::Case<D>) -> Result<()> {
         r.counts.fixed,
         r.counts.moving
     );
+    if case.periodic.iter().any(|&p| p) {
+        let names = if D == 2 {
+            ["x", "z", ""]
+        } else {
+            ["x", "y", "z"]
+        };
+        let axes: Vec<&str> = (0..D)
+            .filter(|&a| case.periodic[a])
+            .map(|a| names[a])
+            .collect();
+        let (lo, hi) = case.domain;
+        let periods: Vec<String> = (0..D)
+            .filter(|&a| case.periodic[a])
+            .map(|a| format!("{} m", hi[a] - lo[a]))
+            .collect();
+        println!(
+            "  periodic along {} (period {})",
+            axes.join(", "),
+            periods.join(", ")
+        );
+    }
     if case.crowded > 0 {
         println!(
             "  {} fluid particle(s) removed for crowding a boundary particle (nearer than dp/2)",
