@@ -5,4 +5,5 @@ pub mod dam_break;
 pub mod plots;
 pub mod solitary_beach;
 pub mod solitary_box;
+pub mod solitary_cylinder;
 pub mod solitary_flume;

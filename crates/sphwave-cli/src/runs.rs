@@ -550,124 +550,132 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
         for f in [&folder, &frames_folder] {
             f.remove_stale_temporaries()?;
         }
-        let counts = case.counts();
         let mut sim = build::<D, K, V, Df>(case)?;
         let kernel = *sim.forces().kernel();
-        let mut recorders = Recorders::create(case, &folder, stem, kernel)?;
-        let frames_dir = frames_folder.path().to_path_buf();
-        let mut frames = FrameWriter::new(
-            VtkFrames::create(&frames_dir, stem)?,
-            frame_schedule(case)?,
-            kernel,
-            case.domain,
-            hook,
-        );
-        let fp = fingerprint(case);
-        let checkpoint_path = folder.file(format!("{stem}.checkpoint"))?;
-        if options.resume {
-            let runner = resume(&mut sim, &checkpoint_path, fp)?;
-            recorders.restore(runner.recorders)?;
-            frames.resume(
-                VtkFrames::resume(&frames_dir, &case.name, runner.frames)?,
-                runner.next_frame as usize,
-                runner.max_speed,
-            );
-            progress.log(&format!(
-                "resumed from {} at step {}, t = {:.4} s",
-                checkpoint_path.display(),
-                sim.state().step,
-                sim.time()
-            ));
-        } else {
-            recorders.start(sim.state())?;
-            frames.start(sim.state())?;
-        }
-        let save = |sim: &sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>,
-                    recorders: &Recorders<D, K>,
-                    frames: &FrameWriter<'_, D, K>|
-         -> Result<(), CliError> {
-            let runner = RunnerState {
-                fingerprint: fp,
-                recorders: recorders.snapshot(),
-                frames: frames.frames().to_vec(),
-                next_frame: frames.next() as u64,
-                max_speed: frames.max_speed(),
-            };
-            sim.checkpoint(runner.encode()?).write(&checkpoint_path)?;
-            Ok(())
-        };
-        let n_particles = counts.total() as Real;
-        let t_end = case.output.t_end;
+        let mut outputs = RunOutputs::create(case, &folder, &frames_folder, stem, kernel, hook)?;
+        outputs.start(&mut sim, case, options.resume, progress)?;
         let first_step = sim.state().step;
-        let mut policy = CheckpointPolicy::new(options, first_step);
-        let mut complete = true;
-        while sim.time() < t_end {
-            let before = sim.exclusions();
-            let report = match sim.step() {
-                Ok(r) => r,
-                Err(e) => {
-                    // The failed state, for a look in ParaView; no checkpoint of it.
-                    let _ = frames.write(sim.time(), sim.state());
-                    return Err(e.into());
-                }
-            };
-            let state = sim.state();
-            if recorders.observe(&report, state)? {
-                frames.note_speeds(&state.particles);
-            }
-            frames.write_if_due(report.time, state)?;
-            // A non-finite value, the time step at its floor, too many exclusions:
-            // the run stops after a last checkpoint and frame.
-            let outcome = StepOutcome {
-                report: &report,
-                state,
-                excluded: sim.excluded(),
-                before,
-                after: sim.exclusions(),
-            };
-            if let Some(diagnosis) = diagnose(&outcome, options.max_excluded_fraction, counts.fluid)
-            {
-                frames.write(report.time, state)?;
-                save(&sim, &recorders, &frames)?;
-                return Err(CliError::RunFailed {
-                    step: report.step,
-                    time: report.time,
-                    diagnosis,
-                });
-            }
-            if report.newly_excluded > 0 {
-                progress.log(&format!(
-                    "t = {:.4} s: {} fluid particle(s) excluded ({} in all)",
-                    report.time, report.newly_excluded, report.total_excluded
-                ));
-            }
-            let elapsed = start.elapsed().as_secs_f64().max(1e-9);
-            progress.step(
-                &report,
-                (report.step - first_step) as Real * n_particles / elapsed,
-            );
-            let decision = policy.after_step(report.step);
-            if decision.save {
-                save(&sim, &recorders, &frames)?;
-            }
-            if decision.interrupted {
-                return Err(CliError::Interrupted {
-                    step: report.step,
-                    time: report.time,
-                    checkpoint: checkpoint_path.display().to_string(),
-                });
-            }
-            if decision.chunk_done && sim.time() < t_end {
-                complete = false;
-                break;
-            }
+        let complete = step_to_end(&mut sim, &mut outputs, case, options, progress, start)?;
+        Ok(outputs.summary(case, &sim, first_step, complete, start))
+    }
+}
+
+/// The simulation a run steps: the models chosen by the case, Tait, either integrator.
+type RunSimulation<const D: usize, K, V, Df> =
+    sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>;
+
+/// What a run writes: the gauge, load, pressure and run-up series, the ParaView frames
+/// and the checkpoint (with the runner's own state: the recorders and the frames so far).
+struct RunOutputs<'h, const D: usize, K> {
+    recorders: Recorders<D, K>,
+    frames: FrameWriter<'h, D, K>,
+    frames_dir: std::path::PathBuf,
+    checkpoint: std::path::PathBuf,
+    fingerprint: u32,
+}
+
+impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
+    /// The recorders and the frame writer of `case` in `folder` (frames in
+    /// `frames_folder`), with files named from `stem`.
+    fn create(
+        case: &Case<D>,
+        folder: &OutputFolder,
+        frames_folder: &OutputFolder,
+        stem: &str,
+        kernel: K,
+        hook: &'h mut dyn FrameHook<D>,
+    ) -> Result<Self, CliError> {
+        let frames_dir = frames_folder.path().to_path_buf();
+        Ok(Self {
+            recorders: Recorders::create(case, folder, stem, kernel)?,
+            frames: FrameWriter::new(
+                VtkFrames::create(&frames_dir, stem)?,
+                frame_schedule(case)?,
+                kernel,
+                case.domain,
+                hook,
+            ),
+            frames_dir,
+            checkpoint: folder.file(format!("{stem}.checkpoint"))?,
+            fingerprint: fingerprint(case),
+        })
+    }
+
+    /// Records the initial state, or (with `resume`) restores the simulation, the
+    /// recorders and the frames from the checkpoint.
+    fn start<V, Df>(
+        &mut self,
+        sim: &mut RunSimulation<D, K, V, Df>,
+        case: &Case<D>,
+        resume: bool,
+        progress: &mut dyn Progress,
+    ) -> Result<(), CliError>
+    where
+        V: Viscosity,
+        Df: DensityDiffusion,
+    {
+        if !resume {
+            self.recorders.start(sim.state())?;
+            return self.frames.start(sim.state());
         }
-        if complete {
-            // The final state, for a later look or a longer run.
-            save(&sim, &recorders, &frames)?;
+        let runner = self::resume(sim, &self.checkpoint, self.fingerprint)?;
+        self.recorders.restore(runner.recorders)?;
+        self.frames.resume(
+            VtkFrames::resume(&self.frames_dir, &case.name, runner.frames)?,
+            runner.next_frame as usize,
+            runner.max_speed,
+        );
+        progress.log(&format!(
+            "resumed from {} at step {}, t = {:.4} s",
+            self.checkpoint.display(),
+            sim.state().step,
+            sim.time()
+        ));
+        Ok(())
+    }
+
+    /// Writes the checkpoint of the simulation and the runner's state.
+    fn save<V, Df>(&self, sim: &RunSimulation<D, K, V, Df>) -> Result<(), CliError>
+    where
+        V: Viscosity,
+        Df: DensityDiffusion,
+    {
+        let runner = RunnerState {
+            fingerprint: self.fingerprint,
+            recorders: self.recorders.snapshot(),
+            frames: self.frames.frames().to_vec(),
+            next_frame: self.frames.next() as u64,
+            max_speed: self.frames.max_speed(),
+        };
+        sim.checkpoint(runner.encode()?).write(&self.checkpoint)?;
+        Ok(())
+    }
+
+    /// Samples the series due at this step, and writes the frame due.
+    fn record(&mut self, report: &StepReport, state: &State<D>) -> Result<(), CliError> {
+        if self.recorders.observe(report, state)? {
+            self.frames.note_speeds(&state.particles);
         }
+        self.frames.write_if_due(report.time, state)
+    }
+
+    /// The run's summary, its series in memory.
+    fn summary<V, Df>(
+        self,
+        case: &Case<D>,
+        sim: &RunSimulation<D, K, V, Df>,
+        first_step: u64,
+        complete: bool,
+        start: Instant,
+    ) -> RunSummary
+    where
+        V: Viscosity,
+        Df: DensityDiffusion,
+    {
+        let counts = case.counts();
         let wall_time = start.elapsed().as_secs_f64();
         let steps = sim.state().step;
+        let recorders = &self.recorders;
         let (pressure_names, pressures) = recorders
             .pressures
             .as_ref()
@@ -676,11 +684,11 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
             .run_ups
             .as_ref()
             .map_or_else(Default::default, |r| named(r.series()));
-        Ok(RunSummary {
+        RunSummary {
             counts,
             steps,
             wall_time,
-            speed: (steps - first_step) as Real * n_particles / wall_time.max(1e-9),
+            speed: (steps - first_step) as Real * counts.total() as Real / wall_time.max(1e-9),
             excluded: sim.exclusions().total(),
             gauge_names: case.gauges.iter().map(|g| g.name.clone()).collect(),
             gauges: recorders.gauges.samples().to_vec(),
@@ -690,11 +698,89 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
             pressures,
             run_up_names,
             run_ups,
-            max_speed: frames.max_speed(),
-            frames: frames.frames().to_vec(),
+            max_speed: self.frames.max_speed(),
+            frames: self.frames.frames().to_vec(),
             complete,
-        })
+        }
     }
+}
+
+/// Steps `sim` to the case's end time, recording every step: true at the end (with a
+/// last checkpoint), false where a chunk of `options.stop_after_steps` ends first. A
+/// step that fails (after a frame of the failed state), a run diagnosed as failing
+/// (non-finite values, the time step at its floor, too many exclusions: after a last
+/// frame and checkpoint) and an interruption (after a checkpoint) stop it with an error.
+fn step_to_end<const D: usize, K, V, Df>(
+    sim: &mut RunSimulation<D, K, V, Df>,
+    outputs: &mut RunOutputs<'_, D, K>,
+    case: &Case<D>,
+    options: &RunOptions,
+    progress: &mut dyn Progress,
+    start: Instant,
+) -> Result<bool, CliError>
+where
+    K: Kernel<D>,
+    V: Viscosity,
+    Df: DensityDiffusion,
+{
+    let counts = case.counts();
+    let t_end = case.output.t_end;
+    let first_step = sim.state().step;
+    let mut policy = CheckpointPolicy::new(options, first_step);
+    while sim.time() < t_end {
+        let before = sim.exclusions();
+        let report = match sim.step() {
+            Ok(r) => r,
+            Err(e) => {
+                // The failed state, for a look in ParaView; no checkpoint of it.
+                let _ = outputs.frames.write(sim.time(), sim.state());
+                return Err(e.into());
+            }
+        };
+        outputs.record(&report, sim.state())?;
+        let outcome = StepOutcome {
+            report: &report,
+            state: sim.state(),
+            excluded: sim.excluded(),
+            before,
+            after: sim.exclusions(),
+        };
+        if let Some(diagnosis) = diagnose(&outcome, options.max_excluded_fraction, counts.fluid) {
+            outputs.frames.write(report.time, sim.state())?;
+            outputs.save(sim)?;
+            return Err(CliError::RunFailed {
+                step: report.step,
+                time: report.time,
+                diagnosis,
+            });
+        }
+        if report.newly_excluded > 0 {
+            progress.log(&format!(
+                "t = {:.4} s: {} fluid particle(s) excluded ({} in all)",
+                report.time, report.newly_excluded, report.total_excluded
+            ));
+        }
+        let elapsed = start.elapsed().as_secs_f64().max(1e-9);
+        let speed = (report.step - first_step) as Real * counts.total() as Real / elapsed;
+        progress.step(&report, speed);
+        let decision = policy.after_step(report.step);
+        if decision.save {
+            outputs.save(sim)?;
+        }
+        if decision.interrupted {
+            return Err(CliError::Interrupted {
+                step: report.step,
+                time: report.time,
+                checkpoint: outputs.checkpoint.display().to_string(),
+            });
+        }
+        if decision.chunk_done && sim.time() < t_end {
+            return Ok(false);
+        }
+    }
+    // The final state, for a later look or a longer run.
+    outputs.save(sim)?;
+    Ok(true)
 }
 
 /// Restores `sim` from the checkpoint at `path`, which must be of the case of
