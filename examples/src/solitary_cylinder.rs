@@ -16,13 +16,20 @@
 //!     .unwrap()
 //!     .build_in::<3>("cylinder.toml", &text)
 //!     .unwrap();
-//! // The front gauge stands half a dp before the pile's face, on its axis's y.
+//! // The front gauge stands 1.5 dp before the pile's face, on its axis's y.
 //! let front = built.gauges.iter().find(|g| g.name == "front").unwrap();
-//! assert!((front.x - (case.x - 0.06 - 0.5 * case.dp)).abs() < 1e-12);
+//! assert!((front.x - (case.x - 0.06 - 1.5 * case.dp)).abs() < 1e-12);
 //! assert_eq!(front.y, case.axis_y());
 //! ```
 
 use sphwave::core::Real;
+
+/// How far before the pile's face the run-up gauges stand, in dp: at the edge of the
+/// gap that dynamic boundary particles keep between the fluid and a wall (about
+/// 1.5 dp). Half a dp from the face, inside the gap, the fluid's share of the support
+/// stays below 0.9 even under still water, and the gauge read a run-up of 0.27 H where
+/// the particles 1.5 dp out stood 1.1 H up (the default case at 1.7 s, 2026-12-18).
+pub const GAUGE_GAP: Real = 1.5;
 
 /// A solitary wave against a vertical cylinder: the flume, the pile, the wave and the
 /// model's few choices. The defaults run in under 15 minutes on 2 cores (d/dp = 10).
@@ -82,8 +89,8 @@ impl CylinderCase {
     /// The case as a scenario file: the flume (4 wall layers, the 3D default for
     /// coefh 1.2), the piston, the pile from the bed to the tank's top, its load probe
     /// (C = F / (rho0 g V) with V the pile's submerged volume, the moment about the
-    /// foot of its axis), and gauges upstream (x / 2), half a dp before the pile's face
-    /// (`front`: the run-up), beside it (`side`) and behind it (`back`).
+    /// foot of its axis), and gauges upstream (x / 2), [`GAUGE_GAP`] dp before the pile's
+    /// face (`front`: the run-up), beside it (`side`) and behind it (`back`).
     pub fn scenario(&self) -> String {
         let (d, dp, r) = (self.depth, self.dp, 0.5 * self.diameter);
         let (x, y) = (self.x, self.axis_y());
@@ -139,7 +146,7 @@ x = {upstream}
 y = {y}
 
 [[gauge]]
-name = "front"             # the run-up: half a dp before the pile's face, on its axis
+name = "front"             # the run-up: 1.5 dp before the pile's face (the DBC gap's edge), on its axis
 x = {front}
 y = {y}
 
@@ -176,9 +183,9 @@ frame_interval = {frame_interval}
             tank_x = -behind,
             height = self.ratio * d,
             upstream = 0.5 * x,
-            front = x - r - 0.5 * dp,
-            side = y + r + 0.5 * dp,
-            back = x + r + 0.5 * dp,
+            front = x - r - GAUGE_GAP * dp,
+            side = y + r + GAUGE_GAP * dp,
+            back = x + r + GAUGE_GAP * dp,
             t_end = self.t_end,
             frame_interval = self.frame_interval,
         )

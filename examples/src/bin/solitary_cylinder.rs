@@ -11,7 +11,7 @@ use sphwave_examples::solitary_cylinder::{CylinderCase, CylinderResult};
 use std::path::PathBuf;
 
 /// A solitary wave from a Rayleigh piston strikes a vertical circular cylinder on the
-/// bed of a 3D flume: the run-up on its front (a gauge half a dp before its face), the
+/// bed of a 3D flume: the run-up on its front (a gauge 1.5 dp before its face), the
 /// inline force series and its peak, ParaView frames. Writes the scenario file it ran
 /// (`cylinder.toml`), the gauge and load series, two charts and `summary.csv`.
 #[derive(Debug, Parser)]
