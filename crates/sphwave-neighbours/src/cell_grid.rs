@@ -473,6 +473,7 @@ impl<const D: usize> CellGrid<D> {
                 code += digit * 3usize.pow(a as u32);
             }
             let base = base * self.dims[last];
+            let z_code = |digit: usize| code + digit * 3usize.pow(last as u32);
             // The column's cells along z, merged where they are contiguous with the same
             // shift (always, without a periodic z).
             let mut piece: Option<(usize, usize, usize)> = None;
@@ -484,26 +485,14 @@ impl<const D: usize> CellGrid<D> {
                 piece = match piece {
                     Some((lo, hi, d)) if d == digit && cz == hi + 1 => Some((lo, cz, d)),
                     Some((lo, hi, d)) => {
-                        self.push_column(
-                            &mut ranges,
-                            base,
-                            lo,
-                            hi,
-                            code + d * 3usize.pow(last as u32),
-                        );
+                        self.push_column(&mut ranges, base, lo, hi, z_code(d));
                         Some((cz, cz, digit))
                     }
                     None => Some((cz, cz, digit)),
                 };
             }
             if let Some((lo, hi, d)) = piece {
-                self.push_column(
-                    &mut ranges,
-                    base,
-                    lo,
-                    hi,
-                    code + d * 3usize.pow(last as u32),
-                );
+                self.push_column(&mut ranges, base, lo, hi, z_code(d));
             }
         }
         ranges

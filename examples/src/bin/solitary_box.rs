@@ -98,18 +98,7 @@ struct Args {
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    if args.out.exists()
-        && std::fs::read_dir(&args.out)?.next().is_some()
-        && !args.force
-        && !args.resume
-    {
-        bail!(
-            "the output folder {} already holds files; pass --force to write over them, --resume to go on from its checkpoints, or --out to choose another",
-            args.out.display()
-        );
-    }
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
+    sphwave_examples::open_output_folder(&args.out, args.force, args.resume)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()?;

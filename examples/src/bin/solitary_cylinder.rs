@@ -2,7 +2,7 @@
 //! (sphwave_examples::solitary_cylinder): the run-up on its front, the inline force
 //! and its peak, ParaView frames.
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::Parser;
 use sphwave_cli::runs::{NoHook, ProgressBar, RunOptions, checkpoint_path, reference_speed};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
@@ -68,18 +68,7 @@ struct Args {
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    if args.out.exists()
-        && std::fs::read_dir(&args.out)?.next().is_some()
-        && !args.force
-        && !args.resume
-    {
-        bail!(
-            "the output folder {} already holds files; pass --force to write over them, --resume to go on from its checkpoint, or --out to choose another",
-            args.out.display()
-        );
-    }
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
+    sphwave_examples::open_output_folder(&args.out, args.force, args.resume)?;
     let case = CylinderCase {
         depth: args.depth,
         ratio: args.ratio,
