@@ -2,7 +2,7 @@
 # The periodic twin of case B (docs/validation.md, "3D: periodic boundaries"): paper
 # case B at d0/dp = 10 in 2D and in 3D periodic across 8 dp (examples/periodic/), then
 # the comparison table and the two charts from the runs' own CSV files. The 3D run takes
-# about 45 minutes on 2 cores and checkpoints every 5 minutes: run the script again to
+# about 35 minutes on 2 cores and checkpoints every 5 minutes: run the script again to
 # go on after an interruption.
 #   scripts/periodic-twin.sh [OUT_DIR] [runs|table]
 set -euo pipefail
