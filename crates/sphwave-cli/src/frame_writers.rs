@@ -17,6 +17,8 @@ pub(crate) struct FrameWriter<'h, const D: usize, K> {
     max_speed: Real,
     kernel: K,
     domain: (Vector<D>, Vector<D>),
+    /// The domain's periodic axes (the vorticity sums across their seams).
+    periodic: [bool; D],
     hook: &'h mut dyn FrameHook<D>,
 }
 
@@ -24,12 +26,13 @@ pub(crate) struct FrameWriter<'h, const D: usize, K> {
 const SLACK: Real = 1e-12;
 
 impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
-    /// A writer of `frames` at the times of `schedule` (sorted), from the first.
+    /// A writer of `frames` at the times of `schedule` (sorted), from the first, for
+    /// a run in `domain`, periodic along the axes marked `periodic`.
     pub fn new(
         frames: VtkFrames,
         schedule: Vec<Real>,
         kernel: K,
-        domain: (Vector<D>, Vector<D>),
+        (domain, periodic): ((Vector<D>, Vector<D>), [bool; D]),
         hook: &'h mut dyn FrameHook<D>,
     ) -> Self {
         Self {
@@ -39,6 +42,7 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
             max_speed: 0.0,
             kernel,
             domain,
+            periodic,
             hook,
         }
     }
@@ -76,7 +80,13 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
     pub fn write(&mut self, time: Real, state: &State<D>) -> Result<(), CliError> {
         let p = &state.particles;
         let speed = sphwave::fields::speeds(p);
-        let vorticity = sphwave::fields::vorticity(p, &self.kernel, self.domain.0, self.domain.1)?;
+        let vorticity = sphwave::fields::vorticity_with_periodic_axes(
+            p,
+            &self.kernel,
+            self.domain.0,
+            self.domain.1,
+            self.periodic,
+        )?;
         self.note_speeds(p);
         let fields = [
             ScalarField {

@@ -8,7 +8,7 @@ use sphwave::integrators::State;
 use sphwave::kernels::Kernel;
 use sphwave::{observers::Observer, observers::StepReport};
 use sphwave_outputs::{
-    gauges::FreeSurfaceGauge, gauges::GaugeRecorder, loads::LoadRecorder,
+    gauges::FreeSurfaceGauge, gauges::GaugeRecorder, kernel_samplers::Period, loads::LoadRecorder,
     output_folders::OutputFolder, pressure_probes::PressureProbe,
     pressure_probes::PressureRecorder, run_up_probes::RunUpProbe, run_up_probes::RunUpRecorder,
     series::RecorderState, series::SampledSeries, series::SeriesRow,
@@ -42,6 +42,8 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
     ) -> Result<Self, CliError> {
         let dp = case.parameters.dp;
         let interval = case.output.sample_interval;
+        // Probes at a periodic seam see the particles beyond it.
+        let periods = Period::of_domain(&case.domain.0, &case.domain.1, case.periodic);
         let gauges = case
             .gauges
             .iter()
@@ -56,7 +58,8 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
             gauges,
             kernel,
             interval,
-        )?;
+        )?
+        .with_periods(periods);
         let (rho0, g) = (case.parameters.rho0, case.parameters.gravity);
         let loads = LoadRecorder::create(
             folder.file(format!("{stem}_loads.csv"))?,
@@ -76,9 +79,10 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
                 .collect();
             let names: Vec<&str> = case.pressures.iter().map(|p| p.name.as_str()).collect();
             let path = folder.file(format!("{stem}_pressures.csv"))?;
-            Some(PressureRecorder::create(
-                path, &names, probes, kernel, interval,
-            )?)
+            Some(
+                PressureRecorder::create(path, &names, probes, kernel, interval)?
+                    .with_periods(periods),
+            )
         };
         let run_ups = if case.run_ups.is_empty() {
             None
@@ -92,9 +96,10 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
             }
             let names: Vec<&str> = case.run_ups.iter().map(|r| r.name.as_str()).collect();
             let path = folder.file(format!("{stem}_run_ups.csv"))?;
-            Some(RunUpRecorder::create(
-                path, &names, probes, kernel, interval,
-            )?)
+            Some(
+                RunUpRecorder::create(path, &names, probes, kernel, interval)?
+                    .with_periods(periods),
+            )
         };
         Ok(Self {
             gauges,

@@ -592,7 +592,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
                 VtkFrames::create(&frames_dir, stem)?,
                 frame_schedule(case)?,
                 kernel,
-                case.domain,
+                (case.domain, case.periodic),
                 hook,
             ),
             frames_dir,

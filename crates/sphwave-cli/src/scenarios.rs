@@ -828,7 +828,7 @@ impl Outline {
     /// of the bed are not placed there).
     fn holds(&self, x: &[Real]) -> bool {
         match self {
-            Self::Rectangle { min, max } => inside(x, min.as_slice(), max.as_slice()),
+            Self::Rectangle { min, max } => inside(x, min.as_slice(), max.as_slice(), &[]),
             Self::Polygon(p) => p.contains(&Vector2::new(x[0], x[x.len() - 1])),
             Self::Cylinder { .. } => match x.len() {
                 2 => self
@@ -1182,10 +1182,12 @@ fn planar<const D: usize>(x: &Vector<D>) -> Vector2 {
 }
 
 /// Whether `x` lies strictly inside the box `min .. max`, component by component.
-fn inside(x: &[Real], min: &[Real], max: &[Real]) -> bool {
-    x.iter()
-        .zip(min.iter().zip(max))
-        .all(|(x, (lo, hi))| x > lo && x < hi)
+/// Whether a point lies inside the box `min .. max`; along an axis marked in `periodic`
+/// the box's start (the seam) counts as inside.
+fn inside(x: &[Real], min: &[Real], max: &[Real], periodic: &[bool]) -> bool {
+    (0..x.len().min(min.len()).min(max.len())).all(|a| {
+        (x[a] > min[a] || (periodic.get(a) == Some(&true) && x[a] == min[a])) && x[a] < max[a]
+    })
 }
 
 /// Whether two boxes overlap.
@@ -1837,11 +1839,11 @@ impl Scenario {
         for g in &self.gauge {
             c.label("gauge.name", &g.name)?;
             c.finite("gauge.x", g.x)?;
-            if !(g.x > dmin[0] && g.x < dmax[0]) {
+            if !inside(&[g.x], &dmin[..1], &dmax[..1], &periodic[..1]) {
                 return Err(c.fail("gauge.x", g.x, "the gauge lies outside the domain"));
             }
             if let Some(y) = g.y
-                && !(y > dmin[1] && y < dmax[1])
+                && !inside(&[y], &dmin[1..2], &dmax[1..2], &periodic[1..2])
             {
                 return Err(c.fail("gauge.y", y, "the gauge lies outside the domain"));
             }
@@ -1871,7 +1873,7 @@ impl Scenario {
         }
         for p in &self.pressure {
             c.label("pressure.name", &p.name)?;
-            if !inside(p.at.as_slice(), dmin, dmax) {
+            if !inside(p.at.as_slice(), dmin, dmax, &periodic) {
                 return Err(c.fail(
                     "pressure.at",
                     format!("{:?}", p.at.as_slice()),
@@ -1884,7 +1886,10 @@ impl Scenario {
             let points = self
                 .run_up_points(r)
                 .map_err(|reason| c.fail("run_up.points", &r.name, &reason))?;
-            if let Some(p) = points.iter().find(|p| !inside(&[p.x, p.y], dmin, dmax)) {
+            if let Some(p) = points
+                .iter()
+                .find(|p| !inside(&[p.x, p.y], dmin, dmax, &periodic))
+            {
                 return Err(c.fail(
                     "run_up.points",
                     format!("[{}, {}]", p.x, p.y),
@@ -2113,7 +2118,7 @@ impl Scenario {
             let lo: Vec<Real> = f.min.as_slice().iter().map(|v| v - 1e-12).collect();
             let hi: Vec<Real> = f.max.as_slice().iter().map(|v| v + 1e-12).collect();
             for i in 0..fluid.len() {
-                if inside(fluid.position[i].as_slice(), &lo, &hi) {
+                if inside(fluid.position[i].as_slice(), &lo, &hi, &[]) {
                     let (rho, mass) =
                         lattice.hydrostatic_state::<D, _>(&eos, g, *l, fluid.position[i][D - 1])?;
                     fluid.density[i] = rho;

@@ -84,6 +84,20 @@ max = [0.16, 0.08, 0.12]
 name = "bed"
 body = "tank"
 area = 1.0
+[[gauge]]
+name = "seam"
+x = 0.0
+y = 0.0
+[[gauge]]
+name = "middle"
+x = 0.08
+y = 0.04
+[[pressure]]
+name = "seam"
+at = [0.0, 0.0, 0.04]
+[[pressure]]
+name = "middle"
+at = [0.08, 0.04, 0.04]
 [output]
 t_end = 0.1
 sample_interval = 0.005
@@ -133,5 +147,26 @@ fn a_layer_periodic_in_x_and_y_stays_still_on_its_bed() {
                 load(name)
             );
         }
+        // The probes at the corner of both seams read what those in the middle read
+        // (without the images they would see a quarter of a kernel of water): the
+        // level within a twentieth of dp, the pressure within 0.5 %.
+        let level = |name: &str| mean_from(&summary.gauge(name).unwrap(), 0.03);
+        let pressure = |name: &str| mean_from(&summary.pressure(name).unwrap(), 0.03);
+        let (seam, middle) = (level("seam"), level("middle"));
+        eprintln!(
+            "{boundary}: levels {seam:.5} / {middle:.5} m, pressures {:.2} / {:.2} Pa",
+            pressure("seam"),
+            pressure("middle")
+        );
+        assert!(
+            (seam - middle).abs() < 0.05 * 0.01 && (middle - 0.08).abs() < 0.1 * 0.01,
+            "{boundary}: levels {seam} and {middle} m"
+        );
+        assert!(
+            (pressure("seam") / pressure("middle") - 1.0).abs() < 5e-3,
+            "{boundary}: pressures {} and {} Pa",
+            pressure("seam"),
+            pressure("middle")
+        );
     }
 }

@@ -41,10 +41,57 @@ struct Entry<const D: usize> {
 /// assert!((surface.fluid - 0.5).abs() < 0.02);
 /// assert!(inside.is_wet() && !sampler.fractions(&Vector2::new(0.5, 0.23), &kernel).is_wet());
 /// ```
+///
+/// Along a periodic axis ([`KernelSampler::with_periods`]) a point near one end also
+/// sees the particles near the other, as their images one period away, so that a gauge
+/// or probe at a seam reads what it reads anywhere else.
 #[derive(Debug, Clone)]
 pub struct KernelSampler<const D: usize> {
     entries: Vec<Entry<D>>,
     support: Real,
+    periods: [Option<Period>; D],
+}
+
+/// One period of a periodic axis: the interval `start .. start + length`, as the
+/// simulation's domain spans it (`sphwave::SimulationBuilder::periodic_axes`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Period {
+    /// Where the period starts (m).
+    pub start: Real,
+    /// Its length L (m).
+    pub length: Real,
+}
+
+impl Period {
+    /// The periods of a domain `min .. max` along the axes marked `periodic`.
+    pub fn of_domain<const D: usize>(
+        min: &Vector<D>,
+        max: &Vector<D>,
+        periodic: [bool; D],
+    ) -> [Option<Period>; D] {
+        std::array::from_fn(|a| {
+            periodic[a].then(|| Period {
+                start: min[a],
+                length: max[a] - min[a],
+            })
+        })
+    }
+
+    /// `x` brought into `start .. start + length` by whole periods.
+    fn wrap(&self, x: Real) -> Real {
+        let wrapped = self.start + (x - self.start).rem_euclid(self.length);
+        if wrapped < self.start + self.length {
+            wrapped
+        } else {
+            self.start
+        }
+    }
+
+    /// How many periods away an image can be within `support` of a point, both in
+    /// the period: ceil(support / L).
+    fn reach(&self, support: Real) -> i32 {
+        (support / self.length).ceil() as i32
+    }
 }
 
 /// The parts of a kernel's support at a point that are fluid and solid (boundary
@@ -118,31 +165,136 @@ impl<const D: usize> KernelSampler<D> {
             .collect();
         // A stable sort: ties keep the particles' order.
         entries.sort_by(|a, b| a.position[0].total_cmp(&b.position[0]));
-        Self { entries, support }
+        Self {
+            entries,
+            support,
+            periods: [None; D],
+        }
+    }
+
+    /// The same sampler with the axes of `periods` periodic: every particle is brought
+    /// into its period, and a query sees each particle's images within the support too.
+    /// A period must be positive and finite; an axis given `None` stays open.
+    ///
+    /// ```
+    /// use sphwave_outputs::kernel_samplers::{KernelSampler, Period};
+    /// use sphwave::core::{BodyId, ParticleKind, Particles, Vector2};
+    /// use sphwave::kernels::{Kernel, WendlandC2};
+    ///
+    /// // Water 0.2 m deep over x in 0 .. 0.5 m, periodic in x.
+    /// let dp = 0.01;
+    /// let mut p = Particles::<2>::new();
+    /// for i in 0..50 {
+    ///     for k in 0..20 {
+    ///         let x = Vector2::new((i as f64 + 0.5) * dp, (k as f64 + 0.5) * dp);
+    ///         p.push(x, Vector2::zeros(), 1000.0, 1000.0 * dp * dp, ParticleKind::Fluid, BodyId(0));
+    ///     }
+    /// }
+    /// let kernel = WendlandC2::<2>::new(1.7 * dp).unwrap();
+    /// let open = KernelSampler::new(&p, kernel.support_radius());
+    /// let periodic = open.clone().with_periods([Some(Period { start: 0.0, length: 0.5 }), None]);
+    /// // At the seam the open sampler sees half a kernel of water, the periodic one all.
+    /// let seam = Vector2::new(0.0, 0.1);
+    /// assert!((open.fractions(&seam, &kernel).fluid - 0.5).abs() < 0.02);
+    /// assert!((periodic.fractions(&seam, &kernel).fluid - 1.0).abs() < 0.01);
+    /// ```
+    pub fn with_periods(mut self, periods: [Option<Period>; D]) -> Self {
+        let periods = periods.map(|p| p.filter(|p| p.length > 0.0 && p.length.is_finite()));
+        if periods.iter().all(Option::is_none) {
+            return self;
+        }
+        for e in &mut self.entries {
+            for (a, period) in periods.iter().enumerate() {
+                if let Some(period) = period {
+                    e.position[a] = period.wrap(e.position[a]);
+                }
+            }
+        }
+        self.entries
+            .sort_by(|a, b| a.position[0].total_cmp(&b.position[0]));
+        self.periods = periods;
+        self
     }
 
     /// The entries within the support's reach of `x` in the first coordinate.
-    fn near(&self, x: &Vector<D>) -> &[Entry<D>] {
+    fn near(&self, x: Real) -> &[Entry<D>] {
         let lo = self
             .entries
-            .partition_point(|e| e.position[0] < x[0] - self.support);
+            .partition_point(|e| e.position[0] < x - self.support);
         let hi = self
             .entries
-            .partition_point(|e| e.position[0] <= x[0] + self.support);
+            .partition_point(|e| e.position[0] <= x + self.support);
         &self.entries[lo..hi.max(lo)]
+    }
+
+    /// Calls `f(entry, x_j - x)` for every particle, or periodic image of one, within
+    /// the support's reach of `x` in the first coordinate, in a fixed order: by image
+    /// along x, then by x, then by image along the other axes. Without periods, the
+    /// entries near `x` with `x_j - x` as it is.
+    fn visit(&self, x: &Vector<D>, mut f: impl FnMut(&Entry<D>, Vector<D>)) {
+        if self.periods.iter().all(Option::is_none) {
+            for e in self.near(x[0]) {
+                f(e, e.position - x);
+            }
+            return;
+        }
+        let mut x = *x;
+        for (a, period) in self.periods.iter().enumerate() {
+            if let Some(period) = period {
+                x[a] = period.wrap(x[a]);
+            }
+        }
+        let reach = self.periods.map(|p| p.map_or(0, |p| p.reach(self.support)));
+        let length = self.periods.map(|p| p.map_or(0.0, |p| p.length));
+        for s0 in -reach[0]..=reach[0] {
+            // Particle j's image s0 periods along x is near x where x_j is near x - s0 L.
+            let shift0 = Real::from(s0) * length[0];
+            for e in self.near(x[0] - shift0) {
+                let mut r = e.position - x;
+                if s0 != 0 {
+                    r[0] += shift0;
+                }
+                self.visit_other_images(e, r, 1, &reach, &length, &mut f);
+            }
+        }
+    }
+
+    /// The images of `e` along axes `axis..D` (r: the separation so far).
+    fn visit_other_images(
+        &self,
+        e: &Entry<D>,
+        r: Vector<D>,
+        axis: usize,
+        reach: &[i32; D],
+        length: &[Real; D],
+        f: &mut impl FnMut(&Entry<D>, Vector<D>),
+    ) {
+        if axis == D {
+            f(e, r);
+            return;
+        }
+        for s in -reach[axis]..=reach[axis] {
+            let mut image = r;
+            if s != 0 {
+                image[axis] += Real::from(s) * length[axis];
+            }
+            if image[axis].abs() <= self.support {
+                self.visit_other_images(e, image, axis + 1, reach, length, f);
+            }
+        }
     }
 
     /// The fluid and solid fractions of the kernel's support at `x`.
     pub fn fractions<K: Kernel<D>>(&self, x: &Vector<D>, kernel: &K) -> Fractions {
         let mut f = Fractions::default();
-        for e in self.near(x) {
-            let w = e.volume * kernel.value((e.position - x).norm());
+        self.visit(x, |e, r| {
+            let w = e.volume * kernel.value(r.norm());
             if e.fluid {
                 f.fluid += w;
             } else {
                 f.solid += w;
             }
-        }
+        });
         f
     }
 
@@ -156,16 +308,15 @@ impl<const D: usize> KernelSampler<D> {
     ) -> Option<Real> {
         let h = kernel.smoothing_length();
         // (weight, offset in units of h, pressure) of each fluid neighbour.
-        let near: Vec<(Real, Vector<D>, Real)> = self
-            .near(x)
-            .iter()
-            .filter(|e| e.fluid)
-            .filter_map(|e| {
-                let r = e.position - x;
+        let mut near: Vec<(Real, Vector<D>, Real)> = Vec::new();
+        self.visit(x, |e, r| {
+            if e.fluid {
                 let w = e.volume * kernel.value(r.norm());
-                (w > 0.0).then_some((w, r / h, e.pressure))
-            })
-            .collect();
+                if w > 0.0 {
+                    near.push((w, r / h, e.pressure));
+                }
+            }
+        });
         let total: Real = near.iter().map(|n| n.0).sum();
         if !(total > 0.0) {
             return None;

@@ -2,7 +2,7 @@
 
 pub use crate::frame_readers::VtuFrame;
 pub use crate::gauges::{FreeSurfaceGauge, GaugeRecorder};
-pub use crate::kernel_samplers::{KernelSampler, Reconstruction};
+pub use crate::kernel_samplers::{KernelSampler, Period, Reconstruction};
 pub use crate::loads::{LoadProbe, LoadRecorder};
 pub use crate::output_folders::OutputFolder;
 pub use crate::pressure_probes::{PressureProbe, PressureRecorder};

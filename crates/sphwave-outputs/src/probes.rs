@@ -1,7 +1,7 @@
 //! Probes that read one number from the particles (a water level, a pressure, a run-up),
 //! and the observer that samples a set of them (in memory, and to CSV if asked).
 
-use crate::kernel_samplers::KernelSampler;
+use crate::kernel_samplers::{KernelSampler, Period};
 use crate::series::{SampledSeries, SeriesRow};
 use crate::{Error, Result};
 use sphwave_core::{Particles, Real};
@@ -23,6 +23,7 @@ pub trait Probe<const D: usize> {
 pub struct ProbeRecorder<const D: usize, K, P> {
     probes: Vec<P>,
     kernel: K,
+    periods: [Option<Period>; D],
     series: SampledSeries,
 }
 
@@ -46,7 +47,15 @@ impl<const D: usize, K: Kernel<D>, P: Probe<D>> ProbeRecorder<D, K, P> {
             series: SampledSeries::new(names, interval),
             probes,
             kernel,
+            periods: [None; D],
         })
+    }
+
+    /// The recorder, its probes seeing across the periodic axes of `periods`
+    /// ([`KernelSampler::with_periods`]; [`Period::of_domain`] gives a simulation's).
+    pub fn with_periods(mut self, periods: [Option<Period>; D]) -> Self {
+        self.periods = periods;
+        self
     }
 
     /// The recorder, streaming its samples to the CSV file `path` too.
@@ -83,7 +92,8 @@ impl<const D: usize, K: Kernel<D>, P: Probe<D>> ProbeRecorder<D, K, P> {
         let values = if self.probes.is_empty() {
             Vec::new()
         } else {
-            let sampler = KernelSampler::new(particles, self.kernel.support_radius());
+            let sampler = KernelSampler::new(particles, self.kernel.support_radius())
+                .with_periods(self.periods);
             self.probes
                 .iter()
                 .map(|p| p.measure_in(&sampler, &self.kernel))

@@ -6,8 +6,9 @@ use sphwave_boundaries::{Bed, Lattice};
 use sphwave_core::{BodyId, ParticleKind, Particles, Real, Vector2};
 use sphwave_kernels::{Kernel, WendlandC2};
 use sphwave_outputs::{
-    gauges::FreeSurfaceGauge, kernel_samplers::KernelSampler, kernel_samplers::Reconstruction,
-    pressure_probes::PressureProbe, probes::Probe, run_up_probes::RunUpProbe,
+    gauges::FreeSurfaceGauge, kernel_samplers::KernelSampler, kernel_samplers::Period,
+    kernel_samplers::Reconstruction, pressure_probes::PressureProbe, probes::Probe,
+    run_up_probes::RunUpProbe,
 };
 
 const RHO0: Real = 1000.0;
@@ -224,4 +225,85 @@ fn pressure_probes_on_wall_faces_read_the_hydrostatic_pressure() {
     // Above the water: the air's gauge pressure.
     let above = PressureProbe::new(Vector2::new(0.5, 0.3));
     assert_eq!(above.measure_in(&sampler, &kernel), Some(0.0));
+}
+
+/// Still water over a bed, periodic in x over `period` (whole dp; particles at
+/// (i + 1/2) dp), 0.2 m deep, hydrostatic pressures.
+fn periodic_layer(dp: Real, period: Real) -> Particles<2> {
+    let lattice = Lattice::new(dp).unwrap();
+    let mut p = Particles::new();
+    for x in lattice.points_in(&Vector2::new(0.0, -3.0 * dp), &Vector2::new(period, 0.2)) {
+        if x.y < 0.0 {
+            push(&mut p, x, ParticleKind::FixedBoundary, dp);
+        } else {
+            push(&mut p, x, ParticleKind::Fluid, dp);
+            let last = p.len() - 1;
+            p.pressure[last] = RHO0 * G * (0.2 - x.y);
+        }
+    }
+    p
+}
+
+/// Across a periodic seam the probes read what they read anywhere else (issue 16): the
+/// gauge the still level, the pressure probe the hydrostatic pressure, the fractions
+/// those of the wide layer, for periods from 40 dp down to 2 dp (where a point sees a
+/// particle through several images). Without the periods the same probes at the seam
+/// see half a kernel of water.
+#[test]
+fn probes_at_a_periodic_seam_see_across_it() {
+    let dp = 0.01;
+    let kernel = WendlandC2::<2>::new(1.7 * dp).unwrap();
+    let wide = periodic_layer(dp, 1.0);
+    let open = KernelSampler::new(&wide, kernel.support_radius());
+    // The same point of the lattice's pattern in the middle of the wide layer.
+    let middle =
+        |x: Real, z: Real| open.fractions(&Vector2::new(0.5 + x.rem_euclid(dp), z), &kernel);
+    for cells in [40.0, 8.0, 4.0, 2.0] {
+        let period = cells * dp;
+        let layer = periodic_layer(dp, period);
+        let sampler = KernelSampler::new(&layer, kernel.support_radius()).with_periods([
+            Some(Period {
+                start: 0.0,
+                length: period,
+            }),
+            None,
+        ]);
+        // At the seam, on either side of it, beyond the period, and inside.
+        for x in [
+            0.0,
+            0.3 * dp,
+            period - 0.2 * dp,
+            period + 0.6 * dp,
+            -1.4 * dp,
+            0.5 * period,
+        ] {
+            for z in [0.5 * dp, 0.1, 0.2 - 0.5 * dp, 0.2] {
+                let (f, m) = (
+                    sampler.fractions(&Vector2::new(x, z), &kernel),
+                    middle(x, z),
+                );
+                assert!(
+                    (f.fluid - m.fluid).abs() < 1e-9 && (f.solid - m.solid).abs() < 1e-9,
+                    "period {cells} dp, x = {x}, z = {z}: {f:?} against {m:?}"
+                );
+            }
+            let gauge = FreeSurfaceGauge::new(Vector2::new(x, 0.0), 0.0, 0.4, dp / 4.0);
+            let level = gauge.measure_in(&sampler, &kernel).unwrap();
+            assert!(
+                (level - 0.2).abs() < 0.1 * dp,
+                "period {cells} dp, x = {x}: level {level}"
+            );
+            let probe = PressureProbe::new(Vector2::new(x, 0.1));
+            let p = probe.measure_in(&sampler, &kernel).unwrap();
+            assert!(
+                (p / (RHO0 * G * 0.1) - 1.0).abs() < 1e-6,
+                "period {cells} dp, x = {x}: p = {p}"
+            );
+        }
+    }
+    // The open sampler of a 40 dp layer at its end: half the water.
+    let layer = periodic_layer(dp, 0.4);
+    let blind = KernelSampler::new(&layer, kernel.support_radius());
+    let f = blind.fractions(&Vector2::new(0.0, 0.1), &kernel);
+    assert!((f.fluid - 0.5).abs() < 0.02, "{f:?}");
 }

@@ -116,8 +116,60 @@ pub fn vorticity<const D: usize, K: Kernel<D>>(
     min: Vector<D>,
     max: Vector<D>,
 ) -> Result<Vec<Real>> {
+    vorticity_with_periodic_axes(particles, kernel, min, max, [false; D])
+}
+
+/// [`vorticity`] in a domain periodic along the axes marked `periodic` (as
+/// [`crate::SimulationBuilder::periodic_axes`] makes it: `min .. max` is one period), so
+/// that a particle next to a seam sums its neighbours beyond it, as the pair loop does.
+///
+/// ```
+/// use sphwave::boundaries::Lattice;
+/// use sphwave::core::{BodyId, Vector2};
+/// use sphwave::fluid::Tait;
+/// use sphwave::kernels::{Kernel, WendlandC2};
+///
+/// // A shear current u = s z, uniform along x and periodic in x over 0.4 m: the
+/// // vorticity is -s everywhere inside the water, at the seam too.
+/// let dp = 0.01;
+/// let eos = Tait::new(1000.0, 20.0).unwrap();
+/// let mut p = Lattice::new(dp).unwrap().fluid_block(
+///     Vector2::new(0.0, 0.0), Vector2::new(0.4, 0.3), 0.3, 0.0, &eos, BodyId(0)).unwrap();
+/// let s = 2.0;
+/// for i in 0..p.len() {
+///     p.velocity[i] = Vector2::new(s * p.position[i][1], 0.0);
+/// }
+/// let kernel = WendlandC2::<2>::new(1.7 * dp).unwrap();
+/// let (min, max) = (Vector2::new(0.0, -0.1), Vector2::new(0.4, 0.4));
+/// let w = sphwave::fields::vorticity_with_periodic_axes(&p, &kernel, min, max, [true, false]).unwrap();
+/// let open = sphwave::fields::vorticity(&p, &kernel, min, max).unwrap();
+/// let at = |x: f64| {
+///     (0..p.len())
+///         .find(|&i| (p.position[i][0] - x).abs() < 0.5 * dp && (p.position[i][1] - 0.155).abs() < 0.5 * dp)
+///         .unwrap()
+/// };
+/// let (seam, middle) = (at(0.005), at(0.205));
+/// // At the seam what it is in the middle, and -s there to the lattice's accuracy.
+/// assert!((w[seam] - w[middle]).abs() < 1e-9 * s);
+/// assert!((w[middle] / -s - 1.0).abs() < 1e-2);
+/// assert!((open[seam] / -s - 1.0).abs() > 0.1);
+/// ```
+pub fn vorticity_with_periodic_axes<const D: usize, K: Kernel<D>>(
+    particles: &Particles<D>,
+    kernel: &K,
+    min: Vector<D>,
+    max: Vector<D>,
+    periodic: [bool; D],
+) -> Result<Vec<Real>> {
     let mut grid = CellGrid::new(min, max, kernel.support_radius())?;
-    grid.build(&particles.position, None)?;
+    if periodic.iter().any(|&p| p) {
+        grid = grid.with_periodic_axes(periodic)?;
+        let mut positions = particles.position.clone();
+        grid.wrap(&mut positions);
+        grid.build(&positions, None)?;
+    } else {
+        grid.build(&particles.position, None)?;
+    }
     let order = grid.order();
     let mut sorted = vec![0.0; particles.len()];
     grid.par_for_each(&mut sorted, |k, w| {
