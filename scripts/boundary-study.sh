@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Every solitary-box run here keeps coefsound 10, the main job's until 2026-12-21, when the
+# documented runs were made (the default is 20 since; docs/solitary-box.md).
 # The boundary study of docs/validation.md ("Boundaries: DBC and mDBC"): DBC against
 # mDBC (English et al. 2022) in
 #   flume:  issue 13's side-by-side flume (d = 0.2 m, H/d = 0.3, d/dp = 20, 6 m, gauges
@@ -39,7 +41,7 @@ if [[ $part == all || $part == case-b ]]; then
         [[ $run == *perturbed ]] && extra=(--perturb 1e-6)
         if [[ ! -f $out/case-b/$run/summary.csv ]]; then
             echo "case B $run"
-            "$bin/solitary-box" --boundary mdbc --frame-interval 0 --resume \
+            "$bin/solitary-box" --boundary mdbc --coefsound 10 --frame-interval 0 --resume \
                 --out "$out/case-b/$run" "${extra[@]}" >"$out/case-b-$run.log"
         fi
     done

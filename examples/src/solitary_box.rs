@@ -103,7 +103,7 @@ impl Default for BoxCase {
             box_max: Vector2::new(55.0, 1.2),
             settle: 0.0,
             t_end: 17.0,
-            coefsound: 10.0,
+            coefsound: DEFAULT_COEFSOUND,
             alpha: 0.01,
             coefh: DEFAULT_COEFH,
             diffusion: DEFAULT_DIFFUSION,
@@ -122,11 +122,36 @@ impl Default for BoxCase {
 /// study in docs/validation.md ("Formulation and smoothing length").
 pub const DEFAULT_COEFH: Real = sphwave_cli::scenarios::DEFAULT_COEFH;
 
+/// The main job's coefsound (c0 = coefsound sqrt(g d0)): 20, chosen by the round-off
+/// study of docs/solitary-box.md ("Sensitivity to round-off"): at 10 the box's acoustic
+/// mode rings at 0.43 s, too close to the wave's time scale for a filter to remove it,
+/// and moves the load ranges by 4 % (C_x) and 13 % (C_z) under a 1e-6 dp change of the
+/// start; at 20 its period is 0.22 s, [`BoxCase::load_filter_window`] removes it, and the
+/// same change moves them by 0.6 % and 1.7 %, at twice the steps.
+pub const DEFAULT_COEFSOUND: Real = 20.0;
+
 /// The main job's density diffusion, chosen from the same study.
 pub const DEFAULT_DIFFUSION: DiffusionChoice = DiffusionChoice::Fourtakas;
 
 /// The main job's boundary model.
 pub const DEFAULT_BOUNDARY: BoundaryChoice = BoundaryChoice::Dbc;
+
+/// The wavelength c0 / f of the paper's box's acoustic mode in its flume (m), measured
+/// from the largest Fourier component of C_z between 1 and 8 Hz in still water before the
+/// wave (`scripts/box-mode-spectrum.py`; docs/solitary-box.md, "Sensitivity to
+/// round-off"): 2.35 Hz at coefsound 10 and 4.60 Hz at 20, both at d0/dp = 20, are 13.3 m
+/// and 13.6 m (4.10 Hz, 15.3 m, at d0/dp = 10). A box of another size rings at another
+/// wavelength: measure it the same way.
+pub const BOX_MODE_WAVELENGTH: Real = 13.5;
+
+/// The main job's own speed on the 2-core development machine (particle-steps per
+/// second, 2 threads), for its time estimates: the d0/dp = 30 run of the convergence
+/// study ran at 1.36 x 10^6 beside other work, `cargo run --release` at 2.1 x 10^6
+/// (2026-12-21, docs/solitary-box.md), the estimate takes 2.0 x 10^6. That is less than
+/// half the dam break's (`sphwave_cli::runs::REFERENCE_SPEED`), whose case differs in
+/// h = 1.41 dp against 1.70 dp (1.45 times fewer neighbours), walls one layer thick
+/// against three, and no probes sampled every 0.02 s.
+pub const REFERENCE_SPEED: Real = 2.0e6;
 
 /// The gauges: upstream, at the box centre, downstream (m).
 pub const GAUGES: [(&str, Real); 3] = [("x35", 35.0), ("x52.5", 52.5), ("x60", 60.0)];
@@ -188,14 +213,41 @@ impl BoxCase {
         .replace(',', ";")
     }
 
-    /// The width of the load series' moving average (s): a fifth of the wave's time
-    /// scale 1 / (k c), k and c from the paddle law (paper eq. 15, 18); 0.13 s at
-    /// H/d = 0.3, 0.46 s at H/d = 0.025. The filter keeps what varies on the wave's time
-    /// scale (within 1 % at the frequency k c / (2 pi)) and removes the particle-impact
-    /// spikes, which are much shorter ([`sphwave_outputs::loads::moving_average`]).
+    /// The width of the load series' moving average (s). Its base is a fifth of the
+    /// wave's time scale tau = 1 / (k c), k and c from the paddle law (paper eq. 15, 18;
+    /// 0.13 s at H/d = 0.3, 0.46 s at H/d = 0.025): it keeps what varies on the wave's
+    /// time scale (within 1 % at the frequency k c / (2 pi)) and removes the
+    /// particle-impact spikes, which are much shorter
+    /// ([`sphwave_outputs::loads::moving_average`]). Where the box's acoustic mode
+    /// ([`BoxCase::box_mode_period`]) is short enough that a boxcar one period T wide,
+    /// which removes it (the boxcar's first zero is at the frequency 1 / T), lowers the
+    /// wave's sech^2 load pulse by at most about T^2 / (12 tau^2) = 2 % (T <= tau / 2),
+    /// the window is the larger of the two: 0.216 s for the main job at coefsound 20,
+    /// which keeps its load ranges within 2 % under a round-off change
+    /// (docs/solitary-box.md, "Sensitivity to round-off"). At coefsound 10 the mode's
+    /// 0.43 s is too close to tau = 0.67 s, and the base is kept.
     pub fn load_filter_window(&self) -> Result<Real> {
         let law = self.law()?;
-        Ok(0.2 / (law.wavenumber() * law.celerity()))
+        let tau = 1.0 / (law.wavenumber() * law.celerity());
+        let (base, mode) = (0.2 * tau, self.box_mode_period());
+        Ok(if mode <= 0.5 * tau {
+            base.max(mode)
+        } else {
+            base
+        })
+    }
+
+    /// The speed of sound c0 = coefsound sqrt(g d0) (m/s; DualSPHysics's rule).
+    pub fn sound_speed(&self) -> Real {
+        self.coefsound * (9.81 * self.depth).sqrt()
+    }
+
+    /// The period of the box's acoustic mode (s): [`BOX_MODE_WAVELENGTH`] / c0, the
+    /// weakly compressible water under and beside the box ringing at a wavelength set by
+    /// the geometry, so that its frequency grows with c0 (0.216 s at coefsound 20,
+    /// 0.431 s at coefsound 10).
+    pub fn box_mode_period(&self) -> Real {
+        BOX_MODE_WAVELENGTH / self.sound_speed()
     }
 
     /// The wave's passage past the box, over which the load ranges are taken (s): from
@@ -550,13 +602,14 @@ pub fn write_summary(path: &Path, results: &[BoxResult]) -> Result<()> {
     Ok(sphwave::files::write_atomic(path, s.as_bytes())?)
 }
 
-/// The finest run of the main job on record, as its `summary.csv`: the convergence
-/// study's d0/dp = 40 run (docs/solitary-box.md, "Convergence"; `solitary-box --dp 0.025`
-/// at commit c02e53d, 2026-12-18, 105,298 particles, 9,199 s on 2 cores). A run of the
-/// same configuration and H/d at a coarser dp states its distance from it
-/// ([`RecordedRun::finest_on_record`]).
+/// The finest run of the main job on record, as its `summary.csv`: the coefsound-20
+/// convergence study's d0/dp = 30 run (docs/solitary-box.md, "Convergence";
+/// `solitary-box --dp 0.0333 --coefsound 20 --t-end 15` with the solver of commit
+/// 30c6132, 2026-12-21, 60,678 particles, summarised again with today's load filter,
+/// [`BoxCase::load_filter_window`]). A run of the same configuration and H/d at a coarser
+/// dp states its distance from it ([`RecordedRun::finest_on_record`]).
 pub const FINEST_ON_RECORD: &str =
-    include_str!("../../docs/data/case-b/convergence/d0dp40-balanced/summary.csv");
+    include_str!("../../docs/data/case-b/convergence/d0dp30-cs20/summary.csv");
 
 /// The quantities a run is compared on with a finer one: name, and column of
 /// `summary.csv` ([`write_summary`]).

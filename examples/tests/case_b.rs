@@ -23,6 +23,9 @@ fn short_case(ratio: Real) -> BoxCase {
         diffusion: sphwave_cli::cases::DiffusionChoice::MolteniColagrossi,
         formulation: sphwave::fluid::Formulation::paper(),
         dp: 0.1,
+        // The wave decides the overtopping, not the box's acoustic mode: coefsound 10
+        // (the paper's) at half the steps of the main job's 20.
+        coefsound: 10.0,
         paddle_x: 30.0,
         end_x: 65.0,
         settle: 0.5,
@@ -198,7 +201,12 @@ fn the_main_job_measures_its_distance_from_the_finest_run_on_record() {
         main.configuration(),
         "the main job's defaults changed: rerun its convergence study (scripts/convergence-study.sh) and update FINEST_ON_RECORD"
     );
-    assert_eq!((finest.ratio, finest.dp), (main.ratio, main.dp / 2.0));
+    assert_eq!(finest.ratio, main.ratio);
+    assert!(
+        finest.dp < main.dp,
+        "the record at dp {} is no finer",
+        finest.dp
+    );
     let window = main.load_filter_window().unwrap();
     assert!(
         (finest.filter_window - window).abs() < 1e-4,

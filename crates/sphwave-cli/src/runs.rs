@@ -332,9 +332,12 @@ pub struct RunSummary {
     pub counts: ParticleCounts,
     /// Steps taken.
     pub steps: u64,
-    /// Wall-clock time (s).
+    /// Wall-clock time (s) of this call: a run resumed from a checkpoint counts the time
+    /// since it resumed (the checkpoint keeps no wall time, so that a resumed run writes
+    /// the same bytes as one run straight through).
     pub wall_time: Real,
-    /// Mean speed (particle-steps per second).
+    /// Mean speed over this call (particle-steps per second): the steps taken since it
+    /// started or resumed, over its wall time.
     pub speed: Real,
     /// Fluid particles excluded (left the domain, non-finite, density out of limits).
     pub excluded: usize,

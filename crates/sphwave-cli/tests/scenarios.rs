@@ -24,8 +24,8 @@ fn case_b_builds_and_checks() {
     let counts = case.counts();
     assert!(counts.fluid > 20_000 && counts.moving > 0 && counts.fixed > 0);
     let report = sphwave_cli::check(&case).unwrap();
-    // c0 = 10 sqrt(g d0), h = coefh sqrt(2) dp with the file's coefh 1.2.
-    assert!((report.c0 - 10.0 * 9.81f64.sqrt()).abs() < 1e-9);
+    // c0 = 20 sqrt(g d0), h = coefh sqrt(2) dp with the file's coefh 1.2.
+    assert!((report.c0 - 20.0 * 9.81f64.sqrt()).abs() < 1e-9);
     assert!((report.h - 1.2 * 2f64.sqrt() * 0.05).abs() < 1e-12);
     assert!(report.first_dt > 0.0 && report.first_dt < 0.2 * report.h / report.c0 * 1.0001);
 }

@@ -317,7 +317,7 @@ where
         self.domain
     }
 
-    /// Whether each axis is periodic ([`SimulationBuilder::periodic`]).
+    /// Whether each axis is periodic ([`SimulationBuilder::periodic_axes`]).
     pub fn periodic_axes(&self) -> [bool; D] {
         self.forces.grid.periodic_axes()
     }

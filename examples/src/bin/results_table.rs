@@ -29,8 +29,15 @@
 //!   table row each: the largest run-up against Synolakis's (1987) law, the offshore
 //!   crest over H, the cost.
 //! - `results-table convergence SUMMARY.csv...`: one run per file at H/d = 0.3 and
-//!   different dp, refined by a constant ratio, with Richardson's estimate of the
-//!   converged value of each quantity from the three finest (see `richardson`).
+//!   different dp, with Richardson's estimate of the converged value of each quantity
+//!   from the three finest (see `richardson`; the refinement ratios need not be equal).
+//! - `results-table resummarise WINDOW SETTLE DIR`: the main-job run folder's
+//!   `summary.csv` again, printed, with its filtered load ranges (`delta_Cx`,
+//!   `delta_Cz` over the wave's passage, `delta_Cx_run`, `delta_Cz_run` from SETTLE s
+//!   on) taken from its own `*_loads.csv` after a moving average over WINDOW s, and
+//!   `filter_window_s` set to it: a run summarised under an earlier filter rule, made
+//!   comparable with the runs of today's (`BoxCase::load_filter_window`) without
+//!   rerunning it.
 //! - `results-table twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX`: a 2D run and its
 //!   3D twin, periodic across its width (`examples/periodic`): for C_x and C_z of the
 //!   load probe `box` (the 3D one per unit width, by its area), the series' largest and
@@ -57,6 +64,14 @@ fn main() -> Result<()> {
             still_box(&args[1..].iter().map(PathBuf::from).collect::<Vec<_>>())
         }
         Some("convergence") if args.len() >= 4 => convergence(&args[1..]),
+        Some("resummarise") if args.len() == 4 => {
+            let number = |k: usize| -> Result<f64> {
+                args[k]
+                    .parse::<f64>()
+                    .with_context(|| format!("argument {k}: {:?} is not a number", args[k]))
+            };
+            resummarise(number(1)?, number(2)?, Path::new(&args[3]))
+        }
         Some("twin") if args.len() == 7 => {
             let number = |k: usize| -> Result<f64> {
                 args[k]
@@ -85,7 +100,7 @@ fn main() -> Result<()> {
             )
         }
         _ => bail!(
-            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
+            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
         ),
     }
 }
@@ -339,29 +354,14 @@ fn flume_rows(files: &[String]) -> Result<()> {
 fn filters(windows: &[f64], dirs: &[PathBuf]) -> Result<()> {
     let mut runs = Vec::new();
     for dir in dirs {
-        let summary = dir.join("summary.csv").display().to_string();
-        let row = summary_rows(&[summary])?
-            .into_iter()
-            .next()
-            .with_context(|| format!("{}: an empty summary.csv", dir.display()))?;
+        let row = run_summary(dir)?;
         let event = number(&row, "event_from_s")?..=number(&row, "event_to_s")?;
-        let loads = std::fs::read_dir(dir)
-            .with_context(|| format!("reading {}", dir.display()))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .find(|p| p.to_string_lossy().ends_with("_loads.csv"))
-            .with_context(|| format!("{}: no *_loads.csv", dir.display()))?;
-        let (names, rows) = sphwave_outputs::series::read_csv_series(&loads)?;
-        let column = |name: &str| -> Result<Vec<(f64, f64)>> {
-            let c = names
-                .iter()
-                .position(|n| n == name)
-                .with_context(|| format!("{}: no column {name}", loads.display()))?;
-            Ok(rows
-                .iter()
-                .filter_map(|r| r.1[c].map(|v| (r.0, v)))
-                .collect())
-        };
-        runs.push((label(dir), event, column("box_Cx")?, column("box_Cz")?));
+        runs.push((
+            label(dir),
+            event,
+            run_column(dir, "_loads.csv", "box_Cx")?,
+            run_column(dir, "_loads.csv", "box_Cz")?,
+        ));
     }
     let mut header = String::from("| window (s) |");
     let mut rule = String::from("| --- |");
@@ -475,18 +475,90 @@ fn still_box(dirs: &[PathBuf]) -> Result<()> {
     Ok(())
 }
 
-/// Richardson's extrapolation from three values on grids refined by the ratio `r`
-/// (coarse to fine `f1`, `f2`, `f3`): the observed order p = ln((f1 - f2) / (f2 - f3)) /
-/// ln r and the converged estimate f3 + (f3 - f2) / (r^p - 1) (Roache 1998, Verification
-/// and Validation in Computational Science and Engineering, sec. 5.4). `None` where the
-/// differences change sign (no monotone convergence: no estimate).
-fn richardson(f1: f64, f2: f64, f3: f64, r: f64) -> Option<(f64, f64)> {
-    let (d12, d23) = (f1 - f2, f2 - f3);
+/// Richardson's extrapolation from three values `f` (coarse to fine) on grids refined by
+/// the ratios `(r_a, r_b)` = (dp_1 / dp_2, dp_2 / dp_3), for an error C dp^p: the observed
+/// order p solves (f_1 - f_2) / (f_2 - f_3) = r_b^p (r_a^p - 1) / (r_b^p - 1), which for
+/// r_a = r_b = r is p = ln((f_1 - f_2) / (f_2 - f_3)) / ln r, and the converged estimate
+/// is f_3 + (f_3 - f_2) / (r_b^p - 1) (Roache 1998, Verification and Validation in
+/// Computational Science and Engineering, sec. 5.4; for unequal ratios Celik et al. 2008,
+/// J. Fluids Eng. 130, 078001, eq. 3-4). `None` where the differences change sign (no
+/// monotone convergence) or the observed order is outside 0.5 to 4 (a sequence that
+/// hardly converges, or one whose first difference is mostly noise): no estimate.
+fn richardson(f: [f64; 3], (ra, rb): (f64, f64)) -> Option<(f64, f64)> {
+    let (d12, d23) = (f[0] - f[1], f[1] - f[2]);
     if d12 == 0.0 || d23 == 0.0 || (d12 > 0.0) != (d23 > 0.0) {
         return None;
     }
-    let p = (d12 / d23).ln() / r.ln();
-    Some((f3 + (f3 - f2) / (r.powf(p) - 1.0), p))
+    let ratio = d12 / d23;
+    // Increasing in p for ra, rb > 1: bisection on [0.5, 4].
+    let g = |p: f64| rb.powf(p) * (ra.powf(p) - 1.0) / (rb.powf(p) - 1.0) - ratio;
+    let (mut lo, mut hi) = (0.5, 4.0);
+    if g(lo) > 0.0 || g(hi) < 0.0 {
+        return None;
+    }
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let p = 0.5 * (lo + hi);
+    Some((f[2] + (f[2] - f[1]) / (rb.powf(p) - 1.0), p))
+}
+
+/// The one row of a run folder's `summary.csv`.
+fn run_summary(dir: &Path) -> Result<std::collections::HashMap<String, String>> {
+    summary_rows(&[dir.join("summary.csv").display().to_string()])?
+        .into_iter()
+        .next()
+        .with_context(|| format!("{}: an empty summary.csv", dir.display()))
+}
+
+/// The printout of `resummarise`: the summary's header and its row with the filtered
+/// ranges of C_x and C_z taken again after a moving average over `window` s, over the
+/// wave's passage and from `settle` s on (as `BoxResult::new` takes them).
+fn resummarise(window: f64, settle: f64, dir: &Path) -> Result<()> {
+    let file = dir.join("summary.csv");
+    let text =
+        std::fs::read_to_string(&file).with_context(|| format!("reading {}", file.display()))?;
+    let header = text.lines().next().unwrap_or_default();
+    let row = run_summary(dir)?;
+    let event = number(&row, "event_from_s")?..=number(&row, "event_to_s")?;
+    let range = |column: &str, times: std::ops::RangeInclusive<f64>| -> Result<String> {
+        let series = run_column(dir, "_loads.csv", column)?;
+        let filtered = sphwave_outputs::loads::moving_average(&series, window);
+        let r = sphwave_outputs::loads::series_range(&filtered, times)
+            .with_context(|| format!("{}: no {column} sample in the window", dir.display()))?;
+        Ok(format!("{r:.6}"))
+    };
+    let new = [
+        ("delta_Cx", range("box_Cx", event.clone())?),
+        ("delta_Cz", range("box_Cz", event)?),
+        ("delta_Cx_run", range("box_Cx", settle..=f64::INFINITY)?),
+        ("delta_Cz_run", range("box_Cz", settle..=f64::INFINITY)?),
+        ("filter_window_s", format!("{window:.4}")),
+    ];
+    let fields: Vec<String> = header
+        .split(',')
+        .map(|name| {
+            new.iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, v)| v.clone())
+                .map_or_else(|| field(&row, name).map(str::to_string), Ok)
+        })
+        .collect::<Result<_>>()?;
+    for (name, _) in &new {
+        if !header.split(',').any(|h| h == *name) {
+            bail!(
+                "{}: no column {name} (a summary.csv of an older version?)",
+                file.display()
+            );
+        }
+    }
+    println!("{header}\n{}", fields.join(","));
+    Ok(())
 }
 
 /// The table of `convergence`.
@@ -500,12 +572,22 @@ fn convergence(files: &[String]) -> Result<()> {
         ("Delta C_x", "delta_Cx"),
         ("Delta C_z", "delta_Cz"),
         ("peak at 35 m (m)", "peak_x35_m"),
+        ("peak at 60 m (m)", "peak_x60_m"),
         ("water at 52.5 m above d0 (m)", "peak_x52.5_m"),
     ];
     let dps: Vec<f64> = rows
         .iter()
         .map(|r| number(r, "dp_m"))
         .collect::<Result<_>>()?;
+    let windows: Vec<f64> = rows
+        .iter()
+        .map(|r| number(r, "filter_window_s"))
+        .collect::<Result<_>>()?;
+    if windows.iter().any(|w| (w - windows[0]).abs() > 1e-4) {
+        bail!(
+            "the runs' load filters differ ({windows:?} s): ranges after different filters do not compare (results-table resummarise)"
+        );
+    }
     print!("| quantity |");
     for dp in &dps {
         print!(" d0/dp = {:.0} |", 1.0 / dp);
@@ -516,7 +598,7 @@ fn convergence(files: &[String]) -> Result<()> {
     );
     println!("|{}", " --- |".repeat(dps.len() + 6));
     let n = rows.len();
-    let r = dps[n - 2] / dps[n - 1];
+    let ratios = (dps[n - 3] / dps[n - 2], dps[n - 2] / dps[n - 1]);
     for (title, column) in quantities {
         let values: Vec<f64> = rows
             .iter()
@@ -527,7 +609,7 @@ fn convergence(files: &[String]) -> Result<()> {
             print!(" {v:.4} |");
         }
         let percent = |v: f64, reference: f64| format!("{:+.1} %", 100.0 * (v / reference - 1.0));
-        match richardson(values[n - 3], values[n - 2], values[n - 1], r) {
+        match richardson([values[n - 3], values[n - 2], values[n - 1]], ratios) {
             Some((converged, p)) => print!(
                 " {converged:.4} | {p:.2} | {} | {} |",
                 percent(values[n - 1], converged),
@@ -537,6 +619,10 @@ fn convergence(files: &[String]) -> Result<()> {
         }
         println!(" {} |", percent(values[n - 2], values[n - 1]));
     }
+    println!(
+        "\nLoad ranges after a moving average over {:.4} s; observed orders outside 0.5 to 4 are not taken as convergence.",
+        windows[0]
+    );
     Ok(())
 }
 
@@ -652,11 +738,19 @@ mod tests {
     use super::richardson;
 
     #[test]
-    fn richardson_recovers_a_second_order_limit() {
-        // f(dp) = 2 + 3 dp^2 on dp = 0.4, 0.2, 0.1.
-        let f = |dp: f64| 2.0 + 3.0 * dp * dp;
-        let (limit, p) = richardson(f(0.4), f(0.2), f(0.1), 2.0).unwrap();
-        assert!((limit - 2.0).abs() < 1e-12 && (p - 2.0).abs() < 1e-12);
-        assert!(richardson(1.0, 2.0, 1.5, 2.0).is_none());
+    fn richardson_recovers_the_limit_and_order_of_a_power_law() {
+        // f(dp) = 2 + 3 dp^p on dp = 0.4, 0.2, 0.1 and on 0.1, 0.05, 1/30.
+        for p in [1.0, 1.5, 2.0, 3.0] {
+            let f = |dp: f64| 2.0 + 3.0 * dp.powf(p);
+            for dps in [[0.4, 0.2, 0.1], [0.1, 0.05, 1.0 / 30.0]] {
+                let (limit, order) =
+                    richardson(dps.map(f), (dps[0] / dps[1], dps[1] / dps[2])).unwrap();
+                assert!((limit - 2.0).abs() < 1e-9, "{limit} for p = {p}, {dps:?}");
+                assert!((order - p).abs() < 1e-9, "{order} for p = {p}, {dps:?}");
+            }
+        }
+        assert!(richardson([1.0, 2.0, 1.5], (2.0, 2.0)).is_none());
+        // Differences growing on refinement: a negative order, no estimate.
+        assert!(richardson([1.0, 1.1, 1.3], (2.0, 1.5)).is_none());
     }
 }

@@ -4,10 +4,11 @@
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use sphwave_cli::cases::DiffusionChoice;
-use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions, checkpoint_path};
+use sphwave_cli::runs::{Frame, ProgressBar, RunOptions, checkpoint_path};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use sphwave_examples::solitary_box::{
-    BoxCase, BoxResult, PAPER_RATIOS, RecordedRun, write_figures, write_pictures, write_summary,
+    BoxCase, BoxResult, PAPER_RATIOS, REFERENCE_SPEED, RecordedRun, write_figures, write_pictures,
+    write_summary,
 };
 use std::path::PathBuf;
 
@@ -64,7 +65,7 @@ struct Args {
     /// DualSPHysics's coefh, h = coefh sqrt(2) dp (default: the main job's).
     #[arg(long, help_heading = "Physics")]
     coefh: Option<f64>,
-    /// DualSPHysics's coefsound, c0 = coefsound sqrt(g d0) (default: the main job's, 10);
+    /// DualSPHysics's coefsound, c0 = coefsound sqrt(g d0) (default: the main job's, 20);
     /// a larger one lifts the box's acoustic mode away from the wave's time scale
     /// (docs/solitary-box.md, "Sensitivity to round-off"), at a proportional cost.
     #[arg(long, help_heading = "Physics")]
