@@ -187,7 +187,16 @@ fn the_start_is_read_and_sets_the_masses() {
         .filter(|&i| fluid(i))
         .min_by(|&a, &b| p.position[a][1].total_cmp(&p.position[b][1]))
         .unwrap();
-    assert!(p.mass[deepest] > 1000.0 * dp2 * 1.005);
+    // Tait's density under the column of about 1 m at c0 = 20 sqrt(g d0) (the file's):
+    // rho0 (1 + rho0 g d / B)^(1/7), B = rho0 c0^2 / 7, 0.25 % above rho0 (half of it
+    // asserted, the particle standing dp/2 above the bed).
+    let c0 = 20.0 * 9.81f64.sqrt();
+    let bed = (1.0 + 9.81 * 1.0 / (c0 * c0 / 7.0)).powf(1.0 / 7.0) - 1.0;
+    assert!(
+        p.mass[deepest] > 1000.0 * dp2 * (1.0 + 0.5 * bed),
+        "{}",
+        p.mass[deepest]
+    );
     assert!((0..p.len()).all(|i| (p.mass[i] / p.density[i] - dp2).abs() < 1e-12));
     let text = replace(
         "formulation = \"sphwave\"",
@@ -196,7 +205,7 @@ fn the_start_is_read_and_sets_the_masses() {
     let gencase = build(&text).unwrap();
     let q = &gencase.particles;
     assert!((0..q.len()).all(|i| (q.mass[i] - 1000.0 * dp2).abs() < 1e-9));
-    assert!(q.density[deepest] > 1000.0 * 1.005);
+    assert!(q.density[deepest] > 1000.0 * (1.0 + 0.5 * bed));
     let text = replace(
         "formulation = \"sphwave\"",
         "formulation = \"sphwave\"\nstart = \"gencase\"",
