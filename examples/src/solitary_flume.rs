@@ -304,6 +304,7 @@ impl FlumeCase {
             crowded: 0,
             pressures: Vec::new(),
             run_ups: Vec::new(),
+            floating: Vec::new(),
             output: OutputSpec {
                 t_end: self.t_end,
                 sample_interval: self.sample_interval,

@@ -3,6 +3,7 @@
 
 use sphwave::boundaries::BodyShape;
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, Vector2};
+use sphwave::integrators::FloatingBody;
 use sphwave::parameters::Parameters;
 use sphwave::wavemakers::WaveLaw;
 use sphwave_outputs::loads::LoadProbe;
@@ -162,6 +163,16 @@ pub struct PistonSpec {
     pub x: Real,
 }
 
+/// A floating body of a case (`sphwave::integrators::FloatingBody`), with the name of
+/// its motion series, `<case>_<name>_motion.csv`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FloatingSpec {
+    /// Its name.
+    pub name: String,
+    /// The body: its mass properties, constraints and rigid state at the start.
+    pub body: FloatingBody,
+}
+
 /// A free-surface gauge (see `sphwave_outputs::gauges::FreeSurfaceGauge`): a vertical
 /// line at (x) in 2D, at (x, y) in 3D.
 #[derive(Debug, Clone, PartialEq)]
@@ -244,6 +255,8 @@ pub struct Case<const D: usize = 2> {
     pub shapes: Vec<BodyShape<D>>,
     /// The wave makers.
     pub pistons: Vec<PistonSpec>,
+    /// The floating bodies (their particles are `ParticleKind::FloatingBoundary`).
+    pub floating: Vec<FloatingSpec>,
     /// The free-surface gauges.
     pub gauges: Vec<GaugeSpec>,
     /// The load probes.
@@ -270,12 +283,14 @@ pub struct ParticleCounts {
     pub fixed: usize,
     /// Moving boundary particles.
     pub moving: usize,
+    /// Floating boundary particles.
+    pub floating: usize,
 }
 
 impl ParticleCounts {
     /// All particles.
     pub fn total(&self) -> usize {
-        self.fluid + self.fixed + self.moving
+        self.fluid + self.fixed + self.moving + self.floating
     }
 }
 
@@ -288,6 +303,7 @@ impl<const D: usize> Case<D> {
                 ParticleKind::Fluid => c.fluid += 1,
                 ParticleKind::FixedBoundary => c.fixed += 1,
                 ParticleKind::MovingBoundary => c.moving += 1,
+                ParticleKind::FloatingBoundary => c.floating += 1,
             }
         }
         c

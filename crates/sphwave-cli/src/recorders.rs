@@ -1,5 +1,6 @@
 //! The series a run streams to CSV, together: free-surface gauges, loads, and (where the
-//! case has any) pressure and run-up probes, with their checkpoint state.
+//! case has any) pressure and run-up probes and floating bodies' motions, with their
+//! checkpoint state.
 
 use crate::cases::Case;
 use crate::errors::CliError;
@@ -8,10 +9,10 @@ use sphwave::integrators::State;
 use sphwave::kernels::Kernel;
 use sphwave::{observers::Observer, observers::StepReport};
 use sphwave_outputs::{
-    gauges::FreeSurfaceGauge, gauges::GaugeRecorder, kernel_samplers::Period, loads::LoadRecorder,
-    output_folders::OutputFolder, pressure_probes::PressureProbe,
-    pressure_probes::PressureRecorder, run_up_probes::RunUpProbe, run_up_probes::RunUpRecorder,
-    series::RecorderState, series::SampledSeries, series::SeriesRow,
+    body_motions::MotionRecorder, gauges::FreeSurfaceGauge, gauges::GaugeRecorder,
+    kernel_samplers::Period, loads::LoadRecorder, output_folders::OutputFolder,
+    pressure_probes::PressureProbe, pressure_probes::PressureRecorder, run_up_probes::RunUpProbe,
+    run_up_probes::RunUpRecorder, series::RecorderState, series::SampledSeries, series::SeriesRow,
 };
 
 /// Every recorder of a run.
@@ -25,6 +26,8 @@ pub(crate) struct Recorders<const D: usize, K> {
     pub pressures: Option<PressureRecorder<D, K>>,
     /// `<name>_run_ups.csv`, if the case has run-up probes.
     pub run_ups: Option<RunUpRecorder<K, D>>,
+    /// `<name>_<body>_motion.csv` for each floating body.
+    pub motions: Vec<MotionRecorder>,
 }
 
 /// A series' names and samples, as a run's summary keeps them.
@@ -101,11 +104,17 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
                     .with_periods(periods),
             )
         };
+        let mut motions = Vec::new();
+        for f in &case.floating {
+            let path = folder.file(format!("{stem}_{}_motion.csv", f.name))?;
+            motions.push(MotionRecorder::new(f.body.body, &f.name, D, interval)?.writing_to(path)?);
+        }
         Ok(Self {
             gauges,
             loads,
             pressures,
             run_ups,
+            motions,
         })
     }
 
@@ -119,6 +128,9 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
         }
         if let Some(r) = &mut self.run_ups {
             r.observe(report, state)?;
+        }
+        for m in &mut self.motions {
+            m.sample(report.time, state)?;
         }
         Ok(self.gauges.samples().len() > sampled)
     }
@@ -138,13 +150,13 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
     }
 
     /// The recorders' states, for a checkpoint: gauges, loads, pressures, run-ups (an
-    /// empty state for a recorder the case has not).
-    pub fn snapshot(&self) -> [RecorderState; 4] {
+    /// empty state for a recorder the case has not), then each floating body's motion.
+    pub fn snapshot(&self) -> Vec<RecorderState> {
         let empty = || RecorderState {
             next: 0.0,
             samples: Vec::new(),
         };
-        [
+        let mut states = vec![
             self.gauges.series().snapshot(),
             self.loads.series().snapshot(),
             self.pressures
@@ -153,12 +165,37 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
             self.run_ups
                 .as_ref()
                 .map_or_else(empty, |r| r.series().snapshot()),
-        ]
+        ];
+        states.extend(self.motions.iter().map(|m| m.series().snapshot()));
+        states
     }
 
     /// Goes on from a checkpoint's states ([`Recorders::snapshot`]'s order).
-    pub fn restore(&mut self, states: [RecorderState; 4]) -> Result<(), CliError> {
-        let [gauges, loads, pressures, run_ups] = states;
+    ///
+    /// # Errors
+    /// `StateMismatch` if the checkpoint holds another number of series than this case
+    /// records.
+    pub fn restore(&mut self, states: Vec<RecorderState>) -> Result<(), CliError> {
+        if states.len() != 4 + self.motions.len() {
+            return Err(CliError::from(sphwave::core::Error::StateMismatch {
+                reason: format!(
+                    "the checkpoint holds {} series, this case records {}",
+                    states.len(),
+                    4 + self.motions.len()
+                ),
+            }));
+        }
+        let mut states = states.into_iter();
+        let mut next = || {
+            states.next().unwrap_or(RecorderState {
+                next: 0.0,
+                samples: Vec::new(),
+            })
+        };
+        let (gauges, loads, pressures, run_ups) = (next(), next(), next(), next());
+        for m in &mut self.motions {
+            m.series_mut().restore(next())?;
+        }
         self.gauges.series_mut().restore(gauges)?;
         self.loads.series_mut().restore(loads)?;
         if let Some(p) = &mut self.pressures {

@@ -137,6 +137,9 @@ where
     for p in &case.pistons {
         builder = builder.motion(p.body, Box::new(Piston::new(p.law, p.start)));
     }
+    for f in &case.floating {
+        builder = builder.floating(f.body.clone());
+    }
     if case.physics.boundary == BoundaryChoice::Mdbc {
         let ghosts = GhostNodes::from_shapes(&case.particles, &case.shapes)?;
         if ghosts.count() == 0 {
@@ -357,6 +360,10 @@ pub struct RunSummary {
     pub run_up_names: Vec<String>,
     /// The run-up samples (elevation z, m; also in `<name>_run_ups.csv`).
     pub run_ups: Vec<SeriesRow>,
+    /// Each floating body's name and motion samples (the columns of
+    /// `sphwave_outputs::body_motions::motion_columns`; also in
+    /// `<name>_<body>_motion.csv`).
+    pub motions: Vec<(String, Vec<SeriesRow>)>,
     /// The largest fluid speed (m/s) at the frames and the gauges' sampling times.
     pub max_speed: Real,
     /// The frames written (time, file).
@@ -385,6 +392,18 @@ impl RunSummary {
     /// out.
     pub fn run_up(&self, name: &str) -> Option<Vec<(Real, Real)>> {
         column(&self.run_up_names, &self.run_ups, name)
+    }
+
+    /// A floating body's motion series (t, value) of one column (`"z"`, `"pitch"`,
+    /// ...; `sphwave_outputs::body_motions::motion_columns`), by the body's name, in
+    /// `dim` dimensions.
+    pub fn motion(&self, body: &str, column_name: &str, dim: usize) -> Option<Vec<(Real, Real)>> {
+        let (_, rows) = self.motions.iter().find(|m| m.0 == body)?;
+        let names: Vec<String> = sphwave_outputs::body_motions::motion_columns(dim)
+            .iter()
+            .map(|c| c.to_string())
+            .collect();
+        column(&names, rows, column_name)
     }
 }
 
@@ -502,7 +521,7 @@ pub fn fingerprint<const D: usize>(case: &Case<D>) -> u32 {
 struct RunnerState {
     fingerprint: u32,
     /// [`Recorders::snapshot`].
-    recorders: [RecorderState; 4],
+    recorders: Vec<RecorderState>,
     frames: Vec<(Real, String)>,
     next_frame: u64,
     max_speed: Real,
@@ -701,6 +720,11 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
             pressures,
             run_up_names,
             run_ups,
+            motions: recorders
+                .motions
+                .iter()
+                .map(|m| (m.name().to_owned(), m.samples().to_vec()))
+                .collect(),
             max_speed: self.frames.max_speed(),
             frames: self.frames.frames().to_vec(),
             complete,

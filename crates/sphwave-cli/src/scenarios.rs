@@ -10,17 +10,19 @@
 //! lists every field.
 
 use crate::cases::{
-    BoundaryChoice, BoundaryVelocityChoice, Case, DiffusionChoice, GaugeSpec, IntegratorChoice,
-    KernelChoice, OutputSpec, Physics, PistonSpec, PressureSpec, RunUpSpec, ViscosityChoice,
-    start_lattice,
+    BoundaryChoice, BoundaryVelocityChoice, Case, DiffusionChoice, FloatingSpec, GaugeSpec,
+    IntegratorChoice, KernelChoice, OutputSpec, Physics, PistonSpec, PressureSpec, RunUpSpec,
+    ViscosityChoice, start_lattice,
 };
 use crate::errors::CliError;
+use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 use sphwave::boundaries::{
     Axis, Bed, BodyShape, BoundaryShape, Cylinder, Polygon, Polyline, Side, TankFaces, TriangleMesh,
 };
-use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, Vector2, from_xyz};
+use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, Vector2, Vector3, from_xyz};
 use sphwave::fluid::{EquationOfState, Tait};
+use sphwave::integrators::{BodyMass, Constraints, FloatingBody};
 use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{parameters::Parameters, parameters::SmoothingLength, parameters::SoundSpeed};
 use sphwave_outputs::loads::LoadProbe;
@@ -519,6 +521,203 @@ pub struct Body {
     /// Where the STL file's origin is placed (m; default the origin).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub offset: Option<Coordinates>,
+    /// Whether the body floats, moved by the fluid's force and gravity
+    /// (`sphwave::integrators::FloatingBody`); default false, a fixed body. A floating
+    /// body needs `density` or `mass`.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub floating: bool,
+    /// A floating body's density (kg/m^3): its mass is this times its particles'
+    /// volume, N dp^D (DualSPHysics's `rhopbody`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density: Option<Real>,
+    /// A floating body's mass (kg; in 2D kg per metre of span), instead of `density`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<Real>,
+    /// A floating body's centre of mass (m; default its particles' mean position).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub centre: Option<Coordinates>,
+    /// A floating body's inertia about its centre of mass: in 2D the number I_yy
+    /// (kg m^2 per metre of span), in 3D `[I_xx, I_yy, I_zz]` or
+    /// `[I_xx, I_yy, I_zz, I_xy, I_xz, I_yz]` (kg m^2); default its particles', each a
+    /// lattice cell of mass M / N.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<InertiaField>,
+    /// The degrees of freedom a floating body is held in: any of `"surge"`, `"sway"`,
+    /// `"heave"` (translation along x, y, z), `"roll"`, `"pitch"`, `"yaw"` (rotation
+    /// about x, y, z). In 2D only surge, heave and pitch exist.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub constraints: Vec<Freedom>,
+}
+
+/// A floating body's inertia in a scenario file: one number (2D's I_yy) or a list.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum InertiaField {
+    /// I_yy of a 2D body (kg m^2 per metre of span).
+    Planar(Real),
+    /// The three moments, or the three moments and the three products, of a 3D body.
+    Tensor(Vec<Real>),
+}
+
+/// A rigid body's degree of freedom.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Freedom {
+    /// Translation along x.
+    Surge,
+    /// Translation along y.
+    Sway,
+    /// Translation along z.
+    Heave,
+    /// Rotation about x.
+    Roll,
+    /// Rotation about y.
+    Pitch,
+    /// Rotation about z.
+    Yaw,
+}
+
+/// What the scenario says of a floating body, checked: how its mass is given, its
+/// centre, inertia and constraints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FloatingFields {
+    /// Its mass or density.
+    pub mass: BodyMass,
+    /// Its centre of mass, if given.
+    pub centre: Option<Coordinates>,
+    /// Its inertia tensor about the centre (kg m^2), if given.
+    pub inertia: Option<Matrix3<Real>>,
+    /// The fixed degrees of freedom.
+    pub constraints: Constraints,
+}
+
+impl Body {
+    /// The floating fields, checked (`None` for a fixed body), with the field at fault
+    /// and why: floating fields on a fixed body, neither or both of `density` and
+    /// `mass`, a value that is not positive, an inertia of the wrong size for the
+    /// dimension `d`, a constraint that does not exist in 2D.
+    pub fn floating_fields(
+        &self,
+        d: usize,
+    ) -> Result<Option<FloatingFields>, (&'static str, String)> {
+        if !self.floating {
+            let stray = [
+                ("density", self.density.is_some()),
+                ("mass", self.mass.is_some()),
+                ("centre", self.centre.is_some()),
+                ("inertia", self.inertia.is_some()),
+                ("constraints", !self.constraints.is_empty()),
+            ];
+            if let Some((field, _)) = stray.iter().find(|s| s.1) {
+                return Err((
+                    field,
+                    String::from("only a floating body (`floating = true`) has this"),
+                ));
+            }
+            return Ok(None);
+        }
+        let positive = |field: &'static str, v: Real| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err((field, format!("must be a finite number above 0, not {v}")))
+            }
+        };
+        let mass = match (self.density, self.mass) {
+            (Some(rho), None) => BodyMass::Density(positive("density", rho)?),
+            (None, Some(m)) => BodyMass::Mass(positive("mass", m)?),
+            _ => {
+                return Err((
+                    if self.mass.is_some() {
+                        "mass"
+                    } else {
+                        "floating"
+                    },
+                    String::from("a floating body needs one of `density` and `mass`"),
+                ));
+            }
+        };
+        if let Some(c) = self.centre.as_ref().filter(|c| c.dimension() != d) {
+            return Err((
+                "centre",
+                format!(
+                    "a {d}D scenario's point has {d} components, not {}",
+                    c.dimension()
+                ),
+            ));
+        }
+        let inertia = match &self.inertia {
+            None => None,
+            Some(field) => Some(inertia_tensor(field, d).map_err(|reason| ("inertia", reason))?),
+        };
+        let mut constraints = Constraints::free();
+        for f in &self.constraints {
+            let (translation, axis) = match f {
+                Freedom::Surge => (true, 0),
+                Freedom::Sway => (true, 1),
+                Freedom::Heave => (true, 2),
+                Freedom::Roll => (false, 0),
+                Freedom::Pitch => (false, 1),
+                Freedom::Yaw => (false, 2),
+            };
+            let in_plane = matches!(f, Freedom::Surge | Freedom::Heave | Freedom::Pitch);
+            if d == 2 && !in_plane {
+                return Err((
+                    "constraints",
+                    format!(
+                        "\"{}\" is out of the x-z plane: a 2D body has \"surge\", \"heave\" and \"pitch\" only",
+                        format!("{f:?}").to_lowercase()
+                    ),
+                ));
+            }
+            if translation {
+                constraints.fixed_translation[axis] = true;
+            } else {
+                constraints.fixed_rotation[axis] = true;
+            }
+        }
+        Ok(Some(FloatingFields {
+            mass,
+            centre: self.centre.clone(),
+            inertia,
+            constraints,
+        }))
+    }
+}
+
+/// The inertia tensor a scenario gives: I_yy in 2D (the other moments, which a 2D body
+/// never uses, set to it), the diagonal or the six components in 3D; symmetric,
+/// finite, with positive moments.
+fn inertia_tensor(field: &InertiaField, d: usize) -> Result<Matrix3<Real>, String> {
+    let m = match (field, d) {
+        (InertiaField::Planar(iyy), 2) => Matrix3::from_diagonal_element(*iyy),
+        (InertiaField::Tensor(c), 3) if c.len() == 3 => {
+            Matrix3::from_diagonal(&Vector3::new(c[0], c[1], c[2]))
+        }
+        (InertiaField::Tensor(c), 3) if c.len() == 6 => Matrix3::new(
+            c[0], c[3], c[4], //
+            c[3], c[1], c[5], //
+            c[4], c[5], c[2],
+        ),
+        (InertiaField::Planar(_), _) => {
+            return Err(String::from(
+                "a 3D body's inertia is [I_xx, I_yy, I_zz] or [I_xx, I_yy, I_zz, I_xy, I_xz, I_yz]",
+            ));
+        }
+        (InertiaField::Tensor(_), 2) => {
+            return Err(String::from("a 2D body's inertia is one number, I_yy"));
+        }
+        (InertiaField::Tensor(c), _) => {
+            return Err(format!(
+                "give 3 moments or 3 moments and 3 products, not {} numbers",
+                c.len()
+            ));
+        }
+    };
+    if m.iter().any(|c| !c.is_finite()) || (0..3).any(|a| m[(a, a)] <= 0.0) {
+        return Err(String::from("the moments must be finite and above 0"));
+    }
+    Ok(m)
 }
 
 /// The direction of a cylinder's axis.
@@ -1678,6 +1877,15 @@ impl Scenario {
             if let Outline::Rectangle { min, max } = &outline {
                 c.rectangle(&format!("body[{k}]"), min, max)?;
             }
+            b.floating_fields(d)
+                .map_err(|(field, reason)| c.fail(&format!("body.{field}"), &b.name, &reason))?;
+            if b.floating && !self.domain.periodic.is_empty() {
+                return Err(c.fail(
+                    "body.floating",
+                    &b.name,
+                    "floating bodies are not supported across periodic boundaries",
+                ));
+            }
             particles += outline.measure() / ph.dp.powi(d as i32);
             outlines.push(outline);
         }
@@ -2004,6 +2212,7 @@ impl Scenario {
             &mut particles,
             &mut shapes,
         )?;
+        let floating = self.floating_specs(path, &mut particles)?;
         // A fluid particle crowding a boundary particle (a lattice point both claim on
         // an outline, or an off-lattice shape) is removed; ids keep their values (gaps
         // are allowed, as where bodies cut the fluid blocks).
@@ -2026,6 +2235,7 @@ impl Scenario {
             },
             shapes,
             pistons,
+            floating,
             gauges: self.gauge_specs::<D>(),
             probes: self.load_probes(),
             crowded,
@@ -2041,6 +2251,50 @@ impl Scenario {
                     .unwrap_or(self.wave_maker.as_ref().map_or(0.0, |w| w.start)),
             },
         })
+    }
+
+    /// The floating bodies: their particles made `ParticleKind::FloatingBoundary`, their
+    /// mass properties from those particles and the scenario's fields.
+    fn floating_specs<const D: usize>(
+        &self,
+        path: &str,
+        particles: &mut Particles<D>,
+    ) -> Result<Vec<FloatingSpec>, CliError> {
+        let mut specs = Vec::new();
+        for (k, b) in self.body.iter().enumerate() {
+            let invalid = |(field, reason): (&str, String)| CliError::Invalid {
+                path: path.to_owned(),
+                field: format!("body.{field}"),
+                value: b.name.clone(),
+                reason,
+            };
+            let Some(fields) = b.floating_fields(D).map_err(invalid)? else {
+                continue;
+            };
+            let id = BodyId(FIRST_BODY + k as u32);
+            for i in 0..particles.len() {
+                if particles.body[i] == id {
+                    particles.kind[i] = ParticleKind::FloatingBoundary;
+                }
+            }
+            let dp = self.physics.dp;
+            let mut body =
+                FloatingBody::from_particles(particles, id, fields.mass, dp, fields.constraints)
+                    .map_err(|e| invalid(("floating", e.to_string())))?;
+            if let Some(c) = &fields.centre {
+                body = body.with_centre(c.vector::<D>());
+            }
+            if let Some(inertia) = fields.inertia {
+                body = body
+                    .with_inertia::<D>(inertia)
+                    .map_err(|e| invalid(("inertia", e.to_string())))?;
+            }
+            specs.push(FloatingSpec {
+                name: b.name.clone(),
+                body,
+            });
+        }
+        Ok(specs)
     }
 
     /// The bed and the walls (2D only; none in 3D, where validation refuses them).

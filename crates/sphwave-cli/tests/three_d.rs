@@ -94,6 +94,7 @@ fn tank() -> Case<3> {
         crowded: 0,
         pressures: Vec::new(),
         run_ups: Vec::new(),
+        floating: Vec::new(),
         output: OutputSpec {
             t_end: 0.3,
             sample_interval: 0.01,

@@ -12,10 +12,13 @@ pub enum ParticleKind {
     FixedBoundary,
     /// A boundary particle whose motion is prescribed (a wave paddle).
     MovingBoundary,
+    /// A boundary particle of a floating body, moved rigidly by the fluid's force on
+    /// the body (`sphwave_integrators::FloatingBody`).
+    FloatingBoundary,
 }
 
 impl ParticleKind {
-    /// Whether the particle is a boundary particle (fixed or moving).
+    /// Whether the particle is a boundary particle (fixed, moving or floating).
     #[inline]
     pub fn is_boundary(self) -> bool {
         !matches!(self, ParticleKind::Fluid)
@@ -45,7 +48,7 @@ pub struct Particles<const D: usize> {
     pub pressure: Vec<Real>,
     /// Masses (kg; in 2D, kg per metre of span).
     pub mass: Vec<Real>,
-    /// Fluid, fixed boundary or moving boundary.
+    /// Fluid, fixed, moving or floating boundary.
     pub kind: Vec<ParticleKind>,
     /// The body each particle belongs to.
     pub body: Vec<BodyId>,

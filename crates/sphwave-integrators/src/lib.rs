@@ -10,10 +10,13 @@
 //! - [`Verlet`]: Monaghan's Verlet scheme with an Euler step every 40 steps (one rate
 //!   evaluation per step).
 //!
+//! Both advance the floating bodies ([`FloatingBody`]) at the same stages as the fluid.
+//!
 //! The integrators know nothing of neighbours or pair terms: the solver in crate
 //! `sphwave` implements [`System`].
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod floating_bodies;
 mod integrator;
 mod states;
 mod symplectic;
@@ -21,6 +24,7 @@ mod systems;
 mod time_steps;
 mod verlet;
 
+pub use floating_bodies::{BodyMass, Constraints, FloatingBody, planar, spatial};
 pub use integrator::{Integrator, StepInfo};
 pub use states::State;
 pub use symplectic::Symplectic;

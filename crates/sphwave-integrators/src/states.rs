@@ -1,5 +1,6 @@
 //! The full per-particle state that a time step reads and writes.
 
+use crate::FloatingBody;
 use sphwave_core::{Particles, Real, Vector, permute_into, retain_by_mask};
 
 /// The particles, their rates, and the per-particle data the integrators keep between
@@ -25,6 +26,9 @@ pub struct State<const D: usize> {
     /// The initial position of every particle, from which prescribed motions displace
     /// moving boundaries.
     pub origin: Vec<Vector<D>>,
+    /// The floating bodies, whose rigid state the integrators advance with the fluid
+    /// ([`FloatingBody`]).
+    pub bodies: Vec<FloatingBody>,
     /// The simulated time (s).
     pub time: Real,
     /// The number of steps taken.
@@ -49,6 +53,7 @@ impl<const D: usize> State<D> {
             stash_density: particles.density.clone(),
             origin: particles.position.clone(),
             particles,
+            bodies: Vec::new(),
             time: 0.0,
             step: 0,
             scratch_vectors: Vec::new(),

@@ -1,5 +1,6 @@
 //! The symplectic position-Verlet scheme.
 
+use crate::floating_bodies::{apply_loads, correct, place, predict};
 use crate::{Integrator, State, StepInfo, System, TimeStepControl};
 use rayon::prelude::*;
 use sphwave_core::{ParticleKind, Result};
@@ -17,7 +18,9 @@ const CHUNK: usize = 1024;
 /// rho^(n+1) = rho^n (2 - e) / (2 + e) with e = -D^(n+1/2) dt / rho^(n+1/2).
 ///
 /// Boundary particles take only the density updates; moving ones follow their
-/// prescribed motion at t + dt/2 and t + dt. The time step comes from the rates at t.
+/// prescribed motion at t + dt/2 and t + dt, floating ones their body, which takes the
+/// same predictor and corrector ([`crate::FloatingBody`]). The time step comes from the
+/// rates at t, the bodies' accelerations included.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Symplectic;
 
@@ -28,7 +31,10 @@ impl<const D: usize> Integrator<D> for Symplectic {
         system: &mut S,
         control: &TimeStepControl,
     ) -> Result<StepInfo> {
-        let rates = system.evaluate(state)?;
+        let gravity = system.gravity();
+        let mut rates = system.evaluate(state)?;
+        let body_acceleration = apply_loads(state, &gravity);
+        rates.max_acceleration = rates.max_acceleration.max(body_acceleration);
         let (dt, clamped) = control.dt(&rates);
         let t = state.time;
         let half = 0.5 * dt;
@@ -55,11 +61,14 @@ impl<const D: usize> Integrator<D> for Symplectic {
                     }
                 });
         }
+        predict(&mut state.bodies, half);
         system.prescribe(state, t + half);
+        place(state);
         system.constrain(state);
 
         // Corrector.
         system.evaluate(state)?;
+        apply_loads(state, &gravity);
         {
             let p = &mut state.particles;
             p.position
@@ -91,7 +100,9 @@ impl<const D: usize> Integrator<D> for Symplectic {
                     }
                 });
         }
+        correct(&mut state.bodies, dt);
         system.prescribe(state, t + dt);
+        place(state);
         system.constrain(state);
 
         state.time = t + dt;

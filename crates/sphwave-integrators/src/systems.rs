@@ -1,7 +1,7 @@
 //! What an integrator needs from the physics.
 
 use crate::State;
-use sphwave_core::{Real, Result};
+use sphwave_core::{Real, Result, Vector};
 
 /// The extreme values of one rate evaluation, from which the time step follows.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -26,4 +26,10 @@ pub trait System<const D: usize> {
     /// Called after every density update: applies constraints such as the DBC floor
     /// (boundary density never below rho0).
     fn constrain(&self, state: &mut State<D>);
+
+    /// The acceleration of gravity (m/s^2), which acts on floating bodies at their
+    /// centre of mass (`crate::FloatingBody`). None by default.
+    fn gravity(&self) -> Vector<D> {
+        Vector::zeros()
+    }
 }

@@ -1,5 +1,6 @@
 //! Monaghan's Verlet scheme.
 
+use crate::floating_bodies::{apply_loads, place, verlet_step};
 use crate::{Integrator, State, StepInfo, System, TimeStepControl};
 use rayon::prelude::*;
 use sphwave_core::{ParticleKind, Result};
@@ -13,7 +14,8 @@ const CHUNK: usize = 1024;
 ///
 /// and, every `euler_every` steps (40 by default) and on the first step, the Euler step
 /// v^(n+1) = v^n + dt a^n, rho^(n+1) = rho^n + dt D^n, which keeps the odd and even steps
-/// from decoupling. One rate evaluation per step.
+/// from decoupling. One rate evaluation per step. Floating bodies take the same steps
+/// ([`crate::FloatingBody`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Verlet {
     /// How often the Euler step is taken.
@@ -46,7 +48,10 @@ impl<const D: usize> Integrator<D> for Verlet {
         system: &mut S,
         control: &TimeStepControl,
     ) -> Result<StepInfo> {
-        let rates = system.evaluate(state)?;
+        let gravity = system.gravity();
+        let mut rates = system.evaluate(state)?;
+        let body_acceleration = apply_loads(state, &gravity);
+        rates.max_acceleration = rates.max_acceleration.max(body_acceleration);
         let (dt, clamped) = control.dt(&rates);
         let t = state.time;
         self.steps_since_euler += 1;
@@ -93,7 +98,9 @@ impl<const D: usize> Integrator<D> for Verlet {
                     *v = v_new;
                 }
             });
+        verlet_step(&mut state.bodies, dt, euler);
         system.prescribe(state, t + dt);
+        place(state);
         system.constrain(state);
         state.time = t + dt;
         state.step += 1;

@@ -116,7 +116,7 @@ impl VtuFrame {
     }
 
     /// The particles' kinds, from the field `kind` (0 fluid, 1 fixed boundary, 2
-    /// moving boundary), or `None` if the frame has no such field or another value.
+    /// moving boundary, 3 floating boundary), or `None` if the frame has no such field or another value.
     pub fn kinds(&self) -> Option<Vec<ParticleKind>> {
         self.scalar("kind")?
             .iter()
@@ -124,6 +124,7 @@ impl VtuFrame {
                 0 => Some(ParticleKind::Fluid),
                 1 => Some(ParticleKind::FixedBoundary),
                 2 => Some(ParticleKind::MovingBoundary),
+                3 => Some(ParticleKind::FloatingBoundary),
                 _ => None,
             })
             .collect()

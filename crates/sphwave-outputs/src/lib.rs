@@ -1,5 +1,5 @@
 //! What a sphwave run puts out, measured and written: free-surface gauges, load,
-//! pressure and run-up probes (each a [`sphwave::observers::Observer`] that samples the
+//! pressure and run-up probes, floating bodies' motions (each a [`sphwave::observers::Observer`] that samples the
 //! state on a schedule and keeps its series in memory), the CSV files they write when
 //! asked, ParaView frames and their reader, and output folders that keep every file
 //! inside them.
@@ -9,6 +9,7 @@
 //! [`prelude`] gathers the recorders and writers a runner needs.
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+pub mod body_motions;
 mod errors;
 pub mod frame_readers;
 pub mod gauges;

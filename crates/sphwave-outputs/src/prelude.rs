@@ -1,5 +1,6 @@
 //! The probes, recorders and writers of a run, in one `use`.
 
+pub use crate::body_motions::MotionRecorder;
 pub use crate::frame_readers::VtuFrame;
 pub use crate::gauges::{FreeSurfaceGauge, GaugeRecorder};
 pub use crate::kernel_samplers::{KernelSampler, Period, Reconstruction};

@@ -30,7 +30,7 @@ fn to_xyz<const D: usize>(v: &sphwave_core::Vector<D>) -> [Real; 3] {
 }
 
 /// The VTK XML text of one frame: the particles as vertex cells with the fields
-/// `id`, `kind` (0 fluid, 1 fixed boundary, 2 moving boundary), `body`, `velocity`,
+/// `id`, `kind` (0 fluid, 1 fixed, 2 moving, 3 floating boundary), `body`, `velocity`,
 /// `density`, `pressure` and the extra `fields`.
 ///
 /// # Errors
@@ -59,6 +59,7 @@ pub fn vtu_bytes<const D: usize>(
             sphwave_core::ParticleKind::Fluid => 0,
             sphwave_core::ParticleKind::FixedBoundary => 1,
             sphwave_core::ParticleKind::MovingBoundary => 2,
+            sphwave_core::ParticleKind::FloatingBoundary => 3,
         })
         .collect();
     let mut point = vec![

@@ -18,6 +18,7 @@
 use rayon::prelude::*;
 use sphwave_boundaries::{GhostInterpolation, GhostNodes, dbc_density_floor};
 use sphwave_core::{ParticleKind, Particles, Real, Vector};
+use sphwave_integrators::FloatingBody;
 use sphwave_neighbours::{CellGrid, NO_SHIFT};
 
 /// Particles below this count form one rayon task.
@@ -36,6 +37,8 @@ pub struct BoundaryInput<'a, const D: usize> {
     pub kernel: &'a (dyn Fn(Real) -> (Real, Real) + Sync),
     /// The reference density rho0 (kg/m^3).
     pub rho0: Real,
+    /// The floating bodies, whose particles' ghost offsets turn with them.
+    pub bodies: &'a [FloatingBody],
 }
 
 /// A boundary model: sets the boundary particles' density, and the velocity they show
@@ -160,7 +163,13 @@ impl<const D: usize> English2022Mdbc<D> {
         if p.kind[i] == ParticleKind::Fluid {
             return None;
         }
-        let offset = self.ghosts.offset(p.id[i])?;
+        let mut offset = self.ghosts.offset(p.id[i])?;
+        if p.kind[i] == ParticleKind::FloatingBoundary {
+            // A floating body's normals, hence its ghost nodes, turn with it.
+            if let Some(body) = input.bodies.iter().find(|b| b.body == p.body[i]) {
+                offset = body.rotate(&offset);
+            }
+        }
         let mut ghost = p.position[i] + offset;
         // Across a periodic seam the ghost node is sampled where it lies in the period.
         input.grid.wrap_point(&mut ghost);

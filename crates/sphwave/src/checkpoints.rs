@@ -6,9 +6,10 @@
 //! everything before it (u32). The payload is the [`Checkpoint`] through serde in
 //! [postcard](https://docs.rs/postcard)'s format (reals as their eight IEEE bytes, so
 //! bit for bit; lengths and counts as varints): the integrator's state (every particle
-//! field in the solver's order, the rates and stashes, the motions' origins, the time
-//! and the step), the neighbour grid's build positions (so that the restored run sorts
-//! and sums exactly as the uninterrupted one), the excluded particles and counters, and
+//! field in the solver's order, the rates and stashes, the motions' origins, the
+//! floating bodies' rigid state, the time and the step), the neighbour grid's build
+//! positions (so that the restored run sorts and sums exactly as the uninterrupted one),
+//! the excluded particles and counters, and
 //! an opaque block for the caller's own state (gauges, outputs).
 
 use crate::ExclusionCounts;
@@ -21,7 +22,7 @@ use std::path::PathBuf;
 /// The file's first eight bytes.
 pub const CHECKPOINT_MAGIC: &[u8; 8] = b"SPHWCKPT";
 /// The format version this build writes and reads.
-pub const CHECKPOINT_VERSION: u32 = 2;
+pub const CHECKPOINT_VERSION: u32 = 3;
 
 /// The whole state of a run.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]

@@ -159,6 +159,7 @@ where
             support: kernel.support_radius(),
             kernel: &at,
             rho0: self.eos.reference_density(),
+            bodies: &state.bodies,
         };
         self.boundary_density.clear();
         self.boundary_density.extend_from_slice(&particles.density);
@@ -390,6 +391,10 @@ where
                 p.velocity[i] = m.motion.velocity(t);
             }
         }
+    }
+
+    fn gravity(&self) -> Vector<D> {
+        self.gravity
     }
 
     fn constrain(&self, state: &mut State<D>) {

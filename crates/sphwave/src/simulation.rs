@@ -13,7 +13,7 @@ use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector}
 use sphwave_fluid::{
     DensityDiffusion, EquationOfState, Fourtakas2019, MonaghanArtificial, Tait, Viscosity,
 };
-use sphwave_integrators::{Integrator, State, Symplectic, System, TimeStepControl};
+use sphwave_integrators::{FloatingBody, Integrator, State, Symplectic, System, TimeStepControl};
 use sphwave_kernels::{Kernel, WendlandC2};
 use sphwave_neighbours::CellGrid;
 use std::marker::PhantomData;
@@ -248,6 +248,10 @@ where
         if !(checkpoint.state.time.is_finite() && checkpoint.state.time >= 0.0) {
             return Err(refuse("its time is negative or not finite"));
         }
+        let ids = |b: &[FloatingBody]| b.iter().map(|b| b.body).collect::<Vec<_>>();
+        if ids(&self.state.bodies) != ids(&checkpoint.state.bodies) {
+            return Err(refuse("its floating bodies differ from this case's"));
+        }
         let Checkpoint {
             state,
             grid_positions,
@@ -264,6 +268,11 @@ where
         self.exclusions = exclusions;
         self.clamped_steps = clamped_steps;
         Ok(())
+    }
+
+    /// The floating bodies, with their rigid state and last loads.
+    pub fn bodies(&self) -> &[FloatingBody] {
+        &self.state.bodies
     }
 
     /// The current state: particles (in the solver's cell order), rates, time.
@@ -369,6 +378,7 @@ pub struct SimulationBuilder<
     domain: (Vector<D>, Vector<D>),
     integrator: I,
     motions: Vec<BodyMotion<D>>,
+    floating: Vec<FloatingBody>,
     fixed_dt: Option<Real>,
     boundary_model: Box<dyn BoundaryModel<D>>,
     periodic: [bool; D],
@@ -390,6 +400,7 @@ impl<const D: usize> SimulationBuilder<D> {
             domain: (domain_min, domain_max),
             integrator: Symplectic,
             motions: Vec::new(),
+            floating: Vec::new(),
             fixed_dt: None,
             boundary_model: Box::new(Crespo2007Dbc),
             periodic: [false; D],
@@ -406,6 +417,7 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             domain: self.domain,
             integrator: self.integrator,
             motions: self.motions,
+            floating: self.floating,
             fixed_dt: self.fixed_dt,
             boundary_model: self.boundary_model,
             periodic: self.periodic,
@@ -441,6 +453,7 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             domain: self.domain,
             integrator,
             motions: self.motions,
+            floating: self.floating,
             fixed_dt: self.fixed_dt,
             boundary_model: self.boundary_model,
             periodic: self.periodic,
@@ -451,6 +464,16 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     /// Prescribes the motion of the moving boundary particles of `body`.
     pub fn motion(mut self, body: BodyId, motion: Box<dyn Motion<D>>) -> Self {
         self.motions.push(BodyMotion { body, motion });
+        self
+    }
+
+    /// Makes a body floating: its [`ParticleKind::FloatingBoundary`] particles move
+    /// rigidly with it, driven by the fluid's force and moment and by gravity
+    /// ([`FloatingBody`], advanced by the integrator at the fluid's stages). There is no
+    /// contact model: a body that leaves the domain stops the run
+    /// ([`Error::BoundaryParticleLost`]), and one that meets a wall passes through it.
+    pub fn floating(mut self, body: FloatingBody) -> Self {
+        self.floating.push(body);
         self
     }
 
@@ -503,7 +526,9 @@ where
     ///
     /// Errors: invalid parameters, invalid particles (non-finite values, non-positive
     /// mass or density), no fluid particle, a particle outside the domain, a moving
-    /// boundary without a motion.
+    /// boundary without a motion, floating particles without a floating body (or one
+    /// with none, or two of one body), a floating body with a prescribed motion too, or
+    /// floating bodies across periodic axes.
     pub fn build(self) -> Result<Simulation<D, K, E, V, Df, I>> {
         let parameters = self.parameters;
         parameters.validate()?;
@@ -549,6 +574,8 @@ where
             }
         }
 
+        check_floating(&particles, &self.floating, &self.motions, &self.periodic)?;
+
         let eos = E::from_parameters(&derived)?;
         let kernel = K::from_parameters(&derived, &eos)?;
         let viscosity = V::from_parameters(&derived, &eos)?;
@@ -591,6 +618,7 @@ where
             self.boundary_model,
         );
         let mut state = State::new(particles);
+        state.bodies = self.floating;
         forces.prescribe(&mut state, 0.0);
         forces.constrain(&mut state);
         Ok(Simulation {
@@ -609,4 +637,65 @@ where
             shifter: ParticleShifter::new(),
         })
     }
+}
+
+/// Checks that the floating particles and the floating bodies match one to one, that no
+/// floating body also has a prescribed motion, and that no axis is periodic when a body
+/// floats (its particles are placed from its centre, never wrapped).
+fn check_floating<const D: usize>(
+    particles: &Particles<D>,
+    floating: &[FloatingBody],
+    motions: &[BodyMotion<D>],
+    periodic: &[bool; D],
+) -> Result<()> {
+    let refuse = |body: BodyId, reason: &'static str| Error::InvalidParameter {
+        name: "floating body",
+        value: body.0 as Real,
+        reason,
+    };
+    for (k, b) in floating.iter().enumerate() {
+        if floating[..k].iter().any(|other| other.body == b.body) {
+            return Err(refuse(b.body, "this body is declared floating twice"));
+        }
+        if motions.iter().any(|m| m.body == b.body) {
+            return Err(refuse(
+                b.body,
+                "a floating body cannot also have a prescribed motion",
+            ));
+        }
+        let has = |i: usize| particles.body[i] == b.body;
+        if !(0..particles.len())
+            .any(|i| has(i) && particles.kind[i] == ParticleKind::FloatingBoundary)
+        {
+            return Err(refuse(
+                b.body,
+                "no floating boundary particle belongs to this body",
+            ));
+        }
+        if (0..particles.len())
+            .any(|i| has(i) && particles.kind[i] != ParticleKind::FloatingBoundary)
+        {
+            return Err(refuse(
+                b.body,
+                "a floating body's particles must all be floating boundary particles",
+            ));
+        }
+    }
+    if let Some(i) = (0..particles.len()).find(|&i| {
+        particles.kind[i] == ParticleKind::FloatingBoundary
+            && !floating.iter().any(|b| b.body == particles.body[i])
+    }) {
+        return Err(refuse(
+            particles.body[i],
+            "a floating boundary particle belongs to a body not declared floating",
+        ));
+    }
+    if !floating.is_empty() && periodic.iter().any(|&p| p) {
+        return Err(Error::InvalidParameter {
+            name: "periodic axes",
+            value: floating.len() as Real,
+            reason: "floating bodies are not supported across periodic boundaries",
+        });
+    }
+    Ok(())
 }

@@ -125,6 +125,7 @@ fn settle(model: impl BoundaryModel<2> + 'static, ghosts: &GhostNodes<2>) -> Out
             support: kernel.support_radius(),
             kernel: &at,
             rho0,
+            bodies: &[],
         };
         for i in 0..sorted.len() {
             let Some((offset, sums)) = probe.ghost_sums(&input, i) else {

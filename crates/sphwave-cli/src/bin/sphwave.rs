@@ -229,6 +229,20 @@ fn run_case<const D: usize>(case: &sphwave_cli::Case<D>, args: RunArgs) -> Resul
             None => println!("  run-up `{name}`: no water reached it"),
         }
     }
+    for (name, rows) in &summary.motions {
+        if let (Some(first), Some(last)) = (rows.first(), rows.last()) {
+            let value =
+                |row: &sphwave_outputs::series::SeriesRow, k: usize| row.1[k].unwrap_or(f64::NAN);
+            let vertical = if D == 2 { 1 } else { 2 };
+            println!(
+                "  floating `{name}`: centre at z = {:.4} m at t = {:.3} s (from {:.4} m); motion in {}_{name}_motion.csv",
+                value(last, vertical),
+                last.0,
+                value(first, vertical),
+                case.name
+            );
+        }
+    }
     Ok(())
 }
 

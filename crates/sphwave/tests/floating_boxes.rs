@@ -1,0 +1,366 @@
+//! Floating boxes in a 2D tank of still water (issue 17's checks): Archimedes'
+//! equilibrium draft, and the return upright (or capsize) of a heeled box by the sign of
+//! its metacentric height.
+
+use nalgebra::Rotation2;
+use sphwave::boundary_models::{BoundaryVelocity, English2022Mdbc};
+use sphwave::parameters::SoundSpeed;
+use sphwave::{SimulationBuilder, parameters::Parameters, parameters::SmoothingLength};
+use sphwave_boundaries::{BodyShape, BoundaryShape, GhostNodes, Lattice, Polygon, TankFaces};
+use sphwave_core::{BodyId, ParticleKind, Real, Vector2};
+use sphwave_fluid::{EquationOfState, Tait};
+use sphwave_integrators::{BodyMass, Constraints, FloatingBody};
+use sphwave_kernels::WendlandC2;
+
+const FLUID: BodyId = BodyId(0);
+const WALLS: BodyId = BodyId(1);
+const BOX: BodyId = BodyId(2);
+
+/// A tank `width` wide with water `depth` deep, and a homogeneous box `breadth` x
+/// `height` of density `relative_density` rho0 floating at its middle with its bottom
+/// `draft` below the still water, heeled by `heel` (rad, about +y).
+#[derive(Debug, Clone, Copy)]
+struct FloatingTank {
+    dp: Real,
+    width: Real,
+    depth: Real,
+    breadth: Real,
+    height: Real,
+    relative_density: Real,
+    draft: Real,
+    heel: Real,
+    mdbc: bool,
+    constraints: Constraints,
+    alpha: Real,
+}
+
+impl FloatingTank {
+    /// The box's corners, anticlockwise in the x-z plane (x, z), heeled about its
+    /// centre.
+    fn corners(&self) -> Vec<Vector2> {
+        let centre = self.centre();
+        let (b, t) = (0.5 * self.breadth, 0.5 * self.height);
+        // A turn about +y takes z towards x: clockwise in the x-z plane seen with x to the
+        // right and z up.
+        let turn = Rotation2::new(-self.heel);
+        [(-b, -t), (b, -t), (b, t), (-b, t)]
+            .iter()
+            .map(|&(x, z)| centre + turn * Vector2::new(x, z))
+            .collect()
+    }
+
+    fn centre(&self) -> Vector2 {
+        Vector2::new(
+            0.5 * self.width,
+            self.depth - self.draft + 0.5 * self.height,
+        )
+    }
+
+    fn build(
+        &self,
+    ) -> sphwave::Simulation<
+        2,
+        WendlandC2<2>,
+        Tait,
+        sphwave_fluid::MonaghanArtificial,
+        sphwave_fluid::Fourtakas2019,
+        sphwave_integrators::Symplectic,
+    > {
+        let dp = self.dp;
+        let mut parameters = Parameters::new(dp);
+        parameters.smoothing = SmoothingLength::Coefh(1.2);
+        parameters.alpha = self.alpha;
+        parameters.sound_speed = SoundSpeed::Coefsound {
+            coefsound: 10.0,
+            depth: Some(self.depth),
+        };
+        let kernel = WendlandC2::<2>::new(parameters.smoothing_length::<2>().unwrap()).unwrap();
+        let lattice = Lattice::new(dp).unwrap().with_kernel(&kernel);
+        let c0 = parameters.reference_sound_speed(self.depth).unwrap();
+        let eos = Tait::new(parameters.rho0, c0).unwrap();
+        let g = parameters.gravity;
+        let outline = Polygon::new(self.corners()).unwrap();
+        let mut particles = lattice
+            .fluid_block(
+                Vector2::zeros(),
+                Vector2::new(self.width, self.depth),
+                self.depth,
+                g,
+                &eos,
+                FLUID,
+            )
+            .unwrap();
+        particles.retain_by_position(|x| !outline.contains(x));
+        let tank_top = Vector2::new(self.width, 2.0 * self.depth);
+        let layers = 3;
+        let mut walls = lattice.tank_walls(
+            Vector2::zeros(),
+            tank_top,
+            layers,
+            TankFaces::open_top(),
+            eos.reference_density(),
+            WALLS,
+        );
+        lattice
+            .set_hydrostatic(&mut walls, &eos, g, self.depth)
+            .unwrap();
+        particles.append(&walls);
+        // The upright box's lattice, turned about its centre.
+        let upright = FloatingTank { heel: 0.0, ..*self };
+        let (lo_box, hi_box) = (upright.corners()[0], upright.corners()[2]);
+        let mut solid =
+            lattice.solid_box(lo_box, hi_box, ParticleKind::FloatingBoundary, 1000.0, BOX);
+        let (centre, turn) = (self.centre(), Rotation2::new(-self.heel));
+        for x in solid.position.iter_mut() {
+            *x = centre + turn * (*x - centre);
+        }
+        lattice
+            .set_hydrostatic(&mut solid, &eos, g, self.depth)
+            .unwrap();
+        let body = FloatingBody::from_particles(
+            &solid,
+            BOX,
+            BodyMass::Density(self.relative_density * parameters.rho0),
+            dp,
+            self.constraints,
+        )
+        .unwrap();
+        particles.append(&solid);
+        let margin = (layers as Real + 2.0) * dp;
+        let lo = Vector2::new(-margin, -margin);
+        let hi = Vector2::new(self.width + margin, 2.0 * self.depth + margin);
+        let mut builder =
+            SimulationBuilder::new(particles.clone(), parameters, lo, hi).floating(body);
+        if self.mdbc {
+            let shapes = [
+                BodyShape {
+                    body: WALLS,
+                    shape: BoundaryShape::Container {
+                        min: Vector2::zeros(),
+                        max: tank_top,
+                    },
+                },
+                BodyShape {
+                    body: BOX,
+                    shape: BoundaryShape::Polygon(outline),
+                },
+            ];
+            let ghosts = GhostNodes::from_shapes(&particles, &shapes).unwrap();
+            builder = builder.boundary_model(English2022Mdbc::new(ghosts, BoundaryVelocity::Wall));
+        }
+        builder.build().unwrap()
+    }
+
+    /// The draft at equilibrium by Archimedes, T = (rho_b / rho0) H.
+    fn archimedes_draft(&self) -> Real {
+        self.relative_density * self.height
+    }
+
+    /// The box's draft below the free surface when its bottom is at `bottom`: the water's
+    /// volume is fixed, so the level rises by B (T - T0) / W as the box sinks from its
+    /// initial draft T0 to T.
+    fn draft_at(&self, bottom: Real) -> Real {
+        let ratio = self.breadth / self.width;
+        (self.depth - bottom - ratio * self.draft) / (1.0 - ratio)
+    }
+}
+
+/// The series (t, draft, pitch) of a run to `t_end`.
+fn heave_series(tank: &FloatingTank, t_end: Real) -> Vec<(Real, Real, Real)> {
+    let mut sim = tank.build();
+    let mut series = Vec::new();
+    let mut next = 0.0;
+    sim.run_until(
+        t_end,
+        &mut |report: &sphwave::observers::StepReport, state: &sphwave_integrators::State<2>| {
+            if report.time >= next {
+                let b = &state.bodies[0];
+                series.push((
+                    report.time,
+                    tank.draft_at(b.centre.z - 0.5 * tank.height),
+                    b.pitch(),
+                ));
+                next += 0.01;
+            }
+            Ok(())
+        },
+    )
+    .unwrap();
+    assert_eq!(sim.exclusions().total(), 0);
+    series
+}
+
+/// The mean of the series' values from `from` on.
+fn mean_from(
+    series: &[(Real, Real, Real)],
+    from: Real,
+    pick: impl Fn(&(Real, Real, Real)) -> Real,
+) -> Real {
+    let tail: Vec<Real> = series.iter().filter(|s| s.0 >= from).map(pick).collect();
+    tail.iter().sum::<Real>() / tail.len() as Real
+}
+
+fn half_density_box(mdbc: bool) -> FloatingTank {
+    let dp = env("DP", 0.01);
+    FloatingTank {
+        dp,
+        width: env("W", 0.6),
+        depth: env("D", 0.2),
+        breadth: 0.3,
+        height: 0.1,
+        relative_density: 0.5,
+        draft: 0.05 - env("OFF", 1.0) * dp,
+        heel: 0.0,
+        mdbc,
+        constraints: Constraints::free(),
+        alpha: env("ALPHA", 0.1),
+    }
+}
+
+fn env(name: &str, default: Real) -> Real {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+/// A box of relative density 0.5 released 2 dp above its equilibrium sinks, heaves and
+/// settles at Archimedes' draft within 2 %, and stays level.
+#[test]
+fn a_half_density_box_settles_at_its_archimedes_draft() {
+    for mdbc in [false, true] {
+        let tank = half_density_box(mdbc);
+        let t_end = env("TEND", 2.5);
+        let series = heave_series(&tank, t_end);
+        let draft = mean_from(&series, t_end - 1.0, |s| s.1);
+        let worst_pitch = series.iter().map(|s| s.2.abs()).fold(0.0, Real::max);
+        let expected = tank.archimedes_draft();
+        eprintln!(
+            "mdbc {mdbc}: draft {draft:.5} m over 2-3 s against Archimedes' {expected:.5} m ({:+.2} %), \
+             largest pitch {:.3} deg",
+            100.0 * (draft / expected - 1.0),
+            worst_pitch.to_degrees()
+        );
+        assert!((draft / expected - 1.0).abs() < 0.02);
+        assert!(worst_pitch.to_degrees() < 0.5);
+    }
+}
+
+/// The metacentric height of a homogeneous box floating upright, GM = B^2 / (12 T) -
+/// (KG - T / 2) with T its draft and KG = H / 2 (Rawson & Tupper, Basic Ship Theory,
+/// 5th ed., ch. 4: BM = I / V = B^2 / (12 T) for a rectangular waterplane).
+fn metacentric_height(tank: &FloatingTank) -> Real {
+    let t = tank.archimedes_draft();
+    tank.breadth * tank.breadth / (12.0 * t) - (0.5 * tank.height - 0.5 * t)
+}
+
+/// The heel (rad) through a run heeled by 10 degrees at the start, every 0.01 s.
+fn heel_series(tank: &FloatingTank, t_end: Real) -> Vec<(Real, Real)> {
+    heave_series(tank, t_end)
+        .iter()
+        .map(|s| (s.0, tank.heel + s.2))
+        .collect()
+}
+
+fn heeled_box(breadth: Real, height: Real) -> FloatingTank {
+    FloatingTank {
+        breadth,
+        height,
+        draft: 0.5 * height,
+        heel: 10.0_f64.to_radians(),
+        depth: 0.25,
+        ..half_density_box(false)
+    }
+}
+
+/// A wide box (B = 0.3 m, H = 0.1 m, half the water's density: GM = +0.125 m) heeled by
+/// 10 degrees rights itself: its heel swings through upright and dies away about it.
+#[test]
+fn a_box_with_a_positive_metacentric_height_returns_upright() {
+    let tank = heeled_box(0.3, 0.1);
+    assert!(metacentric_height(&tank) > 0.1);
+    let series = heel_series(&tank, 2.0);
+    let first_upright = series.iter().find(|s| s.1 <= 0.0).map(|s| s.0);
+    let late = series
+        .iter()
+        .filter(|s| s.0 >= 1.5)
+        .map(|s| s.1.abs())
+        .fold(0.0, Real::max);
+    eprintln!(
+        "GM {:+.3} m: upright first at {first_upright:?} s, largest heel over 1.5-2 s {:.2} deg",
+        metacentric_height(&tank),
+        late.to_degrees()
+    );
+    assert!(first_upright.is_some_and(|t| t < 0.5));
+    assert!(late.to_degrees() < 3.0);
+}
+
+/// A tall box (B = 0.1 m, H = 0.2 m, half the water's density: GM = -0.042 m) heeled by
+/// 10 degrees capsizes: its heel grows past 45 degrees.
+#[test]
+fn a_box_with_a_negative_metacentric_height_capsizes() {
+    let tank = heeled_box(0.1, 0.2);
+    assert!(metacentric_height(&tank) < -0.04);
+    let series = heel_series(&tank, 1.0);
+    let capsized = series
+        .iter()
+        .find(|s| s.1.abs() > 45.0_f64.to_radians())
+        .map(|s| s.0);
+    let largest = series.iter().map(|s| s.1.abs()).fold(0.0, Real::max);
+    eprintln!(
+        "GM {:+.3} m: heel past 45 deg at {capsized:?} s, largest {:.1} deg",
+        metacentric_height(&tank),
+        largest.to_degrees()
+    );
+    assert!(capsized.is_some());
+}
+
+/// A heeled floating box with mDBC (its ghost nodes turning with it): `steps` steps on
+/// `threads` threads, optionally through a checkpoint written and read back halfway.
+fn heeled_run(
+    threads: usize,
+    steps: usize,
+    through_checkpoint: bool,
+) -> sphwave_integrators::State<2> {
+    // The box's faces on the coarser lattice's cell faces.
+    let tank = FloatingTank {
+        dp: 0.02,
+        width: 0.62,
+        mdbc: true,
+        ..heeled_box(0.3, 0.1)
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        let mut sim = tank.build();
+        for _ in 0..steps / 2 {
+            sim.step().unwrap();
+        }
+        if through_checkpoint {
+            let bytes = sim.checkpoint(Vec::new()).to_bytes().unwrap();
+            drop(sim);
+            sim = tank.build();
+            sim.restore(sphwave::checkpoints::Checkpoint::from_bytes(&bytes, "memory").unwrap())
+                .unwrap();
+        }
+        for _ in steps / 2..steps {
+            sim.step().unwrap();
+        }
+        sim.state().clone()
+    })
+}
+
+/// The bodies' state and the particles are bit-identical on one and three threads, and
+/// through a checkpoint.
+#[test]
+fn a_floating_body_is_bit_identical_across_threads_and_checkpoints() {
+    let one = heeled_run(1, 300, false);
+    assert!(one.bodies[0].pitch().abs() > 1e-3, "the box did not turn");
+    for other in [heeled_run(3, 300, false), heeled_run(1, 300, true)] {
+        assert_eq!(one.particles, other.particles);
+        assert_eq!(one.bodies, other.bodies);
+        assert_eq!(one.time.to_bits(), other.time.to_bits());
+    }
+}
