@@ -69,6 +69,21 @@ pub enum Error {
         /// Why it was excluded.
         reason: &'static str,
     },
+    /// A floating body reached another boundary (a wall, the bed, another body): there
+    /// is no contact model, so it would pass through it, and the run stops.
+    #[error(
+        "floating body {body} touched boundary body {other} at {position:?} at t = {time} s (a particle within one dp of the other's: their surfaces touch): sphwave has no contact model"
+    )]
+    FloatingBodyContact {
+        /// The floating body's id.
+        body: u32,
+        /// The body it touched.
+        other: u32,
+        /// Where: the floating body's particle.
+        position: Vec<Real>,
+        /// When (s).
+        time: Real,
+    },
     /// A geometry that cannot be built: a polygon that crosses itself, an edge of zero
     /// length, too few vertices, ...
     #[error("invalid geometry: {reason}")]

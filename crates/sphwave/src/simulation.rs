@@ -101,6 +101,9 @@ where
             );
         }
         let newly_excluded = self.exclude_failed()?;
+        if !self.state.bodies.is_empty() {
+            self.check_contacts()?;
+        }
         Ok(StepReport {
             step: self.state.step,
             time: self.state.time,
@@ -138,6 +141,51 @@ where
     /// Steps until `t_end` with no observer.
     pub fn run_to(&mut self, t_end: Real) -> Result<StepReport> {
         self.run_until(t_end, &mut NoObserver)
+    }
+
+    /// Stops the run ([`Error::FloatingBodyContact`]) when a floating body's particle
+    /// has come within one dp of another body's boundary particle: their surfaces, half
+    /// a dp out from each, touch. With no contact model, the body would pass through.
+    fn check_contacts(&mut self) -> Result<()> {
+        self.forces.update_grid(&mut self.state)?;
+        let grid = &self.forces.grid;
+        let p = &self.state.particles;
+        // Lattice neighbours of two bodies that touch from the start are one dp apart,
+        // to round-off.
+        let reach2 = ((1.0 - 1e-9) * self.derived.parameters.dp).powi(2);
+        let touching = (0..p.len())
+            .into_par_iter()
+            .with_min_len(1024)
+            .filter(|&i| p.kind[i] == ParticleKind::FloatingBoundary)
+            .find_first(|&i| {
+                let Some(c) = grid.cell_index(&p.position[i]) else {
+                    return false;
+                };
+                grid.candidate_ranges(c).iter().any(|(range, code)| {
+                    let shift = grid.shift(code);
+                    range.into_iter().any(|j| {
+                        p.kind[j].is_boundary()
+                            && p.body[j] != p.body[i]
+                            && (p.position[j] + shift - p.position[i]).norm_squared() < reach2
+                    })
+                })
+            });
+        let Some(i) = touching else {
+            return Ok(());
+        };
+        let other = (0..p.len())
+            .filter(|&j| p.kind[j].is_boundary() && p.body[j] != p.body[i])
+            .min_by(|&a, &b| {
+                let d = |j: usize| (p.position[j] - p.position[i]).norm_squared();
+                d(a).total_cmp(&d(b))
+            })
+            .map_or(0, |j| p.body[j].0);
+        Err(Error::FloatingBodyContact {
+            body: p.body[i].0,
+            other,
+            position: p.position[i].iter().copied().collect(),
+            time: self.state.time,
+        })
     }
 
     fn exclude_failed(&mut self) -> Result<usize> {

@@ -364,3 +364,77 @@ fn a_floating_body_is_bit_identical_across_threads_and_checkpoints() {
         assert_eq!(one.time.to_bits(), other.time.to_bits());
     }
 }
+
+/// A box dropped through the air onto a fixed platform stops the run as it lands, with
+/// a diagnosis naming the box and the platform (there is no contact model): after a
+/// free fall of 0.1 m, at t = sqrt(2 x 0.1 m / g) = 0.143 s.
+#[test]
+fn a_box_that_lands_on_a_platform_stops_the_run() {
+    let dp = 0.02;
+    let lattice = Lattice::new(dp).unwrap();
+    let mut parameters = Parameters::new(dp);
+    parameters.sound_speed = SoundSpeed::Given(20.0);
+    let eos = Tait::new(parameters.rho0, 20.0).unwrap();
+    // A puddle far away (a run needs fluid), the platform, the box above it.
+    let mut particles = lattice
+        .fluid_block(
+            Vector2::new(1.0, 0.0),
+            Vector2::new(1.1, 0.1),
+            0.1,
+            9.81,
+            &eos,
+            FLUID,
+        )
+        .unwrap();
+    let platform = lattice.solid_box(
+        Vector2::new(0.0, 0.0),
+        Vector2::new(0.3, 0.1),
+        ParticleKind::FixedBoundary,
+        1000.0,
+        WALLS,
+    );
+    let falling = lattice.solid_box(
+        Vector2::new(0.06, 0.2),
+        Vector2::new(0.24, 0.3),
+        ParticleKind::FloatingBoundary,
+        1000.0,
+        BOX,
+    );
+    let body = FloatingBody::from_particles(
+        &falling,
+        BOX,
+        BodyMass::Density(500.0),
+        dp,
+        Constraints::free(),
+    )
+    .unwrap();
+    particles.append(&platform);
+    particles.append(&falling);
+    let mut sim = SimulationBuilder::new(
+        particles,
+        parameters,
+        Vector2::new(-0.5, -0.5),
+        Vector2::new(1.5, 1.0),
+    )
+    .floating(body)
+    .build()
+    .unwrap();
+    let err = sim.run_to(1.0).unwrap_err();
+    eprintln!("{err}");
+    match err {
+        sphwave_core::Error::FloatingBodyContact {
+            body, other, time, ..
+        } => {
+            assert_eq!((body, other), (BOX.0, WALLS.0));
+            let fall = (2.0 * 0.1 / 9.81 as Real).sqrt();
+            assert!(
+                (time - fall).abs() < 0.01,
+                "landed at {time} s, free fall {fall} s"
+            );
+        }
+        e => panic!("another error: {e}"),
+    }
+    // Its bottom stopped at the platform's top face (z = 0.1 m), not through it.
+    let bottom = sim.bodies()[0].centre.z - 0.05;
+    assert!((bottom - 0.1).abs() < 0.1 * dp, "bottom at {bottom}");
+}
