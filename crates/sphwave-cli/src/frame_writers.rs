@@ -1,5 +1,6 @@
 //! A run's ParaView frames: written on a schedule of times, with the speed and the
-//! vorticity, each handed to the caller's [`FrameHook`]; and the largest fluid speed
+//! vorticity (and, where bodies float, each floating particle's body rotation), each
+//! handed to the caller's [`FrameHook`]; and the largest fluid speed
 //! seen.
 
 use crate::errors::CliError;
@@ -88,7 +89,7 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
             self.periodic,
         )?;
         self.note_speeds(p);
-        let fields = [
+        let mut fields = vec![
             ScalarField {
                 name: "speed",
                 values: &speed,
@@ -98,6 +99,13 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
                 values: &vorticity,
             },
         ];
+        let rotation = body_rotations(state);
+        if !state.bodies.is_empty() {
+            fields.push(ScalarField {
+                name: "body_rotation",
+                values: &rotation,
+            });
+        }
         self.frames.write(time, p, &fields)?;
         self.hook.frame(&Frame {
             time,
@@ -131,4 +139,39 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
     pub fn max_speed(&self) -> Real {
         self.max_speed
     }
+}
+
+/// Each particle's body rotation from the start (rad): for a floating body's particles
+/// its pitch in 2D (about +y) and the angle of its rotation in 3D; 0 for every other
+/// particle. Empty when no body floats.
+fn body_rotations<const D: usize>(state: &State<D>) -> Vec<Real> {
+    if state.bodies.is_empty() {
+        return Vec::new();
+    }
+    let angles: Vec<(sphwave::core::BodyId, Real)> = state
+        .bodies
+        .iter()
+        .map(|b| {
+            (
+                b.body,
+                if D == 2 {
+                    b.pitch()
+                } else {
+                    b.orientation.angle()
+                },
+            )
+        })
+        .collect();
+    let p = &state.particles;
+    (0..p.len())
+        .map(|i| {
+            if p.kind[i] != ParticleKind::FloatingBoundary {
+                return 0.0;
+            }
+            angles
+                .iter()
+                .find(|a| a.0 == p.body[i])
+                .map_or(0.0, |a| a.1)
+        })
+        .collect()
 }

@@ -93,6 +93,20 @@ fn a_floating_box_from_a_scenario_sinks_towards_its_draft_and_writes_its_motion(
         ["x", "z", "pitch", "u", "w", "omega_y", "Fx", "Fz", "My"]
     );
     assert_eq!(rows.len(), z.len());
+    // The frames carry the body's rotation on its particles, and mark them floating.
+    let (_, file) = summary.frames.last().unwrap();
+    let frame =
+        sphwave_outputs::frame_readers::VtuFrame::read(&dir.path().join("frames").join(file))
+            .unwrap();
+    let kinds = frame.kinds().unwrap();
+    assert_eq!(
+        kinds
+            .iter()
+            .filter(|&&k| k == ParticleKind::FloatingBoundary)
+            .count(),
+        75
+    );
+    assert_eq!(frame.scalar("body_rotation").unwrap().len(), kinds.len());
     // Its load probe reads the fluid's force on it, which the motion series holds too.
     let cz = summary.load("pontoon_Fz").unwrap();
     let fz = summary.motion("pontoon", "Fz", 2).unwrap();
