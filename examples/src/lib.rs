@@ -2,6 +2,7 @@
 //! that the binaries, the tests and the benchmarks all run the same set-up.
 
 pub mod dam_break;
+pub mod floating_box;
 pub mod plots;
 pub mod solitary_beach;
 pub mod solitary_box;

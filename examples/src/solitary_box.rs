@@ -16,12 +16,13 @@ use crate::plots::{Curve, ParticlePicture, line_chart, particle_picture};
 use sphwave::boundaries::{BodyShape, BoundaryShape, TankFaces};
 use sphwave::core::{BodyId, ParticleKind, Real, Vector2};
 use sphwave::fluid::{EquationOfState, Formulation, Tait};
+use sphwave::integrators::{BodyMass, Constraints, FloatingBody};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{parameters::Parameters, parameters::SmoothingLength, parameters::SoundSpeed};
 use sphwave_cli::RunSummary;
 use sphwave_cli::cases::{
-    BoundaryChoice, Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec,
-    start_lattice,
+    BoundaryChoice, Case, DiffusionChoice, FloatingSpec, GaugeSpec, OutputSpec, Physics,
+    PistonSpec, start_lattice,
 };
 use sphwave_cli::runs::Frame;
 use sphwave_cli::scenarios::{FIRST_BODY, FLUID, PADDLE, WALLS};
@@ -88,6 +89,10 @@ pub struct BoxCase {
     pub sample_interval: Real,
     /// ParaView frame interval (s).
     pub frame_interval: Real,
+    /// `None`: the paper's fixed box. `Some(constraints)`: the box floats
+    /// ([`BoxCase::floating_density`], so that it floats at the fixed box's draft),
+    /// held in the degrees of freedom that `constraints` fix (issue 17's example).
+    pub floating: Option<Constraints>,
 }
 
 impl Default for BoxCase {
@@ -114,6 +119,7 @@ impl Default for BoxCase {
             perturbation: 0.0,
             sample_interval: 0.02,
             frame_interval: 0.5,
+            floating: None,
         }
     }
 }
@@ -362,8 +368,26 @@ impl BoxCase {
         );
         lattice.set_hydrostatic(&mut paddle, &eos, g, self.depth)?;
         particles.append(&paddle);
-        let mut body = lattice.solid_box(bmin, bmax, ParticleKind::FixedBoundary, rho0, BOX);
+        let kind = if self.floating.is_some() {
+            ParticleKind::FloatingBoundary
+        } else {
+            ParticleKind::FixedBoundary
+        };
+        let mut body = lattice.solid_box(bmin, bmax, kind, rho0, BOX);
         lattice.set_hydrostatic(&mut body, &eos, g, self.depth)?;
+        let floating = match self.floating {
+            None => Vec::new(),
+            Some(constraints) => vec![FloatingSpec {
+                name: String::from("box"),
+                body: FloatingBody::from_particles(
+                    &body,
+                    BOX,
+                    BodyMass::Density(self.floating_density()),
+                    dp,
+                    constraints,
+                )?,
+            }],
+        };
         particles.append(&body);
         let area = (bmax[0] - bmin[0]) * (bmax[1] - bmin[1]);
         Ok(Case {
@@ -398,7 +422,7 @@ impl BoxCase {
             crowded: 0,
             pressures: Vec::new(),
             run_ups: Vec::new(),
-            floating: Vec::new(),
+            floating,
             output: OutputSpec {
                 t_end: self.t_end,
                 sample_interval: self.sample_interval,
@@ -425,6 +449,15 @@ impl BoxCase {
             &mut sphwave_cli::runs::NoHook,
         )?;
         Ok(BoxResult::new(self, summary))
+    }
+
+    /// The density of the floating box (kg/m^3): rho0 times its draft in the still
+    /// water over its height, (d0 - z_bottom) / (z_top - z_bottom), so that by
+    /// Archimedes it floats where the fixed box stands (666.7 kg/m^3 for the paper's
+    /// box, 0.4 m of its 0.6 m under water).
+    pub fn floating_density(&self) -> Real {
+        let (bottom, top) = (self.box_min[1], self.box_max[1]);
+        self.parameters().rho0 * (self.depth - bottom) / (top - bottom)
     }
 
     /// The shapes of the walls (the tank's inside, from behind the paddle to the far

@@ -165,8 +165,11 @@ impl FloatingTank {
     }
 }
 
-/// The series (t, draft, pitch) of a run to `t_end`.
-fn heave_series(tank: &FloatingTank, t_end: Real) -> Vec<(Real, Real, Real)> {
+/// One sample of a floating box: time, draft, pitch and heave velocity.
+type Sample = (Real, Real, Real, Real);
+
+/// The series (t, draft, pitch, heave velocity) of a run to `t_end`, every 0.01 s.
+fn heave_series(tank: &FloatingTank, t_end: Real) -> Vec<Sample> {
     let mut sim = tank.build();
     let mut series = Vec::new();
     let mut next = 0.0;
@@ -179,6 +182,7 @@ fn heave_series(tank: &FloatingTank, t_end: Real) -> Vec<(Real, Real, Real)> {
                     report.time,
                     tank.draft_at(b.centre.z - 0.5 * tank.height),
                     b.pitch(),
+                    b.velocity.z,
                 ));
                 next += 0.01;
             }
@@ -191,58 +195,87 @@ fn heave_series(tank: &FloatingTank, t_end: Real) -> Vec<(Real, Real, Real)> {
 }
 
 /// The mean of the series' values from `from` on.
-fn mean_from(
-    series: &[(Real, Real, Real)],
-    from: Real,
-    pick: impl Fn(&(Real, Real, Real)) -> Real,
-) -> Real {
+fn mean_from(series: &[Sample], from: Real, pick: impl Fn(&Sample) -> Real) -> Real {
     let tail: Vec<Real> = series.iter().filter(|s| s.0 >= from).map(pick).collect();
     tail.iter().sum::<Real>() / tail.len() as Real
 }
 
 fn half_density_box(mdbc: bool) -> FloatingTank {
-    let dp = env("DP", 0.01);
+    let dp = 0.01;
     FloatingTank {
         dp,
-        width: env("W", 0.6),
-        depth: env("D", 0.2),
+        width: 0.6,
+        depth: 0.2,
         breadth: 0.3,
         height: 0.1,
         relative_density: 0.5,
-        draft: 0.05 - env("OFF", 1.0) * dp,
+        draft: 0.05 - dp,
         heel: 0.0,
         mdbc,
         constraints: Constraints::free(),
-        alpha: env("ALPHA", 0.1),
+        // Ten times the main job's artificial viscosity, so that the heave and the
+        // sloshing of the narrow tank die down within the test's 2.5 s; the equilibrium
+        // does not depend on it.
+        alpha: 0.1,
     }
 }
 
-fn env(name: &str, default: Real) -> Real {
-    std::env::var(name)
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
+/// The box's heave energy at a sample, M w^2 / 2 + rho0 g B (T - T_eq)^2 / 2 (its
+/// kinetic energy and the hydrostatic restoring's potential, the fluid's share left
+/// out), about the draft `equilibrium`.
+fn heave_energy(tank: &FloatingTank, s: &Sample, equilibrium: Real) -> Real {
+    let mass = tank.relative_density * 1000.0 * tank.breadth * tank.height;
+    0.5 * mass * s.3 * s.3 + 0.5 * 1000.0 * 9.81 * tank.breadth * (s.1 - equilibrium).powi(2)
 }
 
-/// A box of relative density 0.5 released 2 dp above its equilibrium sinks, heaves and
-/// settles at Archimedes' draft within 2 %, and stays level.
+/// The mean time between successive upward crossings of the draft's mean.
+fn heave_period(series: &[Sample], mean: Real) -> Real {
+    let ups: Vec<Real> = series
+        .windows(2)
+        .filter(|w| w[0].1 < mean && w[1].1 >= mean)
+        .map(|w| w[0].0 + (mean - w[0].1) / (w[1].1 - w[0].1) * (w[1].0 - w[0].0))
+        .collect();
+    (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as Real
+}
+
+/// A box of relative density 0.5 (B = 0.3 m, H = 0.1 m) released 1 dp above its
+/// equilibrium sinks, heaves and settles at Archimedes' draft within 2 %, stays level,
+/// and its heave energy, the largest over each 0.5 s, never grows.
 #[test]
 fn a_half_density_box_settles_at_its_archimedes_draft() {
     for mdbc in [false, true] {
         let tank = half_density_box(mdbc);
-        let t_end = env("TEND", 2.5);
+        let t_end = 2.5;
         let series = heave_series(&tank, t_end);
         let draft = mean_from(&series, t_end - 1.0, |s| s.1);
         let worst_pitch = series.iter().map(|s| s.2.abs()).fold(0.0, Real::max);
         let expected = tank.archimedes_draft();
+        let energy: Vec<Real> = (0..5)
+            .map(|k| {
+                series
+                    .iter()
+                    .filter(|s| s.0 >= 0.5 * k as Real && s.0 < 0.5 * (k + 1) as Real)
+                    .map(|s| heave_energy(&tank, s, draft))
+                    .fold(0.0, Real::max)
+            })
+            .collect();
+        // The hydrostatic estimate without added mass, 2 pi sqrt(M / (rho0 g B)).
+        let bare = 2.0 * std::f64::consts::PI * (0.5 * tank.height / 9.81).sqrt();
         eprintln!(
-            "mdbc {mdbc}: draft {draft:.5} m over 2-3 s against Archimedes' {expected:.5} m ({:+.2} %), \
-             largest pitch {:.3} deg",
+            "mdbc {mdbc}: draft {draft:.5} m over {:.1}-{t_end} s against Archimedes' {expected:.5} m ({:+.2} %), \
+             largest pitch {:.3} deg; heave period {:.3} s (2 pi sqrt(M / (rho g B)) = {bare:.3} s); \
+             heave energy's largest per 0.5 s {energy:.3?} J/m",
+            t_end - 1.0,
             100.0 * (draft / expected - 1.0),
-            worst_pitch.to_degrees()
+            worst_pitch.to_degrees(),
+            heave_period(&series, draft),
         );
         assert!((draft / expected - 1.0).abs() < 0.02);
         assert!(worst_pitch.to_degrees() < 0.5);
+        assert!(
+            energy.windows(2).all(|w| w[1] <= w[0]),
+            "the heave energy grew: {energy:?}"
+        );
     }
 }
 

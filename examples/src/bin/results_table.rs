@@ -28,6 +28,9 @@
 //! - `results-table beach SUMMARY.csv...`: the `solitary-beach` runs' summary rows, one
 //!   table row each: the largest run-up against Synolakis's (1987) law, the offshore
 //!   crest over H, the cost.
+//! - `results-table floating SUMMARY.csv...`: the `floating-box` runs' summary rows, one
+//!   table row each: the box's largest heave, surge and pitch either way, its surge at
+//!   the end, the cost.
 //! - `results-table convergence SUMMARY.csv...`: one run per file at H/d = 0.3 and
 //!   different dp, with Richardson's estimate of the converged value of each quantity
 //!   from the three finest (see `richardson`; the refinement ratios need not be equal).
@@ -59,6 +62,7 @@ fn main() -> Result<()> {
         }
         Some("box") if args.len() >= 2 => box_rows(&args[1..]),
         Some("beach") if args.len() >= 2 => beach_rows(&args[1..]),
+        Some("floating") if args.len() >= 2 => floating_rows(&args[1..]),
         Some("flume") if args.len() >= 2 => flume_rows(&args[1..]),
         Some("still-box") if args.len() >= 2 => {
             still_box(&args[1..].iter().map(PathBuf::from).collect::<Vec<_>>())
@@ -100,7 +104,7 @@ fn main() -> Result<()> {
             )
         }
         _ => bail!(
-            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
+            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | floating SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
         ),
     }
 }
@@ -232,6 +236,31 @@ fn beach_rows(files: &[String]) -> Result<()> {
                 number(&row, "wall_time_s")?,
             );
         }
+    }
+    Ok(())
+}
+
+/// The table of `floating`.
+fn floating_rows(files: &[String]) -> Result<()> {
+    println!(
+        "| motion | d0/dp | heave up (m) | heave down (m) | surge downstream (m) | surge upstream (m) | pitch max (deg) | pitch min (deg) | surge at the end (m) | steps | wall time (s) |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    for row in summary_rows(files)? {
+        println!(
+            "| {} | {:.0} | {:+.3} | {:+.3} | {:+.3} | {:+.3} | {:+.2} | {:+.2} | {:+.3} | {} | {:.0} |",
+            field(&row, "motion")?,
+            1.0 / number(&row, "dp")?,
+            number(&row, "heave_up")?,
+            number(&row, "heave_down")?,
+            number(&row, "surge_downstream")?,
+            number(&row, "surge_upstream")?,
+            number(&row, "pitch_max_deg")?,
+            number(&row, "pitch_min_deg")?,
+            number(&row, "final_surge")?,
+            field(&row, "steps")?,
+            number(&row, "wall_time")?,
+        );
     }
     Ok(())
 }
