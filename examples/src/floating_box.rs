@@ -59,8 +59,8 @@ pub struct MotionResult {
     pub heave: (Real, Real),
     /// The largest downstream and upstream surge, x - x0 (m).
     pub surge: (Real, Real),
-    /// The largest pitch either way (degrees, about +y: the box's upstream end lifted
-    /// is negative).
+    /// The largest pitch either way (degrees, about +y, from z towards x: positive
+    /// while the box's upstream end is lifted and its downstream end lowered).
     pub pitch: (Real, Real),
     /// The surge at the end of the run (m).
     pub final_surge: Real,
