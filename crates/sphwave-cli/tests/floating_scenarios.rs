@@ -187,3 +187,29 @@ fn constraints_hold_a_floating_box_to_heave() {
     assert_eq!(moved("pitch", 0.0), 0.0);
     assert!(moved("z", 0.21) > 0.005);
 }
+
+/// `examples/floating_pontoon.toml` (the scenario example of a floating body) builds a
+/// pontoon of 15 kg/m floating at its draft, and its first steps run.
+#[test]
+fn the_pontoon_example_builds_and_runs() {
+    let text = include_str!("../../../examples/floating_pontoon.toml");
+    let mut case = Scenario::parse(text, "floating_pontoon.toml")
+        .unwrap()
+        .build("floating_pontoon.toml", text)
+        .unwrap();
+    let body = &case.floating[0];
+    assert_eq!(body.name, "pontoon");
+    approx::assert_relative_eq!(body.body.mass, 500.0 * 0.3 * 0.1, max_relative = 1e-12);
+    case.output.t_end = 0.02;
+    let dir = tempfile::tempdir().unwrap();
+    let summary = sphwave_cli::run(
+        &case,
+        dir.path(),
+        &RunOptions::default(),
+        &mut Quiet,
+        &mut NoHook,
+    )
+    .unwrap();
+    assert!(summary.complete && summary.excluded == 0);
+    assert!(dir.path().join("pontoon_pontoon_motion.csv").exists());
+}
