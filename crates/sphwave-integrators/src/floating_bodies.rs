@@ -23,7 +23,7 @@
 //! Since the pair terms are antisymmetric and central, the force on a body is minus the
 //! force it exerts on the fluid, so the momentum and the angular momentum of fluid plus
 //! bodies are conserved by the symplectic scheme to round-off (tested in
-//! `tests/floating_bodies.rs`).
+//! `crates/sphwave/tests/floating/bodies.rs`).
 
 use crate::State;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
@@ -211,6 +211,32 @@ impl FloatingBody {
     /// `mass`, and its inertia the sum of the cells' (each a square or cube of side dp
     /// and mass M / N: its own dp^2 / 12 per axis across it, plus M / N r^2 by the
     /// parallel-axis theorem), so a filled rectangle's is the continuum's exactly.
+    ///
+    /// ```
+    /// use sphwave_core::{BodyId, ParticleKind, Particles, Vector2};
+    /// use sphwave_integrators::{BodyMass, Constraints, FloatingBody};
+    ///
+    /// // A box 0.2 m x 0.1 m of lattice cells (dp = 0.05 m) at half the water's density.
+    /// let mut p = Particles::<2>::new();
+    /// for k in 0..8 {
+    ///     let x = Vector2::new(0.025 + 0.05 * (k % 4) as f64, 0.025 + 0.05 * (k / 4) as f64);
+    ///     p.push(x, Vector2::zeros(), 1000.0, 2.5, ParticleKind::FloatingBoundary, BodyId(1));
+    /// }
+    /// let body = FloatingBody::from_particles(
+    ///     &p, BodyId(1), BodyMass::Density(500.0), 0.05, Constraints::free(),
+    /// )?;
+    /// assert!((body.mass - 500.0 * 0.2 * 0.1).abs() < 1e-12);
+    /// // The continuum's I_yy = M (B^2 + H^2) / 12 about the middle.
+    /// assert!((body.inertia[(1, 1)] - body.mass * (0.04 + 0.01) / 12.0).abs() < 1e-12);
+    /// assert!((body.centre - nalgebra::Vector3::new(0.1, 0.0, 0.05)).norm() < 1e-12);
+    /// // At rest, a particle moves with it: x = X + R (x0 - X0), v = V + omega x r.
+    /// let moving = body.with_velocity(nalgebra::Vector3::new(0.5, 0.0, 0.0), nalgebra::Vector3::new(0.0, 2.0, 0.0));
+    /// let (x, v) = moving.particle_motion(&Vector2::new(0.2, 0.05));
+    /// assert_eq!(x, Vector2::new(0.2, 0.05));
+    /// // omega = 2 rad/s about +y at r = (0.1, 0, 0): omega x r = (0, 0, -0.2).
+    /// assert!((v - Vector2::new(0.5, -0.2)).norm() < 1e-12);
+    /// # Ok::<(), sphwave_core::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] if `body` has no particles, or for a mass or density
