@@ -12,6 +12,7 @@ use common::mean_from;
 
 const TWIN_2D: &str = include_str!("../../../examples/periodic/box_2d.toml");
 const TWIN_3D: &str = include_str!("../../../examples/periodic/box_3d.toml");
+const TWIN_2D_H3D: &str = include_str!("../../../examples/periodic/box_2d_h3d.toml");
 
 fn build<const D: usize>(text: &str, name: &str) -> Case<D> {
     Scenario::parse(text, name)
@@ -59,6 +60,35 @@ fn the_3d_twin_is_the_2d_case_repeated_across_its_period() {
         per_column.iter().all(|&n| n == fixed3 / width),
         "{per_column:?}"
     );
+}
+
+/// The 2D twin at the 3D kernel (`box_2d_h3d.toml`) is one column of the 3D twin: the
+/// same h in metres and every kind of particle 8 times across, the walls and paddle
+/// 4 layers thick in both, so that only the dimension and the periodic boundary differ
+/// between the two runs compared in docs/validation.md.
+#[test]
+fn the_2d_twin_at_the_3d_kernel_is_one_column_of_the_3d_twin() {
+    let (flat, wide) = (
+        build::<2>(TWIN_2D_H3D, "box_2d_h3d.toml"),
+        build::<3>(TWIN_3D, "box_3d.toml"),
+    );
+    let h2 = flat.parameters.smoothing_length::<2>().unwrap();
+    let h3 = wide.parameters.smoothing_length::<3>().unwrap();
+    assert!((h2 - h3).abs() <= 1e-12 * h3, "h {h2} against {h3}");
+    // The default 2D file's kernel is narrower: 1.70 dp against 2.08 dp.
+    let h_default = build::<2>(TWIN_2D, "box_2d.toml")
+        .parameters
+        .smoothing_length::<2>()
+        .unwrap();
+    assert!(h_default < 0.85 * h3);
+    let (column, across) = (counts(&flat), counts(&wide));
+    for kind in 0..3 {
+        assert_eq!(
+            across[kind],
+            8 * column[kind],
+            "kind {kind}: {column:?} {across:?}"
+        );
+    }
 }
 
 /// Still water 8 dp deep over a bed 16 dp x 8 dp, periodic along x and y.
