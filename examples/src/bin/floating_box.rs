@@ -5,11 +5,11 @@
 
 use anyhow::{Context, Result};
 use clap::Parser;
-use sphwave_cli::runs::{NoHook, ProgressBar, RunOptions, checkpoint_path};
-use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
+use sphwave_cli::runs::{NoHook, ProgressBar};
 use sphwave_examples::floating_box::{
     BoxMotion, MotionResult, write_motion_figures, write_motion_summary,
 };
+use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_box::BoxCase;
 use std::path::PathBuf;
 
@@ -32,26 +32,13 @@ struct Args {
     /// Output folder.
     #[arg(long, default_value = "out/floating-box", help_heading = "Output")]
     out: PathBuf,
-    /// Write into an output folder that already holds a run.
-    #[arg(long, help_heading = "Output")]
-    force: bool,
-    /// Number of threads (0: all cores).
-    #[arg(long, default_value_t = 0, help_heading = "Run")]
-    threads: usize,
-    /// Go on from the checkpoints in the output folder.
-    #[arg(long, help_heading = "Checkpoints")]
-    resume: bool,
     #[command(flatten)]
-    checkpoints: CheckpointArgs,
+    run: RunArgs,
 }
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    sphwave_examples::open_output_folder(&args.out, args.force, args.resume)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
-    let interrupt = stop_on_signals()?;
+    let started = args.run.start(&args.out)?;
     let mut results = Vec::new();
     for name in &args.motions {
         let motion = match name.as_str() {
@@ -83,17 +70,11 @@ fn main() -> Result<()> {
         );
         let out = args.out.join(motion.name());
         std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-        let options = RunOptions {
-            checkpoint_steps: args.checkpoints.checkpoint_steps,
-            checkpoint_seconds: args.checkpoints.checkpoint_seconds,
-            stop_after_steps: args.checkpoints.stop_after_steps,
-            resume: args.resume && checkpoint_path(&out, &built).exists(),
-            interrupt: Some(interrupt.clone()),
-            ..RunOptions::default()
-        };
+        let options = args.run.options(&out, &built, &started.interrupt);
         let mut bar = ProgressBar::new(case.t_end, motion.name());
-        let summary =
-            pool.install(|| sphwave_cli::run(&built, &out, &options, &mut bar, &mut NoHook));
+        let summary = started
+            .pool
+            .install(|| sphwave_cli::run(&built, &out, &options, &mut bar, &mut NoHook));
         bar.finish();
         let summary = summary.with_context(|| format!("running the {} box", motion.name()))?;
         if !summary.complete {

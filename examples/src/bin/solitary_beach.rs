@@ -5,8 +5,8 @@
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use sphwave_cli::cases::BoundaryChoice;
-use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED, RunOptions, checkpoint_path};
-use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
+use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED};
+use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_beach::{
     BeachCase, BeachResult, Snapshot, breaking_limit, synolakis_run_up,
 };
@@ -42,19 +42,13 @@ struct Args {
     #[arg(long, default_value_t = BoundaryChoice::Mdbc, help_heading = "Physics")]
     boundary: BoundaryChoice,
     /// Output folder.
-    #[arg(long, default_value = "out/beach", help_heading = "Run")]
+    #[arg(long, default_value = "out/beach", help_heading = "Output")]
     out: PathBuf,
     /// Write the case's scenario file into the output folder and stop.
     #[arg(long, help_heading = "Run")]
     scenario_only: bool,
-    /// Number of threads (0: all cores).
-    #[arg(long, default_value_t = 0, help_heading = "Run")]
-    threads: usize,
-    /// Go on from the checkpoint in the output folder.
-    #[arg(long, help_heading = "Checkpoints")]
-    resume: bool,
     #[command(flatten)]
-    checkpoints: CheckpointArgs,
+    run: RunArgs,
 }
 
 fn main() -> Result<()> {
@@ -73,10 +67,10 @@ fn main() -> Result<()> {
         boundary: args.boundary,
         ..BeachCase::default()
     };
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
     let text = case.scenario_text()?;
     if args.scenario_only {
+        std::fs::create_dir_all(&args.out)
+            .with_context(|| format!("creating {}", args.out.display()))?;
         let path = args.out.join(format!("{}.toml", case.name()));
         sphwave::files::write_atomic(&path, text.as_bytes())?;
         println!("{}", path.display());
@@ -111,25 +105,17 @@ fn main() -> Result<()> {
         estimate.particle_steps / REFERENCE_SPEED / 60.0,
         REFERENCE_SPEED
     );
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
-    let options = RunOptions {
-        checkpoint_steps: args.checkpoints.checkpoint_steps,
-        checkpoint_seconds: args.checkpoints.checkpoint_seconds,
-        stop_after_steps: args.checkpoints.stop_after_steps,
-        resume: args.resume && checkpoint_path(&args.out, &built).exists(),
-        interrupt: Some(stop_on_signals()?),
-        ..RunOptions::default()
-    };
+    let started = args.run.start(&args.out)?;
+    let options = args.run.options(&args.out, &built, &started.interrupt);
     let mut snapshots = Vec::new();
     let mut hook = |frame: &Frame<'_>| -> sphwave_outputs::Result<()> {
         snapshots.push(Snapshot::of(frame));
         Ok(())
     };
     let mut bar = ProgressBar::new(case.end_time()?, &case.name());
-    let summary =
-        pool.install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
+    let summary = started
+        .pool
+        .install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
     bar.finish();
     let summary = summary.context("running the beach case")?;
     if !summary.complete {

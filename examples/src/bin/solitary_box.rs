@@ -4,8 +4,8 @@
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use sphwave_cli::cases::DiffusionChoice;
-use sphwave_cli::runs::{Frame, ProgressBar, RunOptions, checkpoint_path};
-use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
+use sphwave_cli::runs::{Frame, ProgressBar};
+use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_box::{
     BoxCase, BoxResult, PAPER_RATIOS, REFERENCE_SPEED, RecordedRun, write_figures, write_pictures,
     write_summary,
@@ -83,32 +83,18 @@ struct Args {
     /// Output folder.
     #[arg(long, default_value = "out/case-b", help_heading = "Output")]
     out: PathBuf,
-    /// Write into an output folder that already holds a run.
-    #[arg(long, help_heading = "Output")]
-    force: bool,
-    /// Number of threads (0: all cores).
-    #[arg(long, default_value_t = 0, help_heading = "Run")]
-    threads: usize,
-    /// Go on from the checkpoints in the output folder (a long run split across
-    /// sittings; a finished height restores at its end and is summarised again).
-    #[arg(long, help_heading = "Checkpoints")]
-    resume: bool,
     #[command(flatten)]
-    checkpoints: CheckpointArgs,
+    run: RunArgs,
 }
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    sphwave_examples::open_output_folder(&args.out, args.force, args.resume)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
+    let started = args.run.start(&args.out)?;
     let ratios = if args.paper {
         PAPER_RATIOS.to_vec()
     } else {
         args.ratios.clone()
     };
-    let interrupt = stop_on_signals()?;
     let mut results = Vec::new();
     for &ratio in &ratios {
         let mut case = if args.paper {
@@ -200,14 +186,7 @@ fn main() -> Result<()> {
                 )
             }
         );
-        let options = RunOptions {
-            checkpoint_steps: args.checkpoints.checkpoint_steps,
-            checkpoint_seconds: args.checkpoints.checkpoint_seconds,
-            stop_after_steps: args.checkpoints.stop_after_steps,
-            resume: args.resume && checkpoint_path(&args.out, &built).exists(),
-            interrupt: Some(interrupt.clone()),
-            ..RunOptions::default()
-        };
+        let options = args.run.options(&args.out, &built, &started.interrupt);
         let tag = built.name.clone();
         let pictures = case.picture_times();
         let out = args.out.clone();
@@ -224,8 +203,9 @@ fn main() -> Result<()> {
             Ok(())
         };
         let mut bar = ProgressBar::new(case.t_end, &format!("H/d = {ratio}"));
-        let summary =
-            pool.install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
+        let summary = started
+            .pool
+            .install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
         bar.finish();
         let summary = summary.with_context(|| format!("running H/d = {ratio}"))?;
         if !summary.complete {

@@ -4,9 +4,9 @@
 
 use anyhow::{Context, Result};
 use clap::Parser;
-use sphwave_cli::runs::{NoHook, ProgressBar, RunOptions, checkpoint_path, reference_speed};
-use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
+use sphwave_cli::runs::{NoHook, ProgressBar, reference_speed};
 use sphwave_examples::plots::{Curve, line_chart};
+use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_cylinder::{CylinderCase, CylinderResult};
 use std::path::PathBuf;
 
@@ -53,22 +53,13 @@ struct Args {
     /// Output folder.
     #[arg(long, default_value = "out/cylinder", help_heading = "Output")]
     out: PathBuf,
-    /// Write into an output folder that already holds a run.
-    #[arg(long, help_heading = "Output")]
-    force: bool,
-    /// Number of threads (0: all cores).
-    #[arg(long, default_value_t = 0, help_heading = "Run")]
-    threads: usize,
-    /// Go on from the checkpoint in the output folder.
-    #[arg(long, help_heading = "Checkpoints")]
-    resume: bool,
     #[command(flatten)]
-    checkpoints: CheckpointArgs,
+    run: RunArgs,
 }
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    sphwave_examples::open_output_folder(&args.out, args.force, args.resume)?;
+    let started = args.run.start(&args.out)?;
     let case = CylinderCase {
         depth: args.depth,
         ratio: args.ratio,
@@ -107,20 +98,11 @@ fn main() -> Result<()> {
         estimate.particle_steps / reference_speed::<3>() / 60.0,
         reference_speed::<3>()
     );
-    let options = RunOptions {
-        checkpoint_steps: args.checkpoints.checkpoint_steps,
-        checkpoint_seconds: args.checkpoints.checkpoint_seconds,
-        stop_after_steps: args.checkpoints.stop_after_steps,
-        resume: args.resume && checkpoint_path(&args.out, &built).exists(),
-        interrupt: Some(stop_on_signals()?),
-        ..RunOptions::default()
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
+    let options = args.run.options(&args.out, &built, &started.interrupt);
     let mut bar = ProgressBar::new(case.t_end, "cylinder");
-    let summary =
-        pool.install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut NoHook));
+    let summary = started
+        .pool
+        .install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut NoHook));
     bar.finish();
     let summary = summary.context("running the cylinder case")?;
     if !summary.complete {

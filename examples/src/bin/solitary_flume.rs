@@ -4,8 +4,8 @@
 use anyhow::{Context, Result};
 use clap::Parser;
 use sphwave::wavemakers::SolitaryLaw;
-use sphwave_cli::runs::{ProgressBar, RunOptions, checkpoint_path};
-use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
+use sphwave_cli::runs::ProgressBar;
+use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_flume::{FlumeCase, FlumeRun};
 use std::path::PathBuf;
 
@@ -60,25 +60,14 @@ struct Args {
     /// Output folder.
     #[arg(long, default_value = "out/case-a", help_heading = "Run")]
     out: PathBuf,
-    /// Number of threads (0: all cores).
-    #[arg(long, default_value_t = 0, help_heading = "Run")]
-    threads: usize,
-    /// Go on from the checkpoints in the output folder (finished heights are skipped).
-    #[arg(long, help_heading = "Checkpoints")]
-    resume: bool,
     #[command(flatten)]
-    checkpoints: CheckpointArgs,
+    run: RunArgs,
 }
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.threads)
-        .build()?;
-    let interrupt = stop_on_signals()?;
-    pool.install(|| {
+    let started = args.run.start(&args.out)?;
+    started.pool.install(|| {
         for &ratio in &args.ratios {
             let case = FlumeCase {
                 ratio,
@@ -107,18 +96,11 @@ fn main() -> Result<()> {
                 args.t_end
             );
             let tag = format!("Hd{:.2}", ratio);
-            if args.resume && args.out.join(format!("case_a_{tag}.png")).exists() {
+            if args.run.resume && args.out.join(format!("case_a_{tag}.png")).exists() {
                 println!("  done before (case_a_{tag}.csv); skipped");
                 continue;
             }
-            let options = RunOptions {
-                checkpoint_steps: args.checkpoints.checkpoint_steps,
-                checkpoint_seconds: args.checkpoints.checkpoint_seconds,
-                stop_after_steps: args.checkpoints.stop_after_steps,
-                resume: args.resume && checkpoint_path(&args.out, &case.case()?).exists(),
-                interrupt: Some(interrupt.clone()),
-                ..RunOptions::default()
-            };
+            let options = args.run.options(&args.out, &case.case()?, &started.interrupt);
             let mut bar = ProgressBar::new(args.t_end, &format!("H/d = {ratio}"));
             let run = case.run_with(&args.out, &options, &mut bar);
             bar.finish();
