@@ -23,6 +23,7 @@ mod checks;
 mod dimensions;
 mod errors;
 mod particles;
+mod periods;
 mod permutations;
 mod pseudo_randoms;
 
@@ -30,5 +31,6 @@ pub use checks::{require_non_negative, require_positive};
 pub use dimensions::{Real, Vector, Vector2, Vector3, assert_supported_dimension, from_xyz};
 pub use errors::{Error, Result};
 pub use particles::{BodyId, ParticleKind, Particles, retain_by_mask};
+pub use periods::wrap_into_period;
 pub use permutations::permute_into;
 pub use pseudo_randoms::SplitMix64;

@@ -246,12 +246,8 @@ impl<const D: usize> CellGrid<D> {
     #[inline]
     pub fn wrap_point(&self, x: &mut Vector<D>) {
         for a in (0..D).filter(|&a| self.periodic[a]) {
-            let (lo, hi) = (self.min[a], self.max[a]);
             // A non-finite coordinate is left as it is (and refused by `build`).
-            if x[a].is_finite() && (x[a] < lo || x[a] >= hi) {
-                let wrapped = lo + (x[a] - lo).rem_euclid(hi - lo);
-                x[a] = if wrapped < hi { wrapped } else { lo };
-            }
+            x[a] = sphwave_core::wrap_into_period(x[a], self.min[a], self.max[a]);
         }
     }
 

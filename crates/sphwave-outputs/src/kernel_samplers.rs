@@ -79,12 +79,7 @@ impl Period {
 
     /// `x` brought into `start .. start + length` by whole periods.
     fn wrap(&self, x: Real) -> Real {
-        let wrapped = self.start + (x - self.start).rem_euclid(self.length);
-        if wrapped < self.start + self.length {
-            wrapped
-        } else {
-            self.start
-        }
+        sphwave_core::wrap_into_period(x, self.start, self.start + self.length)
     }
 
     /// How many periods away an image can be within `support` of a point, both in
