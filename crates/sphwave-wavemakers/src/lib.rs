@@ -25,6 +25,7 @@
 
 mod laws;
 mod pistons;
+pub mod radiation;
 pub mod theory;
 
 pub use laws::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
