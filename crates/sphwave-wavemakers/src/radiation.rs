@@ -142,7 +142,7 @@ impl Zheng2004RectangleHeave {
             .map(|m| evanescent_wavenumber(k, h, m))
             .collect();
         let lambda: Vec<Real> = (0..=inner).map(|n| n as Real * PI / d).collect();
-        let sign = |n: usize| if n % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = |n: usize| if n.is_multiple_of(2) { 1.0 } else { -1.0 };
         // The outer modes normalised by cosh(k0 h): r = sinh(k0 d) / cosh(k0 h) and
         // N_0 = integral of Z_0^2, both without overflow in deep water.
         let e = |x: Real| x.exp();

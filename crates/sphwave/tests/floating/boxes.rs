@@ -1,6 +1,7 @@
 //! Floating boxes in a 2D tank of still water (issue 17's checks): Archimedes'
-//! equilibrium draft, and the return upright (or capsize) of a heeled box by the sign of
-//! its metacentric height.
+//! equilibrium draft, free heave decay against potential theory's added mass and
+//! damping, and the return upright (or capsize) of a heeled box by the sign of its
+//! metacentric height.
 
 use nalgebra::Rotation2;
 use sphwave::boundary_models::{BoundaryVelocity, English2022Mdbc};
@@ -11,6 +12,7 @@ use sphwave_core::{BodyId, ParticleKind, Real, Vector2};
 use sphwave_fluid::{EquationOfState, Tait};
 use sphwave_integrators::{BodyMass, Constraints, FloatingBody};
 use sphwave_kernels::WendlandC2;
+use std::f64::consts::PI;
 
 const FLUID: BodyId = BodyId(0);
 const WALLS: BodyId = BodyId(1);
@@ -276,6 +278,83 @@ fn a_half_density_box_settles_at_its_archimedes_draft() {
             energy.windows(2).all(|w| w[1] <= w[0]),
             "the heave energy grew: {energy:?}"
         );
+    }
+}
+
+/// The times (s) and drafts (m) of the draft's successive extrema, each refined by the
+/// parabola through its sample and the two beside it.
+fn heave_extrema(series: &[Sample]) -> Vec<(Real, Real)> {
+    series
+        .windows(3)
+        .filter(|w| (w[1].1 - w[0].1) * (w[2].1 - w[1].1) < 0.0)
+        .map(|w| {
+            let (y0, y1, y2) = (w[0].1, w[1].1, w[2].1);
+            let dt = w[1].0 - w[0].0;
+            let curvature = y0 - 2.0 * y1 + y2;
+            let shift = 0.5 * (y0 - y2) / curvature;
+            (w[1].0 + shift * dt, y1 - 0.25 * (y0 - y2) * shift)
+        })
+        .collect()
+}
+
+/// Free heave decay in open water against linear potential theory. The half-density box
+/// (B = 0.3 m, T = 0.05 m, M = 15 kg/m) is released from rest 1 dp above its draft in
+/// water 0.3 m deep, 1.2 m of it on either side, so that its radiated waves come back
+/// only after the first cycle. Its frequency-dependent added mass and radiation damping
+/// by eigenfunction matching (`Zheng2004RectangleHeave`: a = 0.335 rho B^2 at its
+/// natural frequency, twice M) give the damped period 2 pi sqrt((M + a) / (rho g B))
+/// / sqrt(1 - zeta^2) = 0.799 s and the damping ratio zeta = 0.227; without added mass
+/// the period would be 0.449 s. The SPH box's first cycle (from its release, the first
+/// trough of its draft, to the second) lasts within 5 % of theory's period, and its
+/// first overshoot past Archimedes' draft, A_1 / A_0 = exp(-pi zeta / sqrt(1 - zeta^2)),
+/// gives a damping ratio within 25 % of theory's, with DBC and with mDBC.
+#[test]
+fn a_box_heaves_with_the_added_mass_and_damping_of_potential_theory() {
+    for mdbc in [false, true] {
+        let dp = 0.01;
+        let tank = FloatingTank {
+            width: 2.7,
+            depth: 0.3,
+            draft: 0.05 - dp,
+            alpha: 0.01,
+            mdbc,
+            constraints: Constraints::heave_only(),
+            ..half_density_box(false)
+        };
+        let mass = tank.relative_density * 1000.0 * tank.breadth * tank.height;
+        let equilibrium = tank.archimedes_draft();
+        let theory = sphwave::wavemakers::radiation::Zheng2004RectangleHeave::new(
+            tank.breadth,
+            equilibrium,
+            tank.depth,
+            9.81,
+        )
+        .unwrap()
+        .resonance(mass)
+        .unwrap();
+        let series = heave_series(&tank, 1.0);
+        // The release from rest is the first trough; then a crest and a trough.
+        let extrema = heave_extrema(&series);
+        assert!(extrema.len() >= 2, "{extrema:?}");
+        let (crest, trough) = (extrema[0], extrema[1]);
+        assert!(crest.1 > equilibrium && trough.1 < crest.1, "{extrema:?}");
+        let period = trough.0 - series[0].0;
+        let ratio = (crest.1 - equilibrium) / (equilibrium - series[0].1);
+        let log_decrement = -ratio.ln();
+        let zeta = log_decrement / (PI * PI + log_decrement * log_decrement).sqrt();
+        eprintln!(
+            "heave decay (mdbc {mdbc}): crest {crest:.4?}, trough {trough:.4?}; first cycle \
+             {period:.4} s against theory's damped period {:.4} s (undamped {:.4} s, \
+             a = {:.3} rho B^2, zeta {:.3}; without added mass {:.4} s); first overshoot \
+             {ratio:.3}: damping ratio {zeta:.3}",
+            theory.damped_period,
+            theory.period,
+            theory.coefficients.added_mass / (1000.0 * tank.breadth * tank.breadth),
+            theory.damping_ratio,
+            2.0 * PI * (mass / (1000.0 * 9.81 * tank.breadth)).sqrt(),
+        );
+        assert!((period / theory.damped_period - 1.0).abs() < 0.05);
+        assert!((zeta / theory.damping_ratio - 1.0).abs() < 0.25);
     }
 }
 
