@@ -3,7 +3,8 @@
 
 use sphwave::core::ParticleKind;
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
-use sphwave_cli::{Case, Scenario};
+use sphwave_cli::{Case, RunSummary, Scenario};
+use std::path::Path;
 
 /// A box of half the water's density, 0.3 m x 0.1 m, released 1 cm above its
 /// equilibrium draft of 0.05 m in a tank 0.62 m wide, with a load probe on it.
@@ -44,6 +45,18 @@ fn case(text: &str) -> Case {
         .unwrap()
 }
 
+/// Runs `case` quietly into `dir` with `options`.
+fn run_in(case: &Case, dir: &Path, options: &RunOptions) -> RunSummary {
+    sphwave_cli::run(case, dir, options, &mut Quiet, &mut NoHook).unwrap()
+}
+
+/// Runs `case` into a new temporary folder (kept while the caller holds it).
+fn run(case: &Case) -> (tempfile::TempDir, RunSummary) {
+    let dir = tempfile::tempdir().unwrap();
+    let summary = run_in(case, dir.path(), &RunOptions::default());
+    (dir, summary)
+}
+
 /// The scenario makes the box's particles floating, its mass rho_b B H = 15 kg/m and
 /// its centre the box's middle; the run writes its motion, in which the box, released
 /// above its equilibrium, first sinks and stays level and centred.
@@ -60,15 +73,7 @@ fn a_floating_box_from_a_scenario_sinks_towards_its_draft_and_writes_its_motion(
     approx::assert_relative_eq!(body.mass, 500.0 * 0.3 * 0.1, max_relative = 1e-12);
     approx::assert_relative_eq!(body.centre.x, 0.31, epsilon = 1e-12);
     approx::assert_relative_eq!(body.centre.z, 0.21, epsilon = 1e-12);
-    let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
-        &case,
-        dir.path(),
-        &RunOptions::default(),
-        &mut Quiet,
-        &mut NoHook,
-    )
-    .unwrap();
+    let (dir, summary) = run(&case);
     assert!(summary.complete && summary.excluded == 0);
     let z = summary.motion("pontoon", "z", 2).unwrap();
     let lowest = z.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
@@ -120,13 +125,10 @@ fn a_floating_box_from_a_scenario_sinks_towards_its_draft_and_writes_its_motion(
 #[test]
 fn a_resumed_floating_run_writes_the_same_bytes() {
     let case = case(&FLOATING.replace("t_end = 0.3", "t_end = 0.1"));
-    let straight = tempfile::tempdir().unwrap();
-    let run = |dir: &std::path::Path, options: &RunOptions| {
-        sphwave_cli::run(&case, dir, options, &mut Quiet, &mut NoHook).unwrap()
-    };
-    let s = run(straight.path(), &RunOptions::default());
+    let (straight, s) = run(&case);
     let chunked = tempfile::tempdir().unwrap();
-    let first = run(
+    let first = run_in(
+        &case,
         chunked.path(),
         &RunOptions {
             stop_after_steps: Some(s.steps / 2),
@@ -134,7 +136,8 @@ fn a_resumed_floating_run_writes_the_same_bytes() {
         },
     );
     assert!(!first.complete);
-    let second = run(
+    let second = run_in(
+        &case,
         chunked.path(),
         &RunOptions {
             resume: true,
@@ -166,15 +169,7 @@ fn constraints_hold_a_floating_box_to_heave() {
     assert_eq!(body.constraints.fixed_translation, [true, true, false]);
     assert_eq!(body.constraints.fixed_rotation, [true, true, true]);
     approx::assert_relative_eq!(body.inertia[(1, 1)], 0.2);
-    let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
-        &case,
-        dir.path(),
-        &RunOptions::default(),
-        &mut Quiet,
-        &mut NoHook,
-    )
-    .unwrap();
+    let (_dir, summary) = run(&case);
     let moved = |column: &str, from: f64| {
         summary
             .motion("pontoon", column, 2)
@@ -201,15 +196,7 @@ fn the_pontoon_example_builds_and_runs() {
     assert_eq!(body.name, "pontoon");
     approx::assert_relative_eq!(body.body.mass, 500.0 * 0.3 * 0.1, max_relative = 1e-12);
     case.output.t_end = 0.02;
-    let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
-        &case,
-        dir.path(),
-        &RunOptions::default(),
-        &mut Quiet,
-        &mut NoHook,
-    )
-    .unwrap();
+    let (dir, summary) = run(&case);
     assert!(summary.complete && summary.excluded == 0);
     assert!(dir.path().join("pontoon_pontoon_motion.csv").exists());
 }

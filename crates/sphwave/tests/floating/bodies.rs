@@ -39,6 +39,24 @@ fn blob_with_body<const D: usize>(n: usize, m: usize) -> (Particles<D>, Paramete
     (p, parameters)
 }
 
+/// The blob's body at 700 kg/m^3, free, moving with `velocity` and turning with `omega`.
+fn moving_body<const D: usize>(
+    particles: &Particles<D>,
+    dp: Real,
+    velocity: Vector3<Real>,
+    omega: Vector3<Real>,
+) -> FloatingBody {
+    FloatingBody::from_particles(
+        particles,
+        BODY,
+        BodyMass::Density(700.0),
+        dp,
+        Constraints::free(),
+    )
+    .unwrap()
+    .with_velocity(velocity, omega)
+}
+
 /// The momentum and the angular momentum about the point `about` of fluid plus bodies,
 /// and a scale for their round-off (sum of |m v| and of |m r x v|).
 fn momenta<const D: usize>(
@@ -69,15 +87,12 @@ fn momenta<const D: usize>(
 /// as they were to round-off, while the body's own change by far more.
 fn exchange<const D: usize, I: Integrator<D>>(integrator: I, n: usize, m: usize) {
     let (particles, parameters) = blob_with_body::<D>(n, m);
-    let body = FloatingBody::from_particles(
+    let body = moving_body(
         &particles,
-        BODY,
-        BodyMass::Density(700.0),
         parameters.dp,
-        Constraints::free(),
-    )
-    .unwrap()
-    .with_velocity(Vector3::new(0.2, 0.05, -0.1), Vector3::new(0.5, 2.0, -1.0));
+        Vector3::new(0.2, 0.05, -0.1),
+        Vector3::new(0.5, 2.0, -1.0),
+    );
     let about = Vector3::new(-0.3, 0.2, 0.7);
     let (l0, a0, scale) = momenta(&particles, std::slice::from_ref(&body), &about);
     let (body_l0, body_a0) = (body.velocity * body.mass, body.angular_momentum);
@@ -138,15 +153,12 @@ fn a_body_in_a_free_blob_conserves_momentum_and_angular_momentum_in_3d() {
 #[test]
 fn verlet_moves_a_floating_body_and_keeps_the_momentum() {
     let (particles, parameters) = blob_with_body::<2>(24, 6);
-    let body = FloatingBody::from_particles(
+    let body = moving_body(
         &particles,
-        BODY,
-        BodyMass::Density(700.0),
         parameters.dp,
-        Constraints::free(),
-    )
-    .unwrap()
-    .with_velocity(Vector3::new(0.2, 0.0, -0.1), Vector3::new(0.0, 2.0, 0.0));
+        Vector3::new(0.2, 0.0, -0.1),
+        Vector3::new(0.0, 2.0, 0.0),
+    );
     let about = Vector3::zeros();
     let (l0, _, scale) = momenta(&particles, std::slice::from_ref(&body), &about);
     let lo = Vector::<2>::from_element(-1.0);
