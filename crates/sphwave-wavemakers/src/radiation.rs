@@ -133,93 +133,21 @@ impl Zheng2004RectangleHeave {
     /// matching system that cannot be solved.
     pub fn coefficients(&self, omega: Real) -> Result<HeaveCoefficients> {
         require_positive("omega", omega)?;
-        let (h, b, d) = (self.depth, 0.5 * self.breadth, self.depth - self.draft);
-        let k = omega * omega / self.gravity;
-        let inner = self.modes;
-        let outer = ((inner as Real * h / d).ceil() as usize).max(inner);
-        let k0 = propagating_wavenumber(k, h);
-        let km: Vec<Real> = (1..=outer)
-            .map(|m| evanescent_wavenumber(k, h, m))
-            .collect();
-        let lambda: Vec<Real> = (0..=inner).map(|n| n as Real * PI / d).collect();
-        let sign = |n: usize| if n.is_multiple_of(2) { 1.0 } else { -1.0 };
-        // The outer modes normalised by cosh(k0 h): r = sinh(k0 d) / cosh(k0 h) and
-        // N_0 = integral of Z_0^2, both without overflow in deep water.
-        let e = |x: Real| x.exp();
-        let r0 = (e(k0 * (d - h)) - e(-k0 * (d + h))) / (1.0 + e(-2.0 * k0 * h));
-        let t0 = (k0 * h).tanh();
-        let n0 = 0.5 * h * (1.0 - t0 * t0) + t0 / (2.0 * k0);
-        // L_mn = integral over the gap of Z_m cos(l_n (z + h)), m = 0 the propagating mode.
-        let l_mn = |m: usize, n: usize| -> Real {
-            if m == 0 {
-                sign(n) * k0 * r0 / (k0 * k0 + lambda[n] * lambda[n])
-            } else {
-                let kk = km[m - 1];
-                let gap = kk * kk - lambda[n] * lambda[n];
-                if gap.abs() < 1e-9 * kk * kk {
-                    0.5 * d * sign(n)
-                } else {
-                    sign(n) * kk * (kk * d).sin() / gap
-                }
-            }
-        };
-        let norm = |m: usize| -> Real {
-            if m == 0 {
-                n0
-            } else {
-                let kk = km[m - 1];
-                0.5 * h + (2.0 * kk * h).sin() / (4.0 * kk)
-            }
-        };
-        let size = outer + 1 + inner + 1;
-        let mut a = DMatrix::<Complex<Real>>::zeros(size, size);
-        let mut rhs = DVector::<Complex<Real>>::zeros(size);
-        let c = |x: Real| Complex::new(x, 0.0);
-        // Flux through x = b on each outer mode m: A_m f_m'(b) N_m - sum_n B_n l_n
-        // tanh(l_n b) L_mn = -(b / d) L_m0.
-        for m in 0..=outer {
-            let derivative = if m == 0 {
-                Complex::new(0.0, k0)
-            } else {
-                c(-km[m - 1])
-            };
-            a[(m, m)] = derivative * norm(m);
-            for n in 1..=inner {
-                a[(m, outer + 1 + n)] = c(-lambda[n] * (lambda[n] * b).tanh() * l_mn(m, n));
-            }
-            rhs[m] = c(-(b / d) * l_mn(m, 0));
-        }
-        // Potential across x = b on each inner mode n: sum_m A_m L_mn - B_n c_n = P_n.
-        for n in 0..=inner {
-            let row = outer + 1 + n;
-            for m in 0..=outer {
-                a[(row, m)] = c(l_mn(m, n));
-            }
-            a[(row, outer + 1 + n)] = c(if n == 0 { -d } else { -0.5 * d });
-            rhs[row] = c(if n == 0 {
-                d * d / 6.0 - b * b / 2.0
-            } else {
-                sign(n) / (lambda[n] * lambda[n])
-            });
-        }
+        let modes = Modes::new(self, omega * omega / self.gravity);
+        let (a, rhs) = modes.matching_system();
         let x = a.lu().solve(&rhs).ok_or(Error::InvalidParameter {
             name: "omega",
             value: omega,
             reason: "the matching system of the heaving rectangle is singular",
         })?;
-        // I = integral of phi_2 over the bottom z = -T, |x| < b.
-        let mut integral = c((d * d * b - b * b * b / 3.0) / (2.0 * d)) + x[outer + 1] * b;
-        for n in 1..=inner {
-            integral += x[outer + 1 + n] * (sign(n) * (lambda[n] * b).tanh() / lambda[n]);
-        }
-        integral *= 2.0;
+        let integral = modes.bottom_integral(&x);
         let rho = self.density;
         Ok(HeaveCoefficients {
             omega,
             added_mass: rho * integral.re,
             damping: rho * omega * integral.im,
-            damping_from_waves: 2.0 * rho * omega * k0 * x[0].norm_sqr() * n0,
-            wavenumber: k0,
+            damping_from_waves: 2.0 * rho * omega * modes.k0 * x[0].norm_sqr() * modes.n0,
+            wavenumber: modes.k0,
         })
     }
 
@@ -264,6 +192,137 @@ impl Zheng2004RectangleHeave {
             damping_ratio: zeta,
             damped_period: period / (1.0 - zeta * zeta).max(Real::EPSILON).sqrt(),
         })
+    }
+}
+
+/// The eigenfunctions of the two regions at one frequency (module docs): the outer
+/// region's wave numbers k_0 and k_m, the gap's l_n, and the overlap integrals
+/// L_mn = integral over the gap of Z_m cos(l_n (z + h)) that both matching conditions
+/// use, computed once.
+struct Modes {
+    /// Half the breadth, b (m).
+    b: Real,
+    /// The gap under the box, d = h - T (m).
+    d: Real,
+    /// The propagating wave number k_0 (1/m).
+    k0: Real,
+    /// N_0 = integral over the depth of Z_0^2, Z_0 = cosh(k_0 (z + h)) / cosh(k_0 h).
+    n0: Real,
+    /// The evanescent wave numbers k_1 .. k_M (1/m).
+    km: Vec<Real>,
+    /// The gap's wave numbers l_n = n pi / d, n = 0 .. N (1/m).
+    lambda: Vec<Real>,
+    /// The outer modes' norms N_m, m = 0 .. M.
+    norms: Vec<Real>,
+    /// L_mn, m = 0 .. M (rows), n = 0 .. N (columns).
+    overlaps: DMatrix<Real>,
+}
+
+/// (-1)^n.
+fn alternating(n: usize) -> Real {
+    if n.is_multiple_of(2) { 1.0 } else { -1.0 }
+}
+
+impl Modes {
+    /// The modes of `rectangle` at K = omega^2 / g = `big_k`, with as many outer modes
+    /// per metre of depth as the gap has.
+    fn new(rectangle: &Zheng2004RectangleHeave, big_k: Real) -> Self {
+        let h = rectangle.depth;
+        let (b, d) = (0.5 * rectangle.breadth, h - rectangle.draft);
+        let inner = rectangle.modes;
+        let outer = ((inner as Real * h / d).ceil() as usize).max(inner);
+        let k0 = propagating_wavenumber(big_k, h);
+        let km: Vec<Real> = (1..=outer)
+            .map(|m| evanescent_wavenumber(big_k, h, m))
+            .collect();
+        let lambda: Vec<Real> = (0..=inner).map(|n| n as Real * PI / d).collect();
+        // Z_0 normalised by cosh(k0 h): r = sinh(k0 d) / cosh(k0 h) and N_0, both
+        // without overflow in deep water.
+        let e = |x: Real| x.exp();
+        let r0 = (e(k0 * (d - h)) - e(-k0 * (d + h))) / (1.0 + e(-2.0 * k0 * h));
+        let t0 = (k0 * h).tanh();
+        let n0 = 0.5 * h * (1.0 - t0 * t0) + t0 / (2.0 * k0);
+        let norms = std::iter::once(n0)
+            .chain(
+                km.iter()
+                    .map(|&k| 0.5 * h + (2.0 * k * h).sin() / (4.0 * k)),
+            )
+            .collect();
+        let overlaps = DMatrix::from_fn(outer + 1, inner + 1, |m, n| {
+            let l2 = lambda[n] * lambda[n];
+            if m == 0 {
+                return alternating(n) * k0 * r0 / (k0 * k0 + l2);
+            }
+            let k = km[m - 1];
+            let gap = k * k - l2;
+            if gap.abs() < 1e-9 * k * k {
+                0.5 * d * alternating(n)
+            } else {
+                alternating(n) * k * (k * d).sin() / gap
+            }
+        });
+        Self {
+            b,
+            d,
+            k0,
+            n0,
+            km,
+            lambda,
+            norms,
+            overlaps,
+        }
+    }
+
+    /// The square system for (A_0 .. A_M, B_0 .. B_N): the flux through x = b on each
+    /// outer mode m, A_m f_m'(b) N_m - sum_n B_n l_n tanh(l_n b) L_mn = -(b / d) L_m0
+    /// (f_0' = i k_0, f_m' = -k_m), then the potential across it on each inner mode n,
+    /// sum_m A_m L_mn - B_n c_n = P_n (c_0 = d, c_n = d / 2; P_n the projection of the
+    /// particular solution, d^2 / 6 - b^2 / 2 and (-1)^n / l_n^2).
+    fn matching_system(&self) -> (DMatrix<Complex<Real>>, DVector<Complex<Real>>) {
+        let (b, d) = (self.b, self.d);
+        let (outer, inner) = (self.km.len(), self.lambda.len() - 1);
+        let size = outer + 1 + inner + 1;
+        let mut a = DMatrix::<Complex<Real>>::zeros(size, size);
+        let mut rhs = DVector::<Complex<Real>>::zeros(size);
+        let c = |x: Real| Complex::new(x, 0.0);
+        for m in 0..=outer {
+            let derivative = if m == 0 {
+                Complex::new(0.0, self.k0)
+            } else {
+                c(-self.km[m - 1])
+            };
+            a[(m, m)] = derivative * self.norms[m];
+            for n in 1..=inner {
+                let l = self.lambda[n];
+                a[(m, outer + 1 + n)] = c(-l * (l * b).tanh() * self.overlaps[(m, n)]);
+            }
+            rhs[m] = c(-(b / d) * self.overlaps[(m, 0)]);
+        }
+        for n in 0..=inner {
+            let row = outer + 1 + n;
+            for m in 0..=outer {
+                a[(row, m)] = c(self.overlaps[(m, n)]);
+            }
+            a[(row, outer + 1 + n)] = c(if n == 0 { -d } else { -0.5 * d });
+            rhs[row] = c(if n == 0 {
+                d * d / 6.0 - b * b / 2.0
+            } else {
+                alternating(n) / (self.lambda[n] * self.lambda[n])
+            });
+        }
+        (a, rhs)
+    }
+
+    /// I = integral of phi_2 over the bottom z = -T, |x| < b, from the solution `x`.
+    fn bottom_integral(&self, x: &DVector<Complex<Real>>) -> Complex<Real> {
+        let (b, d) = (self.b, self.d);
+        let first = self.km.len() + 1;
+        let mut integral =
+            Complex::new((d * d * b - b * b * b / 3.0) / (2.0 * d), 0.0) + x[first] * b;
+        for (n, &l) in self.lambda.iter().enumerate().skip(1) {
+            integral += x[first + n] * (alternating(n) * (l * b).tanh() / l);
+        }
+        integral * 2.0
     }
 }
 

@@ -306,7 +306,9 @@ fn heave_extrema(series: &[Sample]) -> Vec<(Real, Real)> {
 /// / sqrt(1 - zeta^2) = 0.799 s and the damping ratio zeta = 0.227; without added mass
 /// the period would be 0.449 s. The SPH box's first cycle (from its release, the first
 /// trough of its draft, to the second) lasts within 5 % of theory's period, and its
-/// first overshoot past Archimedes' draft, A_1 / A_0 = exp(-pi zeta / sqrt(1 - zeta^2)),
+/// first overshoot past Archimedes' draft, A_1 / A_0 = exp(-pi zeta / sqrt(1 - zeta^2))
+/// (the half-cycle logarithmic decrement of a damped oscillator; Thomson, Theory of
+/// Vibration with Applications, sec. 2.6),
 /// gives a damping ratio within 25 % of theory's, with DBC and with mDBC.
 #[test]
 fn a_box_heaves_with_the_added_mass_and_damping_of_potential_theory() {

@@ -14,7 +14,8 @@ const WALLS: BodyId = BodyId(1);
 const BOX: BodyId = BodyId(2);
 
 /// A box of 0.625 times the water's density (0.1 m x 0.1 m across, 0.08 m high,
-/// M = 0.5 kg; GM = B^2 / (12 T) - (H - T) / 2 = +1.7 mm, upright is stable), started at
+/// M = 0.5 kg; GM = B^2 / (12 T) - (H - T) / 2 = +1.7 mm by Rawson & Tupper's BM = I / V,
+/// Basic Ship Theory, 5th ed., ch. 4, so upright is stable), started at
 /// Archimedes' draft T = 0.05 m (5 dp) in the middle of a tank 0.2 m x 0.2 m with water
 /// 0.08 m deep, free in all six degrees of freedom, DBC: its mean draft over 0.3 to
 /// 0.8 s is within 2 % of Archimedes', it turns less than 0.5 degrees and drifts less
