@@ -106,4 +106,12 @@ pub enum Error {
         /// What differs.
         reason: String,
     },
+    /// A run decomposed over several ranks cannot go on: a collective step failed on
+    /// another rank (which reports its own error), a message between ranks was
+    /// malformed, or the case cannot be decomposed.
+    #[error("domain decomposition: {reason}")]
+    Decomposition {
+        /// What failed, and on which rank.
+        reason: String,
+    },
 }

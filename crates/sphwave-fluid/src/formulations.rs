@@ -68,6 +68,42 @@ pub enum DiffusionScope {
     FluidPairs,
 }
 
+impl DiffusionScope {
+    /// The name [`FromStr`] reads: `"away-from-walls"` or `"fluid-pairs"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::AwayFromWalls => "away-from-walls",
+            Self::FluidPairs => "fluid-pairs",
+        }
+    }
+}
+
+/// An unknown diffusion scope name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown diffusion scope `{0}` (expected \"away-from-walls\" or \"fluid-pairs\")")]
+pub struct UnknownDiffusionScope(pub String);
+
+impl FromStr for DiffusionScope {
+    type Err = UnknownDiffusionScope;
+
+    /// `"away-from-walls"` (the default) or `"fluid-pairs"`.
+    ///
+    /// ```
+    /// use sphwave_fluid::DiffusionScope;
+    /// for scope in [DiffusionScope::AwayFromWalls, DiffusionScope::FluidPairs] {
+    ///     assert_eq!(scope.name().parse::<DiffusionScope>(), Ok(scope));
+    /// }
+    /// assert!("walls".parse::<DiffusionScope>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "away-from-walls" => Ok(Self::AwayFromWalls),
+            "fluid-pairs" => Ok(Self::FluidPairs),
+            other => Err(UnknownDiffusionScope(other.to_string())),
+        }
+    }
+}
+
 /// How a fluid at rest is put on the lattice at the start: its densities, pressures and
 /// particle masses (`sphwave_boundaries::Lattice::fluid_block` and
 /// `Lattice::set_hydrostatic`).

@@ -36,7 +36,7 @@ pub use density_diffusions::{DensityDiffusion, Fourtakas2019, MolteniColagrossi2
 pub use equations_of_state::{EquationOfState, LinearEos, Tait};
 pub use formulations::{
     ContinuityForm, DiffusionScope, Formulation, HydrostaticStart, PressureForm,
-    UnknownFormulation, UnknownStart,
+    UnknownDiffusionScope, UnknownFormulation, UnknownStart,
 };
 pub use pairs::{
     PairState, convective_rate, density_rate, density_rate_per_mass, density_rates_volume_form,

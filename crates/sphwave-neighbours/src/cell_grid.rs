@@ -553,6 +553,14 @@ impl<const D: usize> CellGrid<D> {
         self.dims[0]
     }
 
+    /// The slab (x index of the cell) of a position, or `None` where
+    /// [`CellGrid::cell_index`] gives none.
+    #[inline]
+    pub fn slab_of(&self, x: &Vector<D>) -> Option<usize> {
+        let per_slab = self.cell_count() / self.dims[0];
+        self.cell_index(x).map(|c| c / per_slab)
+    }
+
     /// The sorted indices of slab `s` (cells with x index `s`).
     pub fn slab_particles(&self, s: usize) -> std::ops::Range<usize> {
         let per_slab = self.cell_count() / self.dims[0];
@@ -575,13 +583,21 @@ impl<const D: usize> CellGrid<D> {
     /// particle): every particle lies inside the box, and none has moved more than
     /// `skin / 2` since the build. A non-finite position makes it invalid.
     pub fn is_valid_for(&self, positions: &[Vector<D>]) -> bool {
-        if positions.len() != self.len() {
+        self.is_valid_within(positions, 0..positions.len())
+    }
+
+    /// [`CellGrid::is_valid_for`] checked on the particles `range` (sorted indices) only:
+    /// `positions` has one entry per particle, but only those of `range` are read (a
+    /// rank of a decomposed run checks the particles it owns, not its copies of its
+    /// neighbours').
+    pub fn is_valid_within(&self, positions: &[Vector<D>], range: std::ops::Range<usize>) -> bool {
+        if positions.len() != self.len() || range.end > positions.len() {
             return false;
         }
         let limit = 0.25 * self.skin * self.skin;
-        positions
+        positions[range.clone()]
             .par_iter()
-            .zip(self.sorted_positions.par_iter())
+            .zip(self.sorted_positions[range].par_iter())
             .with_min_len(PARALLEL_CHUNK)
             .all(|(x, x0)| {
                 let d2 = (x - x0).norm_squared();

@@ -2,6 +2,7 @@
 //! `sphwave-fluid` over the neighbours of every particle.
 
 use crate::boundary_models::{BoundaryInput, BoundaryModel};
+use crate::decompositions::SlabDecomposition;
 use crate::pair_sweeps::PairSweep;
 use crate::slab_sweeps::{RateWindow, SlabSweep, sweep_slabs};
 use rayon::prelude::*;
@@ -63,6 +64,8 @@ pub struct WcsphForces<const D: usize, K, E, V, Df> {
     diffusion_rate: Vec<Real>,
     walled: Vec<bool>,
     rebuilds: u64,
+    /// This rank's share of a run decomposed over several ranks (`None`: one process).
+    pub(crate) decomposition: Option<SlabDecomposition>,
 }
 
 impl<const D: usize, K, E, V, Df> WcsphForces<D, K, E, V, Df>
@@ -106,6 +109,7 @@ where
             diffusion_rate: Vec::new(),
             walled: Vec::new(),
             rebuilds: 0,
+            decomposition: None,
         }
     }
 
@@ -199,23 +203,48 @@ where
     /// cell order, unless the grid is still exact for the current positions (no particle
     /// has moved half the skin since the last build, none has left the grid's box). A
     /// rebuild first wraps the positions that crossed a periodic seam.
+    ///
+    /// On a rank of a decomposed run, the ranks rebuild together when any rank's own
+    /// particles need it, after moving particles to their new ranks
+    /// ([`SlabDecomposition::redistribute`]); otherwise the halos are brought up to date.
     pub(crate) fn update_grid(&mut self, state: &mut State<D>) -> Result<()> {
+        if let Some(decomposition) = self.decomposition.as_mut() {
+            let own = decomposition.owned(state.len());
+            let valid = self.grid.is_valid_within(&state.particles.position, own);
+            if !decomposition.any_rebuild(valid) {
+                return decomposition.refresh_halos(state);
+            }
+            decomposition.redistribute(state, &self.grid)?;
+            return self.rebuild(state);
+        }
         if !self.grid.is_valid_for(&state.particles.position) {
             // Particles that crossed a periodic seam since the last build come back into
             // the period (only now: the lists' image codes hold until the next build).
             self.grid.wrap(&mut state.particles.position);
-            self.grid
-                .build(&state.particles.position, Some(&state.particles.id))?;
-            state.permute(self.grid.order());
-            // Wall-wall pairs never interact (DBC walls see only fluid), so they stay out
-            // of the lists; the pair loop's own check then never fires.
-            let kind = &state.particles.kind;
-            self.list.rebuild_half_with(&self.grid, |k, j| {
-                kind[k] == ParticleKind::Fluid || kind[j] == ParticleKind::Fluid
-            });
-            self.rebuilds += 1;
+            self.rebuild(state)?;
         }
         Ok(())
+    }
+
+    /// Sorts the state into a new grid and rebuilds the lists.
+    fn rebuild(&mut self, state: &mut State<D>) -> Result<()> {
+        self.grid
+            .build(&state.particles.position, Some(&state.particles.id))?;
+        state.permute(self.grid.order());
+        // Wall-wall pairs never interact (DBC walls see only fluid), so they stay out
+        // of the lists; the pair loop's own check then never fires.
+        let kind = &state.particles.kind;
+        self.list.rebuild_half_with(&self.grid, |k, j| {
+            kind[k] == ParticleKind::Fluid || kind[j] == ParticleKind::Fluid
+        });
+        self.rebuilds += 1;
+        Ok(())
+    }
+
+    /// The particles this rank owns, among the state's `n` (all of them in one process;
+    /// on a rank of a decomposed run, those between its halo copies).
+    pub fn owned(&self, n: usize) -> Range<usize> {
+        self.decomposition.as_ref().map_or(0..n, |d| d.owned(n))
     }
 
     /// Rebuilds the grid and lists from the positions they were last built from (a
@@ -323,7 +352,17 @@ where
             eta2,
         };
         let grid = &self.grid;
-        let sweep = |s: usize, window: &mut RateWindow<'_, D>| pairs.sweep_slab(s, window);
+        // On a rank, the rows of the right halo's slab reach only halo particles.
+        let end_slab = self
+            .decomposition
+            .as_ref()
+            .map_or(usize::MAX, |d| d.end_slab());
+        let own = self.owned(n);
+        let sweep = |s: usize, window: &mut RateWindow<'_, D>| {
+            if s < end_slab {
+                pairs.sweep_slab(s, window)
+            }
+        };
         // Each range's rates start at zero; once complete, the fluid's largest
         // acceleration without gravity (the time-step limit) is taken and gravity added;
         // boundary particles keep the fluid's force per unit mass.
@@ -349,11 +388,14 @@ where
                         }
                     }
                 }
+                let start = range.start;
                 let (acc, _) = window.rates_mut(range);
                 let mut largest: Real = 0.0;
-                for (a, k) in acc.iter_mut().zip(kinds) {
+                for (i, (a, k)) in acc.iter_mut().zip(kinds).enumerate() {
                     if *k == ParticleKind::Fluid {
-                        largest = a.norm().max(largest);
+                        if own.contains(&(start + i)) {
+                            largest = a.norm().max(largest);
+                        }
                         *a += gravity;
                     }
                 }
@@ -370,7 +412,18 @@ where
         } else {
             RateWindow::new(&mut state.acceleration, &mut state.density_rate)
         };
-        let [max_acceleration, max_convective] = sweep_slabs(grid, window, &parts);
+        let [mut max_acceleration, mut max_convective] = sweep_slabs(grid, window, &parts);
+        if let Some(decomposition) = &self.decomposition {
+            // The halos' rates are partial sums: no use, and zeroed so that the step
+            // moves the copies harmlessly until their owners' values come.
+            for i in (0..own.start).chain(own.end..n) {
+                state.acceleration[i] = Vector::zeros();
+                state.density_rate[i] = 0.0;
+            }
+            let comm = decomposition.communicator();
+            max_acceleration = comm.max(max_acceleration);
+            max_convective = comm.max(max_convective);
+        }
         Ok(Rates {
             max_acceleration,
             max_convective,

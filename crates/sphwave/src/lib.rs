@@ -19,6 +19,8 @@
 
 pub mod boundary_models;
 pub mod checkpoints;
+pub mod communicators;
+pub mod decompositions;
 mod errors;
 pub mod fields;
 pub mod files;

@@ -2,6 +2,8 @@
 
 use crate::boundary_models::{BoundaryModel, Crespo2007Dbc};
 use crate::checkpoints::Checkpoint;
+use crate::communicators::Communicator;
+use crate::decompositions::SlabDecomposition;
 use crate::forces::{BodyMotion, WcsphForces};
 use crate::models::{EosFromParameters, FromParameters};
 use crate::observers::{NoObserver, Observer, StepReport};
@@ -17,6 +19,7 @@ use sphwave_integrators::{FloatingBody, Integrator, State, Symplectic, System, T
 use sphwave_kernels::{Kernel, WendlandC2};
 use sphwave_neighbours::CellGrid;
 use std::marker::PhantomData;
+use std::sync::Arc;
 
 /// Why fluid particles were excluded from the computation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -194,6 +197,8 @@ where
         let periodic = self.forces.grid.periodic_axes();
         let (rho_lo, rho_hi) = self.derived.parameters.density_limits;
         let p = &self.state.particles;
+        // A rank judges its own particles only; its halo copies are their owners'.
+        let own = self.forces.owned(p.len());
         let mut verdicts = std::mem::take(&mut self.verdicts);
         verdicts.resize(p.len(), Verdict::Keep);
         verdicts
@@ -201,6 +206,10 @@ where
             .enumerate()
             .with_min_len(1024)
             .for_each(|(i, verdict)| {
+                if !own.contains(&i) {
+                    *verdict = Verdict::Keep;
+                    return;
+                }
                 let (x, v, rho) = (&p.position[i], &p.velocity[i], p.density[i]);
                 *verdict = if !(x.iter().all(|c| c.is_finite())
                     && v.iter().all(|c| c.is_finite())
@@ -281,6 +290,13 @@ where
         let refuse = |reason: &str| Error::StateMismatch {
             reason: reason.to_owned(),
         };
+        if self.forces.decomposition.is_some() {
+            return Err(Error::Decomposition {
+                reason: String::from(
+                    "restoring a checkpoint on more than one rank is not supported yet",
+                ),
+            });
+        }
         let (now, then) = (&self.state.particles, &checkpoint.state.particles);
         let total = |p: &Particles<D>, x: &Particles<D>| p.len() + x.len();
         if total(now, &self.excluded) != total(then, &checkpoint.excluded) {
@@ -323,9 +339,38 @@ where
         &self.state.bodies
     }
 
-    /// The current state: particles (in the solver's cell order), rates, time.
+    /// The current state: particles (in the solver's cell order), rates, time. On a
+    /// rank of a decomposed run, this rank's share with its halo copies
+    /// ([`Simulation::owned`]).
     pub fn state(&self) -> &State<D> {
         &self.state
+    }
+
+    /// How often a decomposed run has moved its slab bounds to rebalance the ranks (0
+    /// in one process).
+    pub fn rebalances(&self) -> u64 {
+        self.forces
+            .decomposition
+            .as_ref()
+            .map_or(0, |d| d.rebalances())
+    }
+
+    /// The state's particles that are this rank's own (all of them in one process).
+    pub fn owned(&self) -> std::ops::Range<usize> {
+        self.forces.owned(self.state.len())
+    }
+
+    /// The whole run's particles in the single-process order: in one process the
+    /// state's; on a rank of a decomposed run every rank's own particles, gathered in
+    /// rank order on every rank (a collective call).
+    ///
+    /// # Errors
+    /// A malformed message between ranks ([`Error::Decomposition`]).
+    pub fn gather_particles(&self) -> Result<Particles<D>> {
+        match &self.forces.decomposition {
+            None => Ok(self.state.particles.clone()),
+            Some(decomposition) => decomposition.gather(&self.state),
+        }
     }
 
     /// The simulated time (s).
@@ -430,6 +475,8 @@ pub struct SimulationBuilder<
     fixed_dt: Option<Real>,
     boundary_model: Box<dyn BoundaryModel<D>>,
     periodic: [bool; D],
+    communicator: Option<Arc<dyn Communicator>>,
+    rebalance_above: Real,
     models: PhantomData<(K, E, V, Df)>,
 }
 
@@ -452,6 +499,8 @@ impl<const D: usize> SimulationBuilder<D> {
             fixed_dt: None,
             boundary_model: Box::new(Crespo2007Dbc),
             periodic: [false; D],
+            communicator: None,
+            rebalance_above: crate::decompositions::DEFAULT_REBALANCE_ABOVE,
             models: PhantomData,
         }
     }
@@ -469,6 +518,8 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             fixed_dt: self.fixed_dt,
             boundary_model: self.boundary_model,
             periodic: self.periodic,
+            communicator: self.communicator,
+            rebalance_above: self.rebalance_above,
             models: PhantomData,
         }
     }
@@ -505,6 +556,8 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
             fixed_dt: self.fixed_dt,
             boundary_model: self.boundary_model,
             periodic: self.periodic,
+            communicator: self.communicator,
+            rebalance_above: self.rebalance_above,
             models: PhantomData,
         }
     }
@@ -545,6 +598,32 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     /// says so otherwise.
     pub fn periodic_axes(mut self, axes: [bool; D]) -> Self {
         self.periodic = axes;
+        self
+    }
+
+    /// Runs this simulation as one rank of a run decomposed over the ranks of
+    /// `communicator` ([`crate::communicators`]): every rank builds the same case, keeps
+    /// the particles of its slabs of the grid, and steps them with copies of its
+    /// neighbours' edge slabs; the run gives the same bits as on one process, whatever
+    /// the number of ranks ([`crate::decompositions`]). [`Simulation::state`] is then
+    /// this rank's share (its halo copies included; [`Simulation::owned`] says which
+    /// particles are its own), and [`Simulation::gather_particles`] the whole run's.
+    ///
+    /// On more than one rank [`Self::build`] refuses what is not decomposed yet: a
+    /// periodic x axis, floating bodies, mDBC (or any boundary model that sets
+    /// densities), particle shifting.
+    pub fn communicator(mut self, communicator: Arc<dyn Communicator>) -> Self {
+        self.communicator = Some(communicator);
+        self
+    }
+
+    /// On several ranks, moves the slab bounds at a neighbour-list rebuild when the
+    /// rank with the most particles holds more than `ratio` times the mean (default
+    /// [`crate::decompositions::DEFAULT_REBALANCE_ABOVE`]); 1 rebalances at every
+    /// rebuild that can improve the split. The bounds never change the results, only
+    /// the time each rank waits for the others. [`Self::build`] refuses a ratio below 1.
+    pub fn rebalance_above(mut self, ratio: Real) -> Self {
+        self.rebalance_above = ratio;
         self
     }
 
@@ -667,6 +746,40 @@ where
         );
         let mut state = State::new(particles);
         state.bodies = self.floating;
+        let mut forces = forces;
+        if let Some(comm) = self.communicator.filter(|c| c.size() > 1) {
+            let refuse = |what: &str| {
+                Err(Error::Decomposition {
+                    reason: format!("{what} is not supported on more than one rank yet"),
+                })
+            };
+            if periodic[0] {
+                return refuse("a periodic x axis");
+            }
+            if !state.bodies.is_empty() {
+                return refuse("a floating body");
+            }
+            if forces.boundary_model().sets_densities() {
+                return refuse("a boundary model that sets densities (mDBC)");
+            }
+            if parameters.shifting.is_some() {
+                return refuse("particle shifting");
+            }
+            if !(self.rebalance_above >= 1.0) {
+                return Err(Error::Decomposition {
+                    reason: format!(
+                        "the rebalancing ratio must be at least 1 (the mean), not {}",
+                        self.rebalance_above
+                    ),
+                });
+            }
+            forces.decomposition = Some(SlabDecomposition::new(
+                comm,
+                &forces.grid,
+                &mut state,
+                self.rebalance_above,
+            )?);
+        }
         forces.prescribe(&mut state, 0.0);
         forces.constrain(&mut state);
         Ok(Simulation {

@@ -52,6 +52,11 @@ struct Args {
     /// rho0 dp^2); default: the formulation's.
     #[arg(long, help_heading = "Physics")]
     start: Option<sphwave::fluid::HydrostaticStart>,
+    /// Where the density diffusion acts: "away-from-walls" (off for a fluid particle
+    /// with a DBC wall particle in reach) or "fluid-pairs" (every fluid pair); default:
+    /// the formulation's.
+    #[arg(long, help_heading = "Physics")]
+    diffusion_scope: Option<sphwave::fluid::DiffusionScope>,
     /// The density diffusion: "molteni-colagrossi", "fourtakas" or "none" (default: the
     /// main job's, chosen from docs/validation.md).
     #[arg(long, help_heading = "Physics")]
@@ -113,6 +118,9 @@ fn main() -> Result<()> {
         case.formulation = args.formulation;
         if let Some(start) = args.start {
             case.formulation.start = start;
+        }
+        if let Some(scope) = args.diffusion_scope {
+            case.formulation.diffusion_scope = scope;
         }
         case.perturbation = args.perturb;
         if let Some(d) = args.diffusion {

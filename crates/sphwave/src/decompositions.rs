@@ -1,0 +1,606 @@
+//! Domain decomposition by slabs of the neighbour grid: each rank owns a contiguous
+//! range of the grid's x-slabs and keeps, besides its own particles, copies of the
+//! slab on either side (its halo), so that the pair sweep over its slabs reads every
+//! neighbour it needs.
+//!
+//! # The same bits on any number of ranks
+//!
+//! The single-process run sorts its particles by cell (x slowest), stably in their
+//! previous order, and sums each pair once from the particle of lower sorted index,
+//! even slabs first, then odd ones (the slab sweep): a particle of slab s
+//! receives its contributions from the rows of slabs s - 1 and s, in an order fixed by
+//! the grid alone. A rank reproduces that order for the particles it owns if
+//!
+//! 1. its particles (halo included) stand in the order the global run gives them: then
+//!    its lists are the global lists restricted to them, and its sweep over the same
+//!    slabs visits the same rows in the same order;
+//! 2. it sweeps the rows of the slab left of its own as well (its left halo, whose pairs
+//!    reach into its first slab), with the same values as the owner has, and the same
+//!    pure pair functions, so each such pair gives the same bits on both ranks.
+//!
+//! (1) holds by induction over the rebuilds. The global order is the ranks' own
+//! particles concatenated in rank order (ranks own increasing slabs, and x is the
+//! slowest key). At a rebuild each rank sends every particle it owns to the rank that
+//! owns its new slab, in its own order, and a rank's new set is what it receives
+//! concatenated in the senders' rank order: the global previous order restricted to
+//! it. Its stable sort by cell then gives the global new order restricted to it, since
+//! a stable sort commutes with restriction. The halos come sorted from their owners and
+//! lie in slabs of their own, before and after the rank's. Exclusions remove particles
+//! without reordering the rest.
+//!
+//! Everything a rank could decide alone is decided together: a rebuild happens when any
+//! rank's own particles call for one ([`Communicator::any`]), which is exactly when the
+//! single-process run rebuilds; the time step's rates are maxima, exact in any order
+//! ([`Communicator::max`]); an error on one rank stops every rank.
+
+use crate::communicators::Communicator;
+use sphwave_core::{Error, ParticleKind, Particles, Real, Result, Vector};
+use sphwave_integrators::State;
+use sphwave_neighbours::CellGrid;
+use std::ops::Range;
+use std::sync::Arc;
+
+/// The default ratio of the largest rank's particle count to the mean above which a
+/// rebuild moves the slab bounds: 10 % of waiting on the slowest rank.
+pub const DEFAULT_REBALANCE_ABOVE: Real = 1.1;
+
+/// A rank's share of a run decomposed by slabs: which slabs each rank owns, and where
+/// its halo copies stand in its particle arrays (before and after its own particles).
+pub(crate) struct SlabDecomposition {
+    comm: Arc<dyn Communicator>,
+    /// Rank r owns slabs `bounds[r] .. bounds[r + 1]`.
+    bounds: Vec<usize>,
+    /// The halo copies before the rank's own particles (the slab left of its first).
+    left_halo: usize,
+    /// The halo copies after them (the slab right of its last).
+    right_halo: usize,
+    /// How many of the rank's own particles lie in its first and in its last slab: the
+    /// neighbours' halos, sent at every evaluation.
+    first_slab: usize,
+    last_slab: usize,
+    /// The largest rank's particle count over the mean above which a rebuild moves the
+    /// slab bounds.
+    rebalance_above: Real,
+    rebalances: u64,
+}
+
+impl SlabDecomposition {
+    /// Splits a run's particles, which every rank holds whole, among the ranks by slab:
+    /// `state` keeps this rank's particles, in their order.
+    ///
+    /// Errors: fewer slabs than ranks, a particle outside the grid.
+    pub(crate) fn new<const D: usize>(
+        comm: Arc<dyn Communicator>,
+        grid: &CellGrid<D>,
+        state: &mut State<D>,
+        rebalance_above: Real,
+    ) -> Result<Self> {
+        let ranks = comm.size();
+        if grid.slab_count() < ranks {
+            return Err(Error::Decomposition {
+                reason: format!(
+                    "{ranks} ranks need at least as many slabs of the grid; it has {}",
+                    grid.slab_count()
+                ),
+            });
+        }
+        let slabs = slabs_of(grid, &state.particles.position)?;
+        let mut counts = vec![0u64; grid.slab_count()];
+        for &s in &slabs {
+            counts[s] += 1;
+        }
+        let bounds = balanced_bounds(&counts, ranks);
+        let me = comm.rank();
+        let mine: Vec<bool> = slabs
+            .iter()
+            .map(|&s| (bounds[me]..bounds[me + 1]).contains(&s))
+            .collect();
+        state.retain(&mine);
+        Ok(Self {
+            comm,
+            bounds,
+            left_halo: 0,
+            right_halo: 0,
+            first_slab: 0,
+            last_slab: 0,
+            rebalance_above,
+            rebalances: 0,
+        })
+    }
+
+    /// The communicator.
+    pub(crate) fn communicator(&self) -> &dyn Communicator {
+        self.comm.as_ref()
+    }
+
+    /// The rank's own particles among `n` local ones (the halos before and after).
+    pub(crate) fn owned(&self, n: usize) -> Range<usize> {
+        self.left_halo..n.saturating_sub(self.right_halo)
+    }
+
+    /// The first slab past this rank's own: the right halo, whose rows are not swept.
+    pub(crate) fn end_slab(&self) -> usize {
+        self.bounds[self.comm.rank() + 1]
+    }
+
+    /// How many times the slab bounds have moved to rebalance the ranks.
+    pub(crate) fn rebalances(&self) -> u64 {
+        self.rebalances
+    }
+
+    /// Whether any rank needs a new grid: `valid` is this rank's answer for its own
+    /// particles.
+    pub(crate) fn any_rebuild(&self, valid: bool) -> bool {
+        self.comm.any(!valid)
+    }
+
+    /// Stops every rank if any has failed: `Ok` where none has, this rank's own error
+    /// where it failed, and a [`Error::Decomposition`] naming the first failed rank on
+    /// the others.
+    fn together<T>(&self, result: Result<T>) -> Result<T> {
+        let failed = self.comm.all_gather(vec![u8::from(result.is_err())]);
+        match failed.iter().position(|m| m.first() == Some(&1)) {
+            None => result,
+            Some(_) if result.is_err() => result,
+            Some(rank) => Err(Error::Decomposition {
+                reason: format!("rank {rank} failed (its own error is reported there)"),
+            }),
+        }
+    }
+
+    /// Before a rebuild: drops the halos, moves each particle to the rank that owns its
+    /// slab (moving the bounds first where the ranks are out of balance), sorts the
+    /// rank's particles by cell, and brings in the new halos, so that the state is the
+    /// left halo, the rank's own particles and the right halo, in the global run's order.
+    pub(crate) fn redistribute<const D: usize>(
+        &mut self,
+        state: &mut State<D>,
+        grid: &CellGrid<D>,
+    ) -> Result<()> {
+        let n = state.len();
+        let own = self.owned(n);
+        let keep: Vec<bool> = (0..n).map(|i| own.contains(&i)).collect();
+        state.retain(&keep);
+        let slabs = self.together(slabs_of(grid, &state.particles.position))?;
+        self.rebalance(&slabs, grid.slab_count());
+
+        // Every particle to the owner of its slab; this rank's own stay in place.
+        let (me, ranks) = (self.comm.rank(), self.comm.size());
+        let owners: Vec<usize> = slabs.iter().map(|&s| self.owner_of(s)).collect();
+        let mut outgoing = vec![Vec::new(); ranks];
+        for (r, message) in outgoing.iter_mut().enumerate() {
+            if r != me {
+                let picked: Vec<usize> = (0..owners.len()).filter(|&i| owners[i] == r).collect();
+                *message = encode(state, &picked);
+            }
+        }
+        let incoming = self.comm.exchange(outgoing);
+        let stays: Vec<bool> = owners.iter().map(|&r| r == me).collect();
+        state.retain(&stays);
+        let mut before = State::default();
+        let mut after = State::default();
+        let decoded = incoming
+            .iter()
+            .enumerate()
+            .try_for_each(|(r, message)| match r.cmp(&me) {
+                std::cmp::Ordering::Less => decode(message, &mut before),
+                std::cmp::Ordering::Greater => decode(message, &mut after),
+                std::cmp::Ordering::Equal => Ok(()),
+            });
+        self.together(decoded)?;
+        *state = concatenate(before, std::mem::take(state), after);
+
+        // By cell, stably: the global order restricted to this rank.
+        let cells: Vec<usize> = state
+            .particles
+            .position
+            .iter()
+            .map(|x| grid.cell_index(x).unwrap_or(usize::MAX))
+            .collect();
+        let mut order: Vec<usize> = (0..cells.len()).collect();
+        order.sort_by_key(|&i| cells[i]);
+        state.permute(&order);
+
+        // The halos: each rank's first slab to its left neighbour, its last to its right.
+        let slab = |i: usize| grid.slab_of(&state.particles.position[i]);
+        let (first, last) = (self.bounds[me], self.bounds[me + 1] - 1);
+        let n = state.len();
+        let first_slab: Vec<usize> = (0..n).take_while(|&i| slab(i) == Some(first)).collect();
+        let last_slab: Vec<usize> = (0..n)
+            .rev()
+            .take_while(|&i| slab(i) == Some(last))
+            .collect();
+        let last_slab: Vec<usize> = last_slab.into_iter().rev().collect();
+        self.first_slab = first_slab.len();
+        self.last_slab = last_slab.len();
+        let mut outgoing = vec![Vec::new(); ranks];
+        if me > 0 {
+            outgoing[me - 1] = encode(state, &first_slab);
+        }
+        if me + 1 < ranks {
+            outgoing[me + 1] = encode(state, &last_slab);
+        }
+        let incoming = self.comm.exchange(outgoing);
+        let mut left = State::default();
+        let mut right = State::default();
+        let mut decoded = Ok(());
+        if me > 0 {
+            decoded = decode(&incoming[me - 1], &mut left);
+        }
+        if me + 1 < ranks && decoded.is_ok() {
+            decoded = decode(&incoming[me + 1], &mut right);
+        }
+        self.together(decoded)?;
+        self.left_halo = left.len();
+        self.right_halo = right.len();
+        *state = concatenate(left, std::mem::take(state), right);
+        Ok(())
+    }
+
+    /// Between rebuilds, before each evaluation: the halos' positions, velocities and
+    /// densities from their owners (the particles and their order stay).
+    pub(crate) fn refresh_halos<const D: usize>(&self, state: &mut State<D>) -> Result<()> {
+        let (me, ranks) = (self.comm.rank(), self.comm.size());
+        let n = state.len();
+        let own = self.owned(n);
+        let values = |range: Range<usize>| {
+            let mut w = Writer::default();
+            let p = &state.particles;
+            for i in range {
+                w.vector(&p.position[i]);
+                w.vector(&p.velocity[i]);
+                w.real(p.density[i]);
+            }
+            w.0
+        };
+        let mut outgoing = vec![Vec::new(); ranks];
+        if me > 0 {
+            outgoing[me - 1] = values(own.start..own.start + self.first_slab);
+        }
+        if me + 1 < ranks {
+            outgoing[me + 1] = values(own.end - self.last_slab..own.end);
+        }
+        let incoming = self.comm.exchange(outgoing);
+        let mut read = |message: &[u8], range: Range<usize>| -> Result<()> {
+            let mut r = Reader::new(message);
+            let p = &mut state.particles;
+            for i in range {
+                p.position[i] = r.vector()?;
+                p.velocity[i] = r.vector()?;
+                p.density[i] = r.real()?;
+            }
+            r.finish()
+        };
+        let mut result = Ok(());
+        if me > 0 {
+            result = read(&incoming[me - 1], 0..self.left_halo);
+        }
+        if me + 1 < ranks && result.is_ok() {
+            result = read(&incoming[me + 1], n - self.right_halo..n);
+        }
+        self.together(result)
+    }
+
+    /// Every rank's own particles, in rank order (the single-process order), on every
+    /// rank.
+    pub(crate) fn gather<const D: usize>(&self, state: &State<D>) -> Result<Particles<D>> {
+        let own: Vec<usize> = self.owned(state.len()).collect();
+        let mut all = State::default();
+        let decoded = self
+            .comm
+            .all_gather(encode(state, &own))
+            .iter()
+            .try_for_each(|message| decode(message, &mut all));
+        self.together(decoded)?;
+        Ok(all.particles)
+    }
+
+    /// The rank that owns slab `s`.
+    fn owner_of(&self, s: usize) -> usize {
+        // bounds[0] = 0 <= s: the last bound at or below s.
+        self.bounds.partition_point(|&b| b <= s) - 1
+    }
+
+    /// Moves the slab bounds to balance the ranks' particle counts, if the largest
+    /// count exceeds the mean by more than `rebalance_above`.
+    fn rebalance(&mut self, slabs: &[usize], slab_count: usize) {
+        let mut local = vec![0u64; slab_count];
+        for &s in slabs {
+            local[s] += 1;
+        }
+        let mut w = Writer::default();
+        for &c in &local {
+            w.0.extend_from_slice(&c.to_le_bytes());
+        }
+        let mut counts = vec![0u64; slab_count];
+        for message in self.comm.all_gather(w.0) {
+            for (c, bytes) in counts.iter_mut().zip(message.chunks_exact(8)) {
+                *c += u64::from_le_bytes(bytes.try_into().unwrap_or([0; 8]));
+            }
+        }
+        let ranks = self.comm.size();
+        let total: u64 = counts.iter().sum();
+        let largest = (0..ranks)
+            .map(|r| {
+                counts[self.bounds[r]..self.bounds[r + 1]]
+                    .iter()
+                    .sum::<u64>()
+            })
+            .max()
+            .unwrap_or(0);
+        if largest as Real > self.rebalance_above * total as Real / ranks as Real {
+            let bounds = balanced_bounds(&counts, ranks);
+            if bounds != self.bounds {
+                self.bounds = bounds;
+                self.rebalances += 1;
+            }
+        }
+    }
+}
+
+/// The slab of every position (an error for one outside the grid).
+fn slabs_of<const D: usize>(grid: &CellGrid<D>, positions: &[Vector<D>]) -> Result<Vec<usize>> {
+    positions
+        .iter()
+        .map(|x| {
+            grid.slab_of(x).ok_or_else(|| Error::Decomposition {
+                reason: format!("a particle at {:?} lies outside the grid", x.as_slice()),
+            })
+        })
+        .collect()
+}
+
+/// Slab bounds for `ranks` ranks (`ranks + 1` of them, from 0 to the slab count), each
+/// rank at least one slab, that split the particle `counts` per slab as evenly as
+/// contiguous ranges allow: rank r's range ends where the running count comes nearest
+/// (r + 1) / ranks of the total (at the first slab that reaches it, or the one
+/// before).
+fn balanced_bounds(counts: &[u64], ranks: usize) -> Vec<usize> {
+    let total: u64 = counts.iter().sum();
+    let slabs = counts.len();
+    let mut bounds = vec![0usize];
+    let mut running = 0u64;
+    let mut s = 0usize;
+    for r in 1..ranks {
+        let target = (total as u128 * r as u128).div_ceil(ranks as u128) as u64;
+        // At least one slab for this rank, and one left for each rank after it.
+        let lowest = bounds[r - 1] + 1;
+        let highest = slabs - (ranks - r);
+        while s < lowest || (s < highest && running < target) {
+            running += counts[s];
+            s += 1;
+        }
+        let before = running - counts[s - 1];
+        if s > lowest && running >= target && running - target > target - before {
+            s -= 1;
+            running = before;
+        }
+        bounds.push(s);
+    }
+    bounds.push(slabs);
+    bounds
+}
+
+/// Three states' particles one after the other (their times and bodies are the
+/// middle one's).
+fn concatenate<const D: usize>(before: State<D>, middle: State<D>, after: State<D>) -> State<D> {
+    if before.is_empty() && after.is_empty() {
+        return middle;
+    }
+    let mut out = State::default();
+    out.time = middle.time;
+    out.step = middle.step;
+    out.bodies = middle.bodies.clone();
+    for part in [before, middle, after] {
+        append(&mut out, &part);
+    }
+    out
+}
+
+/// Appends every per-particle array of `other` to `state`.
+fn append<const D: usize>(state: &mut State<D>, other: &State<D>) {
+    let (p, q) = (&mut state.particles, &other.particles);
+    p.position.extend_from_slice(&q.position);
+    p.velocity.extend_from_slice(&q.velocity);
+    p.density.extend_from_slice(&q.density);
+    p.pressure.extend_from_slice(&q.pressure);
+    p.mass.extend_from_slice(&q.mass);
+    p.kind.extend_from_slice(&q.kind);
+    p.body.extend_from_slice(&q.body);
+    p.id.extend_from_slice(&q.id);
+    state.acceleration.extend_from_slice(&other.acceleration);
+    state.density_rate.extend_from_slice(&other.density_rate);
+    state
+        .stash_position
+        .extend_from_slice(&other.stash_position);
+    state
+        .stash_velocity
+        .extend_from_slice(&other.stash_velocity);
+    state.stash_density.extend_from_slice(&other.stash_density);
+    state.origin.extend_from_slice(&other.origin);
+}
+
+/// The particles `picked` of `state`, every per-particle array, as bytes.
+fn encode<const D: usize>(state: &State<D>, picked: &[usize]) -> Vec<u8> {
+    let mut w = Writer::default();
+    let p = &state.particles;
+    for &i in picked {
+        w.vector(&p.position[i]);
+        w.vector(&p.velocity[i]);
+        w.real(p.density[i]);
+        w.real(p.pressure[i]);
+        w.real(p.mass[i]);
+        w.0.push(kind_code(p.kind[i]));
+        w.0.extend_from_slice(&p.body[i].0.to_le_bytes());
+        w.0.extend_from_slice(&p.id[i].to_le_bytes());
+        w.vector(&state.acceleration[i]);
+        w.real(state.density_rate[i]);
+        w.vector(&state.stash_position[i]);
+        w.vector(&state.stash_velocity[i]);
+        w.real(state.stash_density[i]);
+        w.vector(&state.origin[i]);
+    }
+    w.0
+}
+
+/// Appends the particles of an [`encode`]d message to `state`.
+fn decode<const D: usize>(message: &[u8], state: &mut State<D>) -> Result<()> {
+    let mut r = Reader::new(message);
+    while !r.is_empty() {
+        let p = &mut state.particles;
+        p.position.push(r.vector()?);
+        p.velocity.push(r.vector()?);
+        p.density.push(r.real()?);
+        p.pressure.push(r.real()?);
+        p.mass.push(r.real()?);
+        p.kind.push(kind_of(r.byte()?)?);
+        p.body.push(sphwave_core::BodyId(r.word()?));
+        p.id.push(r.word()?);
+        state.acceleration.push(r.vector()?);
+        state.density_rate.push(r.real()?);
+        state.stash_position.push(r.vector()?);
+        state.stash_velocity.push(r.vector()?);
+        state.stash_density.push(r.real()?);
+        state.origin.push(r.vector()?);
+    }
+    Ok(())
+}
+
+fn kind_code(kind: ParticleKind) -> u8 {
+    match kind {
+        ParticleKind::Fluid => 0,
+        ParticleKind::FixedBoundary => 1,
+        ParticleKind::MovingBoundary => 2,
+        ParticleKind::FloatingBoundary => 3,
+    }
+}
+
+fn kind_of(code: u8) -> Result<ParticleKind> {
+    Ok(match code {
+        0 => ParticleKind::Fluid,
+        1 => ParticleKind::FixedBoundary,
+        2 => ParticleKind::MovingBoundary,
+        3 => ParticleKind::FloatingBoundary,
+        _ => return Err(malformed("an unknown particle kind")),
+    })
+}
+
+fn malformed(what: &str) -> Error {
+    Error::Decomposition {
+        reason: format!("a message between ranks was malformed: {what}"),
+    }
+}
+
+/// Little-endian bytes of reals, vectors and words.
+#[derive(Default)]
+struct Writer(Vec<u8>);
+
+impl Writer {
+    fn real(&mut self, x: Real) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+
+    fn vector<const D: usize>(&mut self, v: &Vector<D>) {
+        for &c in v.iter() {
+            self.real(c);
+        }
+    }
+}
+
+/// Reads what a [`Writer`] wrote, in the same order.
+struct Reader<'a> {
+    bytes: &'a [u8],
+}
+
+impl<'a> Reader<'a> {
+    fn new(bytes: &'a [u8]) -> Self {
+        Self { bytes }
+    }
+
+    fn is_empty(&self) -> bool {
+        self.bytes.is_empty()
+    }
+
+    fn take<const N: usize>(&mut self) -> Result<[u8; N]> {
+        let Some((head, rest)) = self.bytes.split_first_chunk::<N>() else {
+            return Err(malformed("it ended inside a value"));
+        };
+        self.bytes = rest;
+        Ok(*head)
+    }
+
+    fn real(&mut self) -> Result<Real> {
+        Ok(Real::from_le_bytes(self.take()?))
+    }
+
+    fn vector<const D: usize>(&mut self) -> Result<Vector<D>> {
+        let mut v = Vector::<D>::zeros();
+        for c in v.iter_mut() {
+            *c = self.real()?;
+        }
+        Ok(v)
+    }
+
+    fn byte(&mut self) -> Result<u8> {
+        Ok(self.take::<1>()?[0])
+    }
+
+    fn word(&mut self) -> Result<u32> {
+        Ok(u32::from_le_bytes(self.take()?))
+    }
+
+    /// Checks that nothing is left over.
+    fn finish(self) -> Result<()> {
+        if self.bytes.is_empty() {
+            Ok(())
+        } else {
+            Err(malformed("it is longer than its particles"))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn balanced_bounds_give_every_rank_a_slab_and_split_the_count() {
+        assert_eq!(balanced_bounds(&[10, 10, 10, 10], 2), vec![0, 2, 4]);
+        assert_eq!(balanced_bounds(&[10, 10, 10, 10], 4), vec![0, 1, 2, 3, 4]);
+        // All particles in the first slab: the others still get one slab each.
+        assert_eq!(balanced_bounds(&[40, 0, 0, 0], 3), vec![0, 1, 2, 4]);
+        assert_eq!(balanced_bounds(&[0, 0, 0, 40], 3), vec![0, 2, 3, 4]);
+        // 6, 9, 6 rather than the first-to-reach split's 10, 5, 6.
+        assert_eq!(balanced_bounds(&[1, 2, 3, 4, 5, 6], 3), vec![0, 3, 5, 6]);
+        assert_eq!(balanced_bounds(&[5, 1, 1, 5], 2), vec![0, 2, 4]);
+    }
+
+    #[test]
+    fn a_message_round_trips_and_a_cut_one_is_an_error() {
+        let mut p = sphwave_core::Particles::<2>::new();
+        for k in 0..3 {
+            p.push(
+                Vector::<2>::new(k as Real, 0.5),
+                Vector::<2>::new(0.1, -0.2 * k as Real),
+                1000.0 + k as Real,
+                0.02,
+                if k == 1 {
+                    ParticleKind::MovingBoundary
+                } else {
+                    ParticleKind::Fluid
+                },
+                sphwave_core::BodyId(k),
+            );
+        }
+        let mut state = State::new(p);
+        state.density_rate[2] = -3.5;
+        let bytes = encode(&state, &[2, 0, 1]);
+        let mut back = State::default();
+        decode(&bytes, &mut back).unwrap();
+        state.permute(&[2, 0, 1]);
+        assert_eq!(back.particles, state.particles);
+        assert_eq!(back.density_rate, state.density_rate);
+        assert_eq!(back.origin, state.origin);
+        assert!(decode::<2>(&bytes[..bytes.len() - 1], &mut State::default()).is_err());
+    }
+}

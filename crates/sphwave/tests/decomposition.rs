@@ -1,0 +1,133 @@
+//! A run decomposed over several ranks gives the single-process bits (issue 18): the
+//! ranks here are threads of one process ([`InProcessRanks`]), the same code that runs
+//! over MPI in `sphwave-mpi`.
+
+mod common;
+
+use sphwave::SimulationBuilder;
+use sphwave::communicators::{Communicator, InProcessRanks};
+use sphwave_core::{ParticleKind, Particles, Vector};
+use std::sync::Arc;
+
+/// About 4,000 particles of a dam break in a 0.8 m tank, 55 slabs across, its column
+/// thrown at the far wall at 2 m/s, so that a few hundred steps move it across slabs
+/// and ranks.
+fn builder() -> SimulationBuilder<2> {
+    let (mut particles, parameters, lo, hi) = common::dam_break(0.005, 0.2, 0.4, 0.8);
+    for i in 0..particles.len() {
+        if particles.kind[i] == ParticleKind::Fluid {
+            particles.velocity[i] = Vector::<2>::new(2.0, 0.0);
+        }
+    }
+    SimulationBuilder::new(particles, parameters, lo, hi)
+}
+
+/// What one run gives: every step's dt bits and the final particles in the
+/// single-process order, with each rank's count of own particles at the start and at
+/// the end, and how often its slab bounds moved.
+struct Outcome {
+    dts: Vec<u64>,
+    particles: Particles<2>,
+    owned: Vec<(usize, usize)>,
+    rebalances: u64,
+}
+
+const STEPS: usize = 600;
+
+fn run_single() -> Outcome {
+    let mut sim = builder().build().unwrap();
+    let dts = (0..STEPS)
+        .map(|_| sim.step().unwrap().dt.to_bits())
+        .collect();
+    Outcome {
+        dts,
+        particles: sim.gather_particles().unwrap(),
+        owned: Vec::new(),
+        rebalances: 0,
+    }
+}
+
+fn run_ranks(size: usize) -> Outcome {
+    let ranks = InProcessRanks::new(size);
+    let outcomes: Vec<Outcome> = std::thread::scope(|s| {
+        let handles: Vec<_> = ranks
+            .into_iter()
+            .map(|comm| {
+                s.spawn(move || {
+                    let comm: Arc<dyn Communicator> = Arc::new(comm);
+                    let mut sim = builder()
+                        .communicator(comm)
+                        .rebalance_above(1.0)
+                        .build()
+                        .unwrap();
+                    sim.step().unwrap();
+                    let first = sim.owned().len();
+                    let mut dts = vec![sim.state().time.to_bits()];
+                    for _ in 1..STEPS {
+                        dts.push(sim.step().unwrap().dt.to_bits());
+                    }
+                    let last = sim.owned().len();
+                    Outcome {
+                        dts,
+                        particles: sim.gather_particles().unwrap(),
+                        owned: vec![(first, last)],
+                        rebalances: sim.rebalances(),
+                    }
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let mut whole = outcomes.into_iter();
+    let mut first = whole.next().unwrap();
+    for other in whole {
+        assert_eq!(other.dts, first.dts, "the ranks took different time steps");
+        assert!(bits(&other.particles) == bits(&first.particles));
+        first.owned.extend(other.owned);
+        first.rebalances = first.rebalances.max(other.rebalances);
+    }
+    first
+}
+
+fn bits(p: &Particles<2>) -> Vec<u64> {
+    let mut out = Vec::new();
+    for i in 0..p.len() {
+        out.extend(
+            p.position[i]
+                .iter()
+                .chain(p.velocity[i].iter())
+                .map(|c| c.to_bits()),
+        );
+        out.extend([
+            p.density[i].to_bits(),
+            p.pressure[i].to_bits(),
+            p.id[i] as u64,
+        ]);
+    }
+    out
+}
+
+#[test]
+fn a_dam_break_on_two_and_three_ranks_gives_the_single_process_bits() {
+    let one = run_single();
+    for size in [2, 3] {
+        let many = run_ranks(size);
+        // The first dt is the first step's (time = dt after one step).
+        assert_eq!(many.dts[0], one.dts[0]);
+        assert_eq!(many.dts, one.dts, "time steps differ on {size} ranks");
+        assert_eq!(many.particles.len(), one.particles.len());
+        assert!(
+            bits(&many.particles) == bits(&one.particles),
+            "the particles differ between 1 and {size} ranks"
+        );
+        // The run did exercise the decomposition: every rank owned particles, the
+        // water moved between ranks, and the bounds moved to follow it.
+        eprintln!(
+            "{size} ranks: own particles (first step, last) {:?}, rebalances {}",
+            many.owned, many.rebalances
+        );
+        assert!(many.owned.iter().all(|&(a, b)| a > 0 && b > 0));
+        assert!(many.owned.iter().any(|&(a, b)| a != b));
+        assert!(many.rebalances > 0);
+    }
+}
