@@ -1,0 +1,131 @@
+//! [`MpiCommunicator`]: the [`Communicator`] collectives as MPI's `MPI_Alltoall` and
+//! `MPI_Alltoallv`.
+
+use crate::MpiError;
+use mpi::Threading;
+use mpi::datatype::{Partition, PartitionMut};
+use mpi::environment::Universe;
+use mpi::topology::SimpleCommunicator;
+use mpi::traits::{Communicator as _, CommunicatorCollectives as _};
+use sphwave::communicators::Communicator;
+use std::sync::{Mutex, PoisonError};
+
+/// A [`Communicator`] over the ranks of an MPI communicator. Its collectives are
+/// blocking and matched in call order, as MPI's are: every rank of the communicator
+/// must make the same calls (a decomposed [`sphwave::Simulation`] does).
+pub struct MpiCommunicator {
+    comm: Mutex<Handle>,
+    rank: usize,
+    size: usize,
+}
+
+/// The MPI communicator, used only under the mutex.
+struct Handle(SimpleCommunicator);
+
+// SAFETY: an MPI communicator handle is a process-wide identifier that MPI accepts from
+// any thread of the process once it is initialized at `Threading::Serialized` or above,
+// provided no two calls are concurrent. `MpiCommunicator::new` refuses a lower level,
+// and every use of the handle goes through the mutex, so calls are never concurrent.
+#[allow(unsafe_code)]
+unsafe impl Send for Handle {}
+
+impl MpiCommunicator {
+    /// A communicator over the ranks of `comm`. `threading` is the level that MPI's
+    /// initialization provided (the second value of
+    /// [`mpi::initialize_with_threading`]); below `Threading::Serialized` it is an
+    /// [`MpiError::Threading`]. Passing a duplicate of the program's world
+    /// (`world.duplicate()`) keeps sphwave's messages apart from the program's own.
+    pub fn new(comm: SimpleCommunicator, threading: Threading) -> Result<Self, MpiError> {
+        if threading < Threading::Serialized {
+            return Err(MpiError::Threading {
+                provided: format!("{threading:?}"),
+            });
+        }
+        let rank = comm.rank() as usize;
+        let size = comm.size() as usize;
+        Ok(Self {
+            comm: Mutex::new(Handle(comm)),
+            rank,
+            size,
+        })
+    }
+
+    /// Sends every buffer's length, then the buffers themselves (`MPI_Alltoallv`).
+    fn all_to_all(comm: &SimpleCommunicator, outgoing: &[Vec<u8>]) -> Vec<Vec<u8>> {
+        let counts: Vec<i32> = outgoing.iter().map(|b| count(comm, b.len())).collect();
+        let mut incoming = vec![0i32; counts.len()];
+        comm.all_to_all_into(&counts[..], &mut incoming[..]);
+        // Neither buffer may be empty: an empty Vec<u8>'s pointer is 1, which is Open
+        // MPI's MPI_IN_PLACE, and MPI_Alltoallv refuses it. A spare byte past the
+        // counts is never read or written.
+        let mut flat = outgoing.concat();
+        flat.push(0);
+        let total: usize = incoming.iter().map(|&c| c as usize).sum();
+        let mut received = vec![0u8; total + 1];
+        {
+            let (sent_at, displs) = (offsets(&counts), offsets(&incoming));
+            let sent = Partition::new(&flat[..], &counts[..], &sent_at[..]);
+            let mut into = PartitionMut::new(&mut received[..], &incoming[..], &displs[..]);
+            comm.all_to_all_varcount_into(&sent, &mut into);
+        }
+        let mut pieces = Vec::with_capacity(incoming.len());
+        let mut rest = &received[..total];
+        for &c in &incoming {
+            let (piece, tail) = rest.split_at(c as usize);
+            pieces.push(piece.to_vec());
+            rest = tail;
+        }
+        pieces
+    }
+}
+
+/// A buffer's length as an MPI count; a message of 2 GiB or more stops every rank with
+/// an explanation (MPI's counts are 32-bit; a halo that large is ~10^8 particles in
+/// one slab).
+fn count(comm: &SimpleCommunicator, len: usize) -> i32 {
+    i32::try_from(len).unwrap_or_else(|_| {
+        eprintln!(
+            "sphwave-mpi: a message of {len} bytes exceeds MPI's 32-bit count; use more \
+             ranks or a finer slab grid"
+        );
+        comm.abort(2)
+    })
+}
+
+/// Each buffer's offset in the concatenation of buffers of lengths `counts`.
+fn offsets(counts: &[i32]) -> Vec<i32> {
+    counts
+        .iter()
+        .scan(0i32, |at, &c| {
+            let here = *at;
+            *at += c;
+            Some(here)
+        })
+        .collect()
+}
+
+impl Communicator for MpiCommunicator {
+    fn rank(&self) -> usize {
+        self.rank
+    }
+
+    fn size(&self) -> usize {
+        self.size
+    }
+
+    fn exchange(&self, mut outgoing: Vec<Vec<u8>>) -> Vec<Vec<u8>> {
+        outgoing.resize(self.size, Vec::new());
+        let handle = self.comm.lock().unwrap_or_else(PoisonError::into_inner);
+        Self::all_to_all(&handle.0, &outgoing)
+    }
+}
+
+/// Initializes MPI for a program whose only MPI user is sphwave: the universe (keep it
+/// alive until the last run has ended: dropping it finalizes MPI) and a communicator
+/// over its world.
+pub fn initialize() -> Result<(Universe, MpiCommunicator), MpiError> {
+    let (universe, threading) = mpi::initialize_with_threading(Threading::Serialized)
+        .ok_or(MpiError::AlreadyInitialized)?;
+    let world = MpiCommunicator::new(universe.world(), threading)?;
+    Ok((universe, world))
+}
