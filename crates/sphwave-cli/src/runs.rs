@@ -669,7 +669,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
             next_frame: self.frames.next() as u64,
             max_speed: self.frames.max_speed(),
         };
-        sim.checkpoint(runner.encode()?).write(&self.checkpoint)?;
+        sim.checkpoint(runner.encode()?)?.write(&self.checkpoint)?;
         Ok(())
     }
 

@@ -46,6 +46,7 @@ pub const DEFAULT_REBALANCE_ABOVE: Real = 1.1;
 
 /// A rank's share of a run decomposed by slabs: which slabs each rank owns, and where
 /// its halo copies stand in its particle arrays (before and after its own particles).
+#[derive(Clone)]
 pub(crate) struct SlabDecomposition {
     comm: Arc<dyn Communicator>,
     /// Rank r owns slabs `bounds[r] .. bounds[r + 1]`.
@@ -137,7 +138,7 @@ impl SlabDecomposition {
     /// Stops every rank if any has failed: `Ok` where none has, this rank's own error
     /// where it failed, and a [`Error::Decomposition`] naming the first failed rank on
     /// the others.
-    fn together<T>(&self, result: Result<T>) -> Result<T> {
+    pub(crate) fn together<T>(&self, result: Result<T>) -> Result<T> {
         let failed = self.comm.all_gather(vec![u8::from(result.is_err())]);
         match failed.iter().position(|m| m.first() == Some(&1)) {
             None => result,
@@ -293,6 +294,141 @@ impl SlabDecomposition {
             .try_for_each(|message| decode(message, &mut all));
         self.together(decoded)?;
         Ok(all.particles)
+    }
+
+    /// The whole run's state in the single-process order (every rank's own particles
+    /// in rank order; time, step and bodies this rank's, which are every rank's), on
+    /// every rank (a collective call).
+    pub(crate) fn gather_state<const D: usize>(&self, state: &State<D>) -> Result<State<D>> {
+        let own: Vec<usize> = self.owned(state.len()).collect();
+        let mut all = State::default();
+        let decoded = self
+            .comm
+            .all_gather(encode(state, &own))
+            .iter()
+            .try_for_each(|message| decode(message, &mut all));
+        self.together(decoded)?;
+        all.time = state.time;
+        all.step = state.step;
+        all.bodies = state.bodies.clone();
+        Ok(all)
+    }
+
+    /// `local[own]` of every rank, concatenated in rank order on every rank (the grid's
+    /// build positions, for a checkpoint), or empty where any rank's is empty (a grid
+    /// that must be rebuilt).
+    pub(crate) fn gather_vectors<const D: usize>(
+        &self,
+        local: &[Vector<D>],
+        own: Range<usize>,
+    ) -> Result<Vec<Vector<D>>> {
+        let mut w = Writer::default();
+        let present = local.len() >= own.end;
+        w.0.push(u8::from(present));
+        if present {
+            for x in &local[own] {
+                w.vector(x);
+            }
+        }
+        let mut all = Vec::new();
+        let mut missing = false;
+        let decoded = self.comm.all_gather(w.0).iter().try_for_each(|message| {
+            let mut r = Reader::new(message);
+            missing |= r.byte()? == 0;
+            while !r.is_empty() {
+                all.push(r.vector()?);
+            }
+            Ok(())
+        });
+        self.together(decoded)?;
+        if missing {
+            all.clear();
+        }
+        Ok(all)
+    }
+
+    /// Every rank's `particles`, concatenated in rank order on every rank.
+    pub(crate) fn gather_particles_of<const D: usize>(
+        &self,
+        particles: &Particles<D>,
+    ) -> Result<Particles<D>> {
+        let state = State::new(particles.clone());
+        let all: Vec<usize> = (0..state.len()).collect();
+        let mut gathered = State::default();
+        let decoded = self
+            .comm
+            .all_gather(encode(&state, &all))
+            .iter()
+            .try_for_each(|message| decode(message, &mut gathered));
+        self.together(decoded)?;
+        Ok(gathered.particles)
+    }
+
+    /// Splits a whole run's `state` (a checkpoint's, in the single-process order) as the
+    /// decomposed run had it just after the grid's last build: each rank keeps the
+    /// particles whose slab at `grid_positions` (that build's positions) it owns, and
+    /// its halos, the slab on either side. Returns this rank's share of
+    /// `grid_positions`; with none (a grid to rebuild), the split goes by the current
+    /// positions, without halos, as at the start.
+    pub(crate) fn split<const D: usize>(
+        &self,
+        state: &mut State<D>,
+        grid_positions: &[Vector<D>],
+        grid: &CellGrid<D>,
+    ) -> Result<(Self, Vec<Vector<D>>)> {
+        let mut split = self.clone();
+        let by_build = grid_positions.len() == state.len() && !grid_positions.is_empty();
+        let at = if by_build {
+            grid_positions
+        } else {
+            &state.particles.position[..]
+        };
+        let slabs = self.together(slabs_of(grid, at))?;
+        let mut counts = vec![0u64; grid.slab_count()];
+        for &s in &slabs {
+            counts[s] += 1;
+        }
+        split.bounds = balanced_bounds(&counts, self.comm.size());
+        let me = self.comm.rank();
+        let (first, end) = (split.bounds[me], split.bounds[me + 1]);
+        let reach = if by_build {
+            first.saturating_sub(1)..(end + 1).min(grid.slab_count())
+        } else {
+            first..end
+        };
+        let keep: Vec<bool> = slabs.iter().map(|s| reach.contains(s)).collect();
+        let count = |slab: usize| slabs.iter().filter(|&&s| s == slab).count();
+        split.left_halo = if by_build && first > 0 {
+            count(first - 1)
+        } else {
+            0
+        };
+        split.right_halo = if by_build && end < grid.slab_count() {
+            count(end)
+        } else {
+            0
+        };
+        split.first_slab = count(first);
+        split.last_slab = count(end - 1);
+        let positions = if by_build {
+            (0..slabs.len())
+                .filter(|&i| keep[i])
+                .map(|i| grid_positions[i])
+                .collect()
+        } else {
+            Vec::new()
+        };
+        state.retain(&keep);
+        Ok((split, positions))
+    }
+
+    /// The sum of the ranks' `x` (exact: integers).
+    pub(crate) fn sum(&self, x: u64) -> u64 {
+        self.comm
+            .all_gather(x.to_le_bytes().to_vec())
+            .iter()
+            .map(|b| u64::from_le_bytes(b[..8].try_into().unwrap_or([0; 8])))
+            .sum()
     }
 
     /// The rank that owns slab `s`.

@@ -103,7 +103,13 @@ where
                 info.dt,
             );
         }
-        let newly_excluded = self.exclude_failed()?;
+        let mut newly_excluded = self.exclude_failed()?;
+        let mut total_excluded = self.exclusions.total();
+        if let Some(d) = &self.forces.decomposition {
+            // The run's counts, not this rank's.
+            newly_excluded = d.sum(newly_excluded as u64) as usize;
+            total_excluded = d.sum(total_excluded as u64) as usize;
+        }
         if !self.state.bodies.is_empty() {
             self.check_contacts()?;
         }
@@ -113,7 +119,7 @@ where
             dt: info.dt,
             clamped: info.clamped,
             newly_excluded,
-            total_excluded: self.exclusions.total(),
+            total_excluded,
         })
     }
 
@@ -266,17 +272,41 @@ where
     }
 
     /// The whole state of the run, with the caller's `extra` bytes (observers' state),
-    /// for [`Checkpoint::write`].
-    pub fn checkpoint(&self, extra: Vec<u8>) -> Checkpoint<D> {
-        Checkpoint {
-            state: self.state.clone(),
-            grid_positions: self.forces.grid.sorted_positions().to_vec(),
+    /// for [`Checkpoint::write`]. On a rank of a decomposed run, a collective call that
+    /// gathers the whole run's state on every rank, in the single-process order: the
+    /// same checkpoint as one process writes (its excluded particles in rank order),
+    /// which resumes on any number of ranks.
+    ///
+    /// # Errors
+    /// A malformed message between ranks ([`Error::Decomposition`]).
+    pub fn checkpoint(&self, extra: Vec<u8>) -> Result<Checkpoint<D>> {
+        let Some(decomposition) = &self.forces.decomposition else {
+            return Ok(Checkpoint {
+                state: self.state.clone(),
+                grid_positions: self.forces.grid.sorted_positions().to_vec(),
+                rebuilds: self.forces.rebuilds(),
+                excluded: self.excluded.clone(),
+                exclusions: self.exclusions,
+                clamped_steps: self.clamped_steps,
+                extra,
+            });
+        };
+        let own = self.owned();
+        let sum = |x: usize| decomposition.sum(x as u64) as usize;
+        Ok(Checkpoint {
+            state: decomposition.gather_state(&self.state)?,
+            grid_positions: decomposition
+                .gather_vectors(self.forces.grid.sorted_positions(), own)?,
             rebuilds: self.forces.rebuilds(),
-            excluded: self.excluded.clone(),
-            exclusions: self.exclusions,
+            excluded: decomposition.gather_particles_of(&self.excluded)?,
+            exclusions: ExclusionCounts {
+                outside: sum(self.exclusions.outside),
+                non_finite: sum(self.exclusions.non_finite),
+                density: sum(self.exclusions.density),
+            },
             clamped_steps: self.clamped_steps,
             extra,
-        }
+        })
     }
 
     /// Goes on from a checkpoint of this same case (a simulation built from the same
@@ -290,19 +320,24 @@ where
         let refuse = |reason: &str| Error::StateMismatch {
             reason: reason.to_owned(),
         };
-        if self.forces.decomposition.is_some() {
-            return Err(Error::Decomposition {
-                reason: String::from(
-                    "restoring a checkpoint on more than one rank is not supported yet",
-                ),
-            });
-        }
-        let (now, then) = (&self.state.particles, &checkpoint.state.particles);
+        // A decomposed run compares the whole run's particles (a collective call).
+        let whole = match &self.forces.decomposition {
+            Some(d) => Some((
+                d.gather_state(&self.state)?,
+                d.gather_particles_of(&self.excluded)?,
+            )),
+            None => None,
+        };
+        let (now, excluded_now) = match &whole {
+            Some((state, excluded)) => (&state.particles, excluded),
+            None => (&self.state.particles, &self.excluded),
+        };
+        let then = &checkpoint.state.particles;
         let total = |p: &Particles<D>, x: &Particles<D>| p.len() + x.len();
-        if total(now, &self.excluded) != total(then, &checkpoint.excluded) {
+        if total(now, excluded_now) != total(then, &checkpoint.excluded) {
             return Err(refuse("its particle count differs from this case's"));
         }
-        let mass: Real = now.mass.iter().sum::<Real>() + self.excluded.mass.iter().sum::<Real>();
+        let mass: Real = now.mass.iter().sum::<Real>() + excluded_now.mass.iter().sum::<Real>();
         let mass_then: Real =
             then.mass.iter().sum::<Real>() + checkpoint.excluded.mass.iter().sum::<Real>();
         if (mass - mass_then).abs() > 1e-9 * mass.abs().max(1e-300) {
@@ -317,16 +352,35 @@ where
             return Err(refuse("its floating bodies differ from this case's"));
         }
         let Checkpoint {
-            state,
-            grid_positions,
+            mut state,
+            mut grid_positions,
             rebuilds,
-            excluded,
-            exclusions,
+            mut excluded,
+            mut exclusions,
             clamped_steps,
             ..
         } = checkpoint;
-        self.forces
-            .restore_grid(&grid_positions, &state, rebuilds)?;
+        let Some(decomposition) = self.forces.decomposition.clone() else {
+            self.forces
+                .restore_grid(&grid_positions, &state, rebuilds)?;
+            self.state = state;
+            self.excluded = excluded;
+            self.exclusions = exclusions;
+            self.clamped_steps = clamped_steps;
+            return Ok(());
+        };
+        // Each rank keeps its slabs as of the grid's last build; the excluded particles
+        // and their counts stay with rank 0, so that sums over the ranks give the run's.
+        let split;
+        (split, grid_positions) =
+            decomposition.split(&mut state, &grid_positions, &self.forces.grid)?;
+        if decomposition.communicator().rank() > 0 {
+            excluded = Particles::new();
+            exclusions = ExclusionCounts::default();
+        }
+        let restored = self.forces.restore_grid(&grid_positions, &state, rebuilds);
+        decomposition.together(restored)?;
+        self.forces.decomposition = Some(split);
         self.state = state;
         self.excluded = excluded;
         self.exclusions = exclusions;
@@ -611,7 +665,9 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     ///
     /// On more than one rank [`Self::build`] refuses what is not decomposed yet: a
     /// periodic x axis, floating bodies, mDBC (or any boundary model that sets
-    /// densities), particle shifting.
+    /// densities), particle shifting. [`Simulation::checkpoint`] then gathers the whole
+    /// run (the checkpoint one process would write), and [`Simulation::restore`] splits
+    /// one, from any number of ranks, among this run's.
     pub fn communicator(mut self, communicator: Arc<dyn Communicator>) -> Self {
         self.communicator = Some(communicator);
         self

@@ -101,6 +101,7 @@ fn checkpoint() -> &'static [u8] {
             sim.step().unwrap();
         }
         sim.checkpoint(b"the runner's state".to_vec())
+            .unwrap()
             .to_bytes()
             .unwrap()
     })

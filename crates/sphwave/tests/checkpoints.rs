@@ -35,6 +35,7 @@ fn a_restored_run_is_bit_identical_to_an_uninterrupted_one() {
     let path = dir.path().join("run.ckpt");
     first
         .checkpoint(b"observers".to_vec())
+        .unwrap()
         .write(&path)
         .unwrap();
     drop(first);
@@ -64,7 +65,7 @@ fn damaged_checkpoints_are_refused() {
     for _ in 0..5 {
         sim.step().unwrap();
     }
-    let bytes = sim.checkpoint(Vec::new()).to_bytes().unwrap();
+    let bytes = sim.checkpoint(Vec::new()).unwrap().to_bytes().unwrap();
     let refused = |b: &[u8], what: &str| {
         let err = Checkpoint::<2>::from_bytes(b, "x.ckpt")
             .unwrap_err()

@@ -131,3 +131,83 @@ fn a_dam_break_on_two_and_three_ranks_gives_the_single_process_bits() {
         assert!(many.rebalances > 0);
     }
 }
+
+/// The simulation these tests build (the builder's default models).
+type Sim = sphwave::Simulation<
+    2,
+    sphwave::kernels::WendlandC2<2>,
+    sphwave::fluid::Tait,
+    sphwave::fluid::MonaghanArtificial,
+    sphwave::fluid::Fourtakas2019,
+    sphwave::integrators::Symplectic,
+>;
+
+/// Steps `sim` until it has taken `steps` steps in all; the dt bits of those taken.
+fn step_to(sim: &mut Sim, steps: u64) -> Vec<u64> {
+    let mut dts = Vec::new();
+    while sim.state().step < steps {
+        dts.push(sim.step().unwrap().dt.to_bits());
+    }
+    dts
+}
+
+/// `body(sim)` on every one of `size` ranks (1: one process, no communicator); rank
+/// 0's result.
+fn on_ranks<T: Send>(size: usize, body: impl Fn(Sim) -> T + Sync) -> T {
+    if size == 1 {
+        return body(builder().build().unwrap());
+    }
+    let ranks = InProcessRanks::new(size);
+    std::thread::scope(|s| {
+        let body = &body;
+        let handles: Vec<_> = ranks
+            .into_iter()
+            .map(|comm| {
+                s.spawn(move || {
+                    let comm: Arc<dyn Communicator> = Arc::new(comm);
+                    body(builder().communicator(comm).build().unwrap())
+                })
+            })
+            .collect();
+        let mut results: Vec<T> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+        results.swap_remove(0)
+    })
+}
+
+#[test]
+fn a_checkpoint_taken_on_two_ranks_resumes_bit_for_bit_on_one_and_on_three() {
+    const HALF: u64 = (STEPS / 2) as u64;
+    let one = run_single();
+    let checkpoint_at_half = |size: usize| {
+        on_ranks(size, |mut sim| {
+            step_to(&mut sim, HALF);
+            sim.checkpoint(b"runner".to_vec())
+                .unwrap()
+                .to_bytes()
+                .unwrap()
+        })
+    };
+    // The gathered checkpoint is the one process's, byte for byte.
+    let bytes = checkpoint_at_half(2);
+    assert!(
+        bytes == checkpoint_at_half(1),
+        "2 ranks' checkpoint differs from 1's"
+    );
+    for size in [1, 3] {
+        let (dts, particles) = on_ranks(size, |mut sim| {
+            let checkpoint = sphwave::checkpoints::Checkpoint::from_bytes(&bytes, "test").unwrap();
+            sim.restore(checkpoint).unwrap();
+            let dts = step_to(&mut sim, STEPS as u64);
+            (dts, sim.gather_particles().unwrap())
+        });
+        assert_eq!(
+            dts,
+            one.dts[HALF as usize..],
+            "time steps after resuming on {size}"
+        );
+        assert!(
+            bits(&particles) == bits(&one.particles),
+            "the particles after resuming on {size} rank(s) differ from the uninterrupted run's"
+        );
+    }
+}

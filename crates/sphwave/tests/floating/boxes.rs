@@ -453,7 +453,7 @@ fn heeled_run(
             sim.step().unwrap();
         }
         if through_checkpoint {
-            let bytes = sim.checkpoint(Vec::new()).to_bytes().unwrap();
+            let bytes = sim.checkpoint(Vec::new()).unwrap().to_bytes().unwrap();
             drop(sim);
             sim = tank.build();
             sim.restore(sphwave::checkpoints::Checkpoint::from_bytes(&bytes, "memory").unwrap())
