@@ -59,6 +59,15 @@ pub enum CliError {
         /// What failed, and where.
         diagnosis: String,
     },
+    /// The process was started by an MPI launcher (`mpirun -np N`, N > 1) and cannot
+    /// join the other ranks: built without the `mpi` feature, or MPI refused.
+    #[error("started as one of {ranks} MPI ranks, but {reason}")]
+    Launch {
+        /// The number of ranks the launcher started.
+        ranks: usize,
+        /// Why this process cannot be one of them.
+        reason: String,
+    },
     /// An error of the outputs, or of the engine and model below them (each with its
     /// own enum: [`sphwave_outputs::Error`], [`sphwave::Error`],
     /// [`sphwave::core::Error`]).

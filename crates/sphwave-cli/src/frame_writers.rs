@@ -68,13 +68,18 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
     /// Writes a frame at `time` if one is due, and steps the schedule past every time
     /// that `time` has reached (a long step writes one frame for several).
     pub fn write_if_due(&mut self, time: Real, state: &State<D>) -> Result<(), CliError> {
-        if self.next < self.schedule.len() && time + SLACK >= self.schedule[self.next] {
+        if self.is_due(time) {
             self.write(time, state)?;
             while self.next < self.schedule.len() && self.schedule[self.next] <= time + SLACK {
                 self.next += 1;
             }
         }
         Ok(())
+    }
+
+    /// Whether a frame is due at `time`.
+    pub fn is_due(&self, time: Real) -> bool {
+        self.next < self.schedule.len() && time + SLACK >= self.schedule[self.next]
     }
 
     /// Writes a frame at `time` now, off the schedule (the last state of a failed run).

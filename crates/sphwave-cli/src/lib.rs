@@ -16,6 +16,8 @@ mod checkpoint_policies;
 mod diagnoses;
 pub mod errors;
 mod frame_writers;
+pub mod launches;
+mod ranks;
 mod recorders;
 pub mod runs;
 pub mod scenarios;

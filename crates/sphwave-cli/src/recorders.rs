@@ -118,6 +118,21 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
         })
     }
 
+    /// Whether any series has a sample due at `time`.
+    pub fn is_due(&self, time: Real) -> bool {
+        self.gauges.series().is_due(time)
+            || self.loads.series().is_due(time)
+            || self
+                .pressures
+                .as_ref()
+                .is_some_and(|p| p.series().is_due(time))
+            || self
+                .run_ups
+                .as_ref()
+                .is_some_and(|r| r.series().is_due(time))
+            || self.motions.iter().any(|m| m.series().is_due(time))
+    }
+
     /// Samples what is due after a step (`report`); true if the gauges sampled.
     pub fn observe(&mut self, report: &StepReport, state: &State<D>) -> Result<bool, CliError> {
         let sampled = self.gauges.samples().len();

@@ -10,8 +10,10 @@ use crate::checkpoint_policies::CheckpointPolicy;
 use crate::diagnoses::{StepOutcome, diagnose};
 use crate::errors::CliError;
 use crate::frame_writers::FrameWriter;
+use crate::ranks::{DUE, FAILED, INTERRUPT, Ranks, SAVE};
 use crate::recorders::{Recorders, named};
 use sphwave::boundaries::GhostNodes;
+use sphwave::communicators::Communicator;
 use sphwave::core::{Particles, Real};
 use sphwave::fluid::{
     DensityDiffusion, Fourtakas2019, Laminar, MolteniColagrossi2009, MonaghanArtificial,
@@ -23,7 +25,7 @@ use sphwave::integrators::{
 use sphwave::kernels::{CubicSpline, Kernel, WendlandC2};
 use sphwave::wavemakers::Piston;
 use sphwave::{
-    SimulationBuilder, boundary_models::English2022Mdbc, checkpoints::Checkpoint,
+    ExclusionCounts, SimulationBuilder, boundary_models::English2022Mdbc, checkpoints::Checkpoint,
     models::FromParameters, observers::StepReport,
 };
 use sphwave_outputs::{
@@ -121,6 +123,7 @@ where
 /// Builds a case's simulation with the chosen models.
 fn build<const D: usize, K, V, Df>(
     case: &Case<D>,
+    ranks: &Ranks,
 ) -> sphwave::core::Result<sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>>
 where
     K: Kernel<D> + FromParameters<Tait>,
@@ -151,6 +154,9 @@ where
         }
         let velocity = case.physics.boundary_velocity.velocity();
         builder = builder.boundary_model(English2022Mdbc::new(ghosts, velocity));
+    }
+    if let Some(comm) = &ranks.0 {
+        builder = builder.communicator(Arc::clone(comm));
     }
     builder.build()
 }
@@ -210,7 +216,7 @@ impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
         Df: DensityDiffusion + FromParameters<Tait>,
     {
         let case = self.0;
-        let mut sim = build::<D, K, V, Df>(case)?;
+        let mut sim = build::<D, K, V, Df>(case, &Ranks(None))?;
         let first_dt = sim.first_time_step()?;
         let counts = case.counts();
         let steps = (case.output.t_end / first_dt).ceil();
@@ -373,6 +379,45 @@ pub struct RunSummary {
 }
 
 impl RunSummary {
+    /// The summary on a rank other than 0 of a decomposed run: counts, steps and times,
+    /// no series (rank 0 holds them).
+    fn of_rank<const D: usize, K, V, Df>(
+        case: &Case<D>,
+        sim: &RunSimulation<D, K, V, Df>,
+        first_step: u64,
+        complete: bool,
+        start: Instant,
+        exclusions: ExclusionCounts,
+    ) -> Self
+    where
+        K: Kernel<D>,
+        V: Viscosity,
+        Df: DensityDiffusion,
+    {
+        let counts = case.counts();
+        let wall_time = start.elapsed().as_secs_f64();
+        let steps = sim.state().step;
+        RunSummary {
+            counts,
+            steps,
+            wall_time,
+            speed: (steps - first_step) as Real * counts.total() as Real / wall_time.max(1e-9),
+            excluded: exclusions.total(),
+            gauge_names: Vec::new(),
+            gauges: Vec::new(),
+            load_names: Vec::new(),
+            loads: Vec::new(),
+            pressure_names: Vec::new(),
+            pressures: Vec::new(),
+            run_up_names: Vec::new(),
+            run_ups: Vec::new(),
+            motions: Vec::new(),
+            max_speed: 0.0,
+            frames: Vec::new(),
+            complete,
+        }
+    }
+
     /// A gauge's series (t, z), by name; dry samples left out.
     pub fn gauge(&self, name: &str) -> Option<Vec<(Real, Real)>> {
         column(&self.gauge_names, &self.gauges, name)
@@ -433,6 +478,13 @@ pub struct RunOptions {
     pub resume: bool,
     /// Set (by a SIGINT or SIGTERM handler) to stop the run after a checkpoint.
     pub interrupt: Option<Arc<AtomicBool>>,
+    /// Run as one rank of a run decomposed over this communicator's ranks
+    /// ([`sphwave::SimulationBuilder::communicator`]): every rank calls [`run`] with the
+    /// same case and options; rank 0 writes every file (from the whole run's state,
+    /// gathered when a sample, a frame or a checkpoint is due) and reports progress,
+    /// the others write nothing. The files are those of a run on one process, bit for
+    /// bit. `None`: one process.
+    pub communicator: Option<Arc<dyn Communicator>>,
 }
 
 impl Default for RunOptions {
@@ -444,6 +496,7 @@ impl Default for RunOptions {
             stop_after_steps: None,
             resume: false,
             interrupt: None,
+            communicator: None,
         }
     }
 }
@@ -564,22 +617,104 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
             hook,
         } = self;
         let start = Instant::now();
+        let ranks = Ranks(options.communicator.clone());
+        let mut quiet = Quiet;
+        let progress: &mut dyn Progress = if ranks.is_root() {
+            progress
+        } else {
+            &mut quiet
+        };
         // Every file lies inside `out`: the name is a label, each path is checked;
-        // before the build, so that a bad folder costs nothing.
+        // before the build, so that a bad folder costs nothing. Only rank 0 writes.
         let stem = sphwave_outputs::output_folders::file_stem(&case.name)?;
-        let folder = OutputFolder::open(out)?;
-        let frames_folder = folder.folder("frames")?;
-        for f in [&folder, &frames_folder] {
-            f.remove_stale_temporaries()?;
-        }
-        let mut sim = build::<D, K, V, Df>(case)?;
+        let folder = ranks.together(if ranks.is_root() {
+            open_folders(out).map(Some)
+        } else {
+            Ok(None)
+        })?;
+        let mut sim = ranks.together(build::<D, K, V, Df>(case, &ranks).map_err(CliError::from))?;
         let kernel = *sim.forces().kernel();
-        let mut outputs = RunOutputs::create(case, &folder, &frames_folder, stem, kernel, hook)?;
-        outputs.start(&mut sim, case, options.resume, progress)?;
+        let outputs = folder
+            .map(|(folder, frames)| RunOutputs::create(case, &folder, &frames, stem, kernel, hook))
+            .transpose();
+        let mut outputs = ranks.together(outputs)?;
+        let checkpoint = checkpoint_path(out, case);
+        start_outputs(
+            &mut sim,
+            outputs.as_mut(),
+            case,
+            options.resume,
+            &checkpoint,
+            &ranks,
+            progress,
+        )?;
         let first_step = sim.state().step;
-        let complete = step_to_end(&mut sim, &mut outputs, case, options, progress, start)?;
-        Ok(outputs.summary(case, &sim, first_step, complete, start))
+        let complete = step_to_end(
+            &mut sim,
+            outputs.as_mut(),
+            case,
+            options,
+            &ranks,
+            progress,
+            start,
+        )?;
+        let (_, exclusions) = sim.gather_exclusions()?;
+        Ok(match outputs {
+            Some(outputs) => outputs.summary(case, &sim, first_step, complete, start, exclusions),
+            None => RunSummary::of_rank(case, &sim, first_step, complete, start, exclusions),
+        })
     }
+}
+
+/// Opens the output folder and its `frames` folder, removing a killed run's stale
+/// temporary files.
+fn open_folders(out: &Path) -> Result<(OutputFolder, OutputFolder), CliError> {
+    let folder = OutputFolder::open(out)?;
+    let frames_folder = folder.folder("frames")?;
+    for f in [&folder, &frames_folder] {
+        f.remove_stale_temporaries()?;
+    }
+    Ok((folder, frames_folder))
+}
+
+/// Records the initial state (rank 0, from the whole run's), or (with `resume`)
+/// restores the simulation on every rank and, on rank 0, the recorders and the frames
+/// from the checkpoint at `checkpoint`.
+fn start_outputs<const D: usize, K, V, Df>(
+    sim: &mut RunSimulation<D, K, V, Df>,
+    outputs: Option<&mut RunOutputs<'_, D, K>>,
+    case: &Case<D>,
+    resume: bool,
+    checkpoint: &Path,
+    ranks: &Ranks,
+    progress: &mut dyn Progress,
+) -> Result<(), CliError>
+where
+    K: Kernel<D>,
+    V: Viscosity,
+    Df: DensityDiffusion,
+{
+    if !resume {
+        let state = if ranks.is_decomposed() {
+            std::borrow::Cow::Owned(sim.gather_state()?)
+        } else {
+            std::borrow::Cow::Borrowed(sim.state())
+        };
+        let started = outputs.map_or(Ok(()), |o| o.start(&state));
+        return ranks.together(started);
+    }
+    // Every rank reads the checkpoint (a shared folder) and restores its share.
+    let runner = self::resume(sim, checkpoint, fingerprint(case));
+    let runner = ranks.together(runner)?;
+    let restored = outputs.map_or(Ok(()), |o| o.restore(runner, case));
+    ranks.together(restored)?;
+    progress.log(&format!(
+        "resumed from {} at step {}, t = {:.4} s",
+        checkpoint.display(),
+        sim.state().step,
+        sim.time()
+    ));
+    Ok(())
 }
 
 /// The simulation a run steps: the models chosen by the case, Tait, either integrator.
@@ -623,54 +758,37 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
         })
     }
 
-    /// Records the initial state, or (with `resume`) restores the simulation, the
-    /// recorders and the frames from the checkpoint.
-    fn start<V, Df>(
-        &mut self,
-        sim: &mut RunSimulation<D, K, V, Df>,
-        case: &Case<D>,
-        resume: bool,
-        progress: &mut dyn Progress,
-    ) -> Result<(), CliError>
-    where
-        V: Viscosity,
-        Df: DensityDiffusion,
-    {
-        if !resume {
-            self.recorders.start(sim.state())?;
-            return self.frames.start(sim.state());
-        }
-        let runner = self::resume(sim, &self.checkpoint, self.fingerprint)?;
+    /// Records the initial state (the whole run's).
+    fn start(&mut self, state: &State<D>) -> Result<(), CliError> {
+        self.recorders.start(state)?;
+        self.frames.start(state)
+    }
+
+    /// Goes on from a checkpoint's runner state: the recorders and the frames so far.
+    fn restore(&mut self, runner: RunnerState, case: &Case<D>) -> Result<(), CliError> {
         self.recorders.restore(runner.recorders)?;
         self.frames.resume(
             VtkFrames::resume(&self.frames_dir, &case.name, runner.frames)?,
             runner.next_frame as usize,
             runner.max_speed,
         );
-        progress.log(&format!(
-            "resumed from {} at step {}, t = {:.4} s",
-            self.checkpoint.display(),
-            sim.state().step,
-            sim.time()
-        ));
         Ok(())
     }
 
-    /// Writes the checkpoint of the simulation and the runner's state.
-    fn save<V, Df>(&self, sim: &RunSimulation<D, K, V, Df>) -> Result<(), CliError>
-    where
-        V: Viscosity,
-        Df: DensityDiffusion,
-    {
-        let runner = RunnerState {
+    /// The runner's own state, for a checkpoint.
+    fn runner_state(&self) -> RunnerState {
+        RunnerState {
             fingerprint: self.fingerprint,
             recorders: self.recorders.snapshot(),
             frames: self.frames.frames().to_vec(),
             next_frame: self.frames.next() as u64,
             max_speed: self.frames.max_speed(),
-        };
-        sim.checkpoint(runner.encode()?)?.write(&self.checkpoint)?;
-        Ok(())
+        }
+    }
+
+    /// Whether a series sample or a frame is due at `time`.
+    fn is_due(&self, time: Real) -> bool {
+        self.recorders.is_due(time) || self.frames.is_due(time)
     }
 
     /// Samples the series due at this step, and writes the frame due.
@@ -689,6 +807,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
         first_step: u64,
         complete: bool,
         start: Instant,
+        exclusions: ExclusionCounts,
     ) -> RunSummary
     where
         V: Viscosity,
@@ -711,7 +830,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
             steps,
             wall_time,
             speed: (steps - first_step) as Real * counts.total() as Real / wall_time.max(1e-9),
-            excluded: sim.exclusions().total(),
+            excluded: exclusions.total(),
             gauge_names: case.gauges.iter().map(|g| g.name.clone()).collect(),
             gauges: recorders.gauges.samples().to_vec(),
             load_names: recorders.loads.columns().to_vec(),
@@ -732,16 +851,48 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
     }
 }
 
+/// Writes a checkpoint of the whole run, with the runner's state, into rank 0's
+/// checkpoint file: a collective call (every rank gathers; rank 0 writes).
+fn save<const D: usize, K, V, Df>(
+    sim: &RunSimulation<D, K, V, Df>,
+    outputs: Option<&RunOutputs<'_, D, K>>,
+    ranks: &Ranks,
+) -> Result<(), CliError>
+where
+    K: Kernel<D>,
+    V: Viscosity,
+    Df: DensityDiffusion,
+{
+    let extra = match outputs {
+        Some(o) => o.runner_state().encode(),
+        None => Ok(Vec::new()),
+    };
+    let written = extra.and_then(|extra| {
+        let checkpoint = sim.checkpoint(extra)?;
+        match outputs {
+            Some(o) => Ok(checkpoint.write(&o.checkpoint)?),
+            None => Ok(()),
+        }
+    });
+    ranks.together(written)
+}
+
 /// Steps `sim` to the case's end time, recording every step: true at the end (with a
 /// last checkpoint), false where a chunk of `options.stop_after_steps` ends first. A
-/// step that fails (after a frame of the failed state), a run diagnosed as failing
-/// (non-finite values, the time step at its floor, too many exclusions: after a last
-/// frame and checkpoint) and an interruption (after a checkpoint) stop it with an error.
+/// step that fails (after a frame of the failed state, in one process), a run
+/// diagnosed as failing (non-finite values, the time step at its floor, too many
+/// exclusions: after a last frame and checkpoint) and an interruption (after a
+/// checkpoint) stop it with an error.
+///
+/// On several ranks ([`Ranks`]) the ranks agree after every step on what is due (one
+/// small collective), and gather the whole run's state only for a sample, a frame or a
+/// diagnosis; rank 0 holds `outputs`, the others `None`.
 fn step_to_end<const D: usize, K, V, Df>(
     sim: &mut RunSimulation<D, K, V, Df>,
-    outputs: &mut RunOutputs<'_, D, K>,
+    mut outputs: Option<&mut RunOutputs<'_, D, K>>,
     case: &Case<D>,
     options: &RunOptions,
+    ranks: &Ranks,
     progress: &mut dyn Progress,
     start: Instant,
 ) -> Result<bool, CliError>
@@ -760,26 +911,54 @@ where
             Ok(r) => r,
             Err(e) => {
                 // The failed state, for a look in ParaView; no checkpoint of it.
-                let _ = outputs.frames.write(sim.time(), sim.state());
+                if let (Some(o), false) = (outputs.as_deref_mut(), ranks.is_decomposed()) {
+                    let _ = o.frames.write(sim.time(), sim.state());
+                }
                 return Err(e.into());
             }
         };
-        outputs.record(&report, sim.state())?;
-        let outcome = StepOutcome {
-            report: &report,
-            state: sim.state(),
-            excluded: sim.excluded(),
-            before,
-            after: sim.exclusions(),
+        // Exclusions and a clamped step are the only ways to a diagnosis.
+        let trouble = report.clamped || report.newly_excluded > 0;
+        let decision = policy.after_step(report.step);
+        let mut flags = 0;
+        if outputs.as_deref().is_some_and(|o| o.is_due(report.time)) {
+            flags |= DUE;
+        }
+        if decision.save && ranks.is_root() {
+            flags |= SAVE;
+        }
+        if decision.interrupted {
+            flags |= INTERRUPT;
+        }
+        let flags = ranks.agree(flags);
+        let whole = if ranks.is_decomposed() && (flags & DUE != 0 || trouble) {
+            Some(sim.gather_state()?)
+        } else {
+            None
         };
-        if let Some(diagnosis) = diagnose(&outcome, options.max_excluded_fraction, counts.fluid) {
-            outputs.frames.write(report.time, sim.state())?;
-            outputs.save(sim)?;
-            return Err(CliError::RunFailed {
-                step: report.step,
-                time: report.time,
-                diagnosis,
-            });
+        let state = whole.as_ref().unwrap_or(sim.state());
+        let recorded = match outputs.as_deref_mut() {
+            Some(o) if flags & DUE != 0 => o.record(&report, state),
+            _ => Ok(()),
+        };
+        ranks.together(recorded)?;
+        if trouble {
+            let diagnosis =
+                diagnose_step(sim, &report, state, before, options, ranks, counts.fluid)?;
+            if ranks.agree(if diagnosis.is_some() { FAILED } else { 0 }) != 0 {
+                let framed = match outputs.as_deref_mut() {
+                    Some(o) => o.frames.write(report.time, state),
+                    None => Ok(()),
+                };
+                ranks.together(framed)?;
+                save(sim, outputs.as_deref(), ranks)?;
+                return Err(CliError::RunFailed {
+                    step: report.step,
+                    time: report.time,
+                    diagnosis: diagnosis
+                        .unwrap_or_else(|| String::from("diagnosed on rank 0 (reported there)")),
+                });
+            }
         }
         if report.newly_excluded > 0 {
             progress.log(&format!(
@@ -790,15 +969,17 @@ where
         let elapsed = start.elapsed().as_secs_f64().max(1e-9);
         let speed = (report.step - first_step) as Real * counts.total() as Real / elapsed;
         progress.step(&report, speed);
-        let decision = policy.after_step(report.step);
-        if decision.save {
-            outputs.save(sim)?;
+        if flags & (SAVE | INTERRUPT) != 0 {
+            save(sim, outputs.as_deref(), ranks)?;
         }
-        if decision.interrupted {
+        if flags & INTERRUPT != 0 {
             return Err(CliError::Interrupted {
                 step: report.step,
                 time: report.time,
-                checkpoint: outputs.checkpoint.display().to_string(),
+                checkpoint: outputs.as_deref().map_or_else(
+                    || String::from("(rank 0's)"),
+                    |o| o.checkpoint.display().to_string(),
+                ),
             });
         }
         if decision.chunk_done && sim.time() < t_end {
@@ -806,8 +987,40 @@ where
         }
     }
     // The final state, for a later look or a longer run.
-    outputs.save(sim)?;
+    save(sim, outputs.as_deref(), ranks)?;
     Ok(true)
+}
+
+/// The diagnosis of a step with exclusions or a clamped time step
+/// ([`diagnose`]), from the whole run's state, excluded particles and counts (on
+/// rank 0; `None` on the others).
+fn diagnose_step<const D: usize, K, V, Df>(
+    sim: &RunSimulation<D, K, V, Df>,
+    report: &StepReport,
+    state: &State<D>,
+    before: ExclusionCounts,
+    options: &RunOptions,
+    ranks: &Ranks,
+    fluid: usize,
+) -> Result<Option<String>, CliError>
+where
+    K: Kernel<D>,
+    V: Viscosity,
+    Df: DensityDiffusion,
+{
+    let before = ranks.sum(before);
+    let (excluded, after) = sim.gather_exclusions()?;
+    if !ranks.is_root() {
+        return Ok(None);
+    }
+    let outcome = StepOutcome {
+        report,
+        state,
+        excluded: &excluded,
+        before,
+        after,
+    };
+    Ok(diagnose(&outcome, options.max_excluded_fraction, fluid))
 }
 
 /// Restores `sim` from the checkpoint at `path`, which must be of the case of

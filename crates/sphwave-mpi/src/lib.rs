@@ -24,5 +24,8 @@ mod errors;
 mod mpi_communicators;
 
 pub use errors::MpiError;
+/// rsmpi, for a program that sets MPI up itself.
+#[cfg(feature = "mpi")]
+pub use mpi;
 #[cfg(feature = "mpi")]
 pub use mpi_communicators::{MpiCommunicator, initialize};

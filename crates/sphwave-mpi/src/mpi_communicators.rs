@@ -19,6 +19,15 @@ pub struct MpiCommunicator {
     size: usize,
 }
 
+impl std::fmt::Debug for MpiCommunicator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MpiCommunicator")
+            .field("rank", &self.rank)
+            .field("size", &self.size)
+            .finish_non_exhaustive()
+    }
+}
+
 /// The MPI communicator, used only under the mutex.
 struct Handle(SimpleCommunicator);
 

@@ -25,7 +25,7 @@ use std::sync::{Arc, Barrier, Mutex, PoisonError};
 /// });
 /// assert_eq!(maxima, [2.0, 2.0, 2.0]);
 /// ```
-pub trait Communicator: Send + Sync {
+pub trait Communicator: Send + Sync + std::fmt::Debug {
     /// This rank, 0 .. [`Communicator::size`].
     fn rank(&self) -> usize;
 

@@ -18,7 +18,9 @@
 //!    reach into its first slab), with the same values as the owner has, and the same
 //!    pure pair functions, so each such pair gives the same bits on both ranks.
 //!
-//! (1) holds by induction over the rebuilds. The global order is the ranks' own
+//! (1) holds by induction over the rebuilds. At the start each rank holds a
+//! contiguous share of the run's particles, so their concatenation in rank order is
+//! the run's order. The global order is the ranks' own
 //! particles concatenated in rank order (ranks own increasing slabs, and x is the
 //! slowest key). At a rebuild each rank sends every particle it owns to the rank that
 //! owns its new slab, in its own order, and a rank's new set is what it receives
@@ -66,8 +68,11 @@ pub(crate) struct SlabDecomposition {
 }
 
 impl SlabDecomposition {
-    /// Splits a run's particles, which every rank holds whole, among the ranks by slab:
-    /// `state` keeps this rank's particles, in their order.
+    /// Splits a run's particles, which every rank holds whole, among the ranks:
+    /// `state` keeps this rank's contiguous share of them, in their order, so that the
+    /// ranks' shares in rank order are the whole run in its order (what a frame of the
+    /// start shows). The grid is not built yet, so the first evaluation moves every
+    /// particle to the owner of its slab (bounds balanced here by slab counts).
     ///
     /// Errors: fewer slabs than ranks, a particle outside the grid.
     pub(crate) fn new<const D: usize>(
@@ -91,12 +96,7 @@ impl SlabDecomposition {
             counts[s] += 1;
         }
         let bounds = balanced_bounds(&counts, ranks);
-        let me = comm.rank();
-        let mine: Vec<bool> = slabs
-            .iter()
-            .map(|&s| (bounds[me]..bounds[me + 1]).contains(&s))
-            .collect();
-        state.retain(&mine);
+        state.retain(&chunk_of(state.len(), comm.rank(), ranks));
         Ok(Self {
             comm,
             bounds,
@@ -396,7 +396,13 @@ impl SlabDecomposition {
         } else {
             first..end
         };
-        let keep: Vec<bool> = slabs.iter().map(|s| reach.contains(s)).collect();
+        // Without build positions the first evaluation rebuilds: a contiguous share, as
+        // at the start, keeps the ranks' shares in the run's order.
+        let keep: Vec<bool> = if by_build {
+            slabs.iter().map(|s| reach.contains(s)).collect()
+        } else {
+            chunk_of(slabs.len(), me, self.comm.size())
+        };
         let count = |slab: usize| slabs.iter().filter(|&&s| s == slab).count();
         split.left_halo = if by_build && first > 0 {
             count(first - 1)
@@ -472,6 +478,13 @@ impl SlabDecomposition {
             }
         }
     }
+}
+
+/// Which of `n` particles in order are rank `rank`'s contiguous share of `ranks`.
+fn chunk_of(n: usize, rank: usize, ranks: usize) -> Vec<bool> {
+    let share = |r: usize| r * n / ranks;
+    let mine = share(rank)..share(rank + 1);
+    (0..n).map(|i| mine.contains(&i)).collect()
 }
 
 /// The slab of every position (an error for one outside the grid).

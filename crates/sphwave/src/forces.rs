@@ -215,7 +215,12 @@ where
                 return decomposition.refresh_halos(state);
             }
             decomposition.redistribute(state, &self.grid)?;
-            return self.rebuild(state);
+            let rebuilt = self.rebuild(state);
+            // Every rank goes on, or none (a rank's error is reported there).
+            return match &self.decomposition {
+                Some(d) => d.together(rebuilt),
+                None => rebuilt,
+            };
         }
         if !self.grid.is_valid_for(&state.particles.position) {
             // Particles that crossed a periodic seam since the last build come back into

@@ -103,7 +103,12 @@ where
                 info.dt,
             );
         }
-        let mut newly_excluded = self.exclude_failed()?;
+        let excluded = self.exclude_failed();
+        // A boundary particle lost on one rank stops every rank.
+        let mut newly_excluded = match &self.forces.decomposition {
+            Some(d) => d.together(excluded)?,
+            None => excluded?,
+        };
         let mut total_excluded = self.exclusions.total();
         if let Some(d) = &self.forces.decomposition {
             // The run's counts, not this rank's.
@@ -292,18 +297,14 @@ where
             });
         };
         let own = self.owned();
-        let sum = |x: usize| decomposition.sum(x as u64) as usize;
+        let (excluded, exclusions) = self.gather_exclusions()?;
         Ok(Checkpoint {
             state: decomposition.gather_state(&self.state)?,
             grid_positions: decomposition
                 .gather_vectors(self.forces.grid.sorted_positions(), own)?,
             rebuilds: self.forces.rebuilds(),
-            excluded: decomposition.gather_particles_of(&self.excluded)?,
-            exclusions: ExclusionCounts {
-                outside: sum(self.exclusions.outside),
-                non_finite: sum(self.exclusions.non_finite),
-                density: sum(self.exclusions.density),
-            },
+            excluded,
+            exclusions,
             clamped_steps: self.clamped_steps,
             extra,
         })
@@ -412,6 +413,43 @@ where
     /// The state's particles that are this rank's own (all of them in one process).
     pub fn owned(&self) -> std::ops::Range<usize> {
         self.forces.owned(self.state.len())
+    }
+
+    /// The whole run's state in the single-process order: in one process a copy of the
+    /// state; on a rank of a decomposed run every rank's own particles (with their
+    /// rates), gathered in rank order on every rank (a collective call).
+    ///
+    /// # Errors
+    /// A malformed message between ranks ([`Error::Decomposition`]).
+    pub fn gather_state(&self) -> Result<State<D>> {
+        match &self.forces.decomposition {
+            None => Ok(self.state.clone()),
+            Some(decomposition) => decomposition.gather_state(&self.state),
+        }
+    }
+
+    /// The whole run's excluded particles (every rank's, in rank order) and exclusion
+    /// counts (summed over the ranks): [`Simulation::excluded`] and
+    /// [`Simulation::exclusions`] in one process; a collective call on several ranks.
+    ///
+    /// # Errors
+    /// A malformed message between ranks ([`Error::Decomposition`]).
+    pub fn gather_exclusions(&self) -> Result<(Particles<D>, ExclusionCounts)> {
+        let Some(d) = &self.forces.decomposition else {
+            return Ok((self.excluded.clone(), self.exclusions));
+        };
+        let sum = |x: usize| d.sum(x as u64) as usize;
+        let counts = ExclusionCounts {
+            outside: sum(self.exclusions.outside),
+            non_finite: sum(self.exclusions.non_finite),
+            density: sum(self.exclusions.density),
+        };
+        Ok((d.gather_particles_of(&self.excluded)?, counts))
+    }
+
+    /// Whether this simulation is one rank of a run decomposed over several.
+    pub fn is_decomposed(&self) -> bool {
+        self.forces.decomposition.is_some()
     }
 
     /// The whole run's particles in the single-process order: in one process the

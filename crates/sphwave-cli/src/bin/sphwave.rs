@@ -3,11 +3,12 @@
 //! ```text
 //! sphwave check examples/solitary_box.toml
 //! sphwave run examples/solitary_box.toml --out out/box
+//! mpirun -np 4 sphwave run examples/solitary_box.toml --out out/box   # built with --features mpi
 //! ```
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
-use sphwave_cli::runs::{NoHook, ProgressBar, RunOptions, reference_speed};
+use sphwave_cli::runs::{NoHook, ProgressBar, Quiet, RunOptions, reference_speed};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use sphwave_cli::{Scenario, check, run};
 use std::path::{Path, PathBuf};
@@ -178,9 +179,21 @@ fn run_case<const D: usize>(case: &sphwave_cli::Case<D>, args: RunArgs) -> Resul
         (None, Some(dir)) => dir,
         (None, None) => PathBuf::from("out").join(&case.name),
     };
-    if resume.is_none() {
-        prepare_output(&out, force)?;
+    // Under mpirun every rank runs this; rank 0 alone writes and reports.
+    let launch = sphwave_cli::launches::launch()?;
+    let root = launch.is_root();
+    let prepared = if resume.is_none() && root {
+        prepare_output(&out, force)
+    } else {
+        Ok(())
+    };
+    if let Some(comm) = &launch.communicator {
+        // No rank starts a run that rank 0 refused.
+        if comm.any(prepared.is_err()) && prepared.is_ok() {
+            bail!("rank 0 refused the output folder {}", out.display());
+        }
     }
+    prepared?;
     let interrupt = stop_on_signals()?;
     let options = RunOptions {
         checkpoint_steps: checkpoints.checkpoint_steps,
@@ -189,14 +202,25 @@ fn run_case<const D: usize>(case: &sphwave_cli::Case<D>, args: RunArgs) -> Resul
         stop_after_steps: checkpoints.stop_after_steps,
         resume: resume.is_some(),
         interrupt: Some(interrupt),
+        communicator: launch.communicator.clone(),
     };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()?;
-    let mut bar = ProgressBar::new(case.output.t_end, &case.name);
-    let summary = pool.install(|| run(case, &out, &options, &mut bar, &mut NoHook));
-    bar.finish();
-    let summary = summary.with_context(|| format!("running {}", case.name))?;
+    let summary = if root {
+        let mut bar = ProgressBar::new(case.output.t_end, &case.name);
+        let summary = pool.install(|| run(case, &out, &options, &mut bar, &mut NoHook));
+        bar.finish();
+        summary
+    } else {
+        pool.install(|| run(case, &out, &options, &mut Quiet, &mut NoHook))
+    };
+    let (rank, ranks) = launch.rank_of();
+    let summary =
+        summary.with_context(|| format!("running {} (rank {rank} of {ranks})", case.name))?;
+    if !root {
+        return Ok(());
+    }
     if !summary.complete {
         println!(
             "{}: stopped after step {} with a checkpoint; go on with --resume {}",

@@ -1,0 +1,98 @@
+//! `mpirun -np N sphwave run` (issue 18): the small flume on 2 and 3 MPI ranks writes
+//! the files of the run on one process, byte for byte, and a run stopped on 2 ranks
+//! resumes on 3 to the same bytes. Needs the `mpi` feature and Open MPI's `mpirun` on
+//! the PATH (`--oversubscribe` lets 3 ranks share 2 cores).
+#![cfg(feature = "mpi")]
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::process::Command;
+
+const SMALL: &str = include_str!("restarts_small.toml");
+
+/// `sphwave args...`, under `mpirun -np ranks` when ranks > 1; its stdout.
+fn sphwave(ranks: usize, args: &[&str]) -> String {
+    let bin = env!("CARGO_BIN_EXE_sphwave");
+    let mut command = if ranks > 1 {
+        let mut c = Command::new("mpirun");
+        c.args(["--oversubscribe", "-np", &ranks.to_string(), bin]);
+        c
+    } else {
+        Command::new(bin)
+    };
+    let out = command
+        .args(args)
+        .args(["--threads", "1"])
+        // Open MPI refuses root without these (CI runs as root).
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .output()
+        .expect("mpirun (Open MPI's, on the PATH) runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(
+        out.status.success(),
+        "{ranks} ranks, {args:?}: {}\n{stdout}\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    stdout
+}
+
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    sphwave_cli::runs::output_files(dir).unwrap()
+}
+
+fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>, what: &str) {
+    assert_eq!(
+        a.keys().collect::<Vec<_>>(),
+        b.keys().collect::<Vec<_>>(),
+        "{what}"
+    );
+    for (name, bytes) in a {
+        assert!(bytes == &b[name], "{what}: {name} differs");
+    }
+}
+
+#[test]
+fn mpirun_on_two_and_three_ranks_writes_the_one_process_bytes_and_resumes_across_counts() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = dir.path().join("small.toml");
+    std::fs::write(&case, SMALL.replace("t_end = 3.0", "t_end = 0.3")).unwrap();
+    let case = case.display().to_string();
+    let out = |name: &str| dir.path().join(name).display().to_string();
+    let report = sphwave(1, &["run", &case, "--out", &out("one")]);
+    assert!(report.contains("steps in"), "{report}");
+    let expected = files(Path::new(&out("one")));
+    for ranks in [2, 3] {
+        let name = format!("ranks{ranks}");
+        let printed = sphwave(ranks, &["run", &case, "--out", &out(&name)]);
+        // Rank 0 alone reports.
+        assert_eq!(printed.matches("steps in").count(), 1, "{printed}");
+        assert_same(&expected, &files(Path::new(&out(&name))), &name);
+    }
+    let steps: u64 = report
+        .split(" steps in")
+        .next()
+        .and_then(|s| s.rsplit(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap();
+    let half = (steps / 2).to_string();
+    let stopped = sphwave(
+        2,
+        &[
+            "run",
+            &case,
+            "--out",
+            &out("resumed"),
+            "--stop-after-steps",
+            &half,
+        ],
+    );
+    assert!(stopped.contains("--resume"), "{stopped}");
+    sphwave(3, &["run", &case, "--resume", &out("resumed")]);
+    assert_same(
+        &expected,
+        &files(Path::new(&out("resumed"))),
+        "2 ranks, then 3",
+    );
+}
