@@ -89,6 +89,16 @@ impl DamBreakCase {
     /// Builds the case in `D` dimensions; in 3D the column and the tank are `span` metres
     /// wide along y (with walls on both sides).
     pub fn build_in<const D: usize>(&self, span: Real) -> Result<DamBreak<D>> {
+        self.build_on::<D>(span, None)
+    }
+
+    /// [`DamBreakCase::build_in`] as one rank of a run decomposed over `communicator`'s
+    /// ranks (`None`: one process).
+    pub fn build_on<const D: usize>(
+        &self,
+        span: Real,
+        communicator: Option<std::sync::Arc<dyn sphwave::communicators::Communicator>>,
+    ) -> Result<DamBreak<D>> {
         let mut parameters = self.parameters();
         parameters.shifting = self.shifting.then(Lind2012Shifting::for_dimension::<D>);
         let lattice = start_lattice::<D>(&parameters, KernelChoice::WendlandC2)?;
@@ -125,7 +135,7 @@ impl DamBreakCase {
             BoundaryChoice::Mdbc => Some(GhostNodes::from_shapes(&particles, &shapes)?),
         };
         let margin = (self.wall_layers as Real + 1.0) * self.dp;
-        let builder = SimulationBuilder::new(
+        let mut builder = SimulationBuilder::new(
             particles,
             parameters,
             from_xyz::<D>(-margin, -margin, -margin),
@@ -135,6 +145,9 @@ impl DamBreakCase {
                 self.tank_height + 1.0,
             ),
         );
+        if let Some(comm) = communicator {
+            builder = builder.communicator(comm);
+        }
         Ok(match ghosts {
             Some(g) => builder
                 .boundary_model(English2022Mdbc::new(g, BoundaryVelocity::Wall))

@@ -2,8 +2,9 @@
 //! resuming and checkpoints, as one clap group (`#[command(flatten)]`) with the code
 //! that acts on them, so that each example's `main` holds only its own case.
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use sphwave_cli::Case;
+use sphwave_cli::launches::Launch;
 use sphwave_cli::runs::{RunOptions, checkpoint_path};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
 use std::path::Path;
@@ -35,6 +36,8 @@ pub struct Started {
     pub pool: rayon::ThreadPool,
     /// Set on Ctrl-C or SIGTERM.
     pub interrupt: Arc<AtomicBool>,
+    /// The ranks `mpirun` started this example among (one process without it).
+    pub launch: Launch,
 }
 
 impl RunArgs {
@@ -45,14 +48,47 @@ impl RunArgs {
     /// # Errors
     /// A used folder without the flags, a folder that cannot be made, a pool or a
     /// handler that cannot be set up.
+    ///
+    /// An example started by `mpirun` on several ranks is refused here: only those
+    /// that call [`RunArgs::start_on_ranks`] run decomposed.
     pub fn start(&self, out: &Path) -> Result<Started> {
-        open_output_folder(out, self.force, self.resume)?;
+        let started = self.start_on_ranks(out)?;
+        let (_, ranks) = started.launch.rank_of();
+        if ranks > 1 {
+            bail!(
+                "this example runs on one process; under mpirun run `sphwave run`, \
+                 `solitary-box` or `dam-break` (built with --features mpi)"
+            );
+        }
+        Ok(started)
+    }
+
+    /// [`RunArgs::start`] for an example that runs over the ranks `mpirun` started
+    /// (`sphwave_cli::launches::launch`): rank 0 alone opens the output folder, and no
+    /// rank goes on if it refused; pass [`Started::launch`]'s communicator to the runs.
+    ///
+    /// # Errors
+    /// As [`RunArgs::start`], and a launch that cannot join its ranks.
+    pub fn start_on_ranks(&self, out: &Path) -> Result<Started> {
+        let launch = sphwave_cli::launches::launch()?;
+        let opened = if launch.is_root() {
+            open_output_folder(out, self.force, self.resume)
+        } else {
+            Ok(())
+        };
+        if let Some(comm) = &launch.communicator {
+            if comm.any(opened.is_err()) && opened.is_ok() {
+                bail!("rank 0 refused the output folder {}", out.display());
+            }
+        }
+        opened?;
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(self.threads)
             .build()?;
         Ok(Started {
             pool,
             interrupt: stop_on_signals()?,
+            launch,
         })
     }
 

@@ -205,6 +205,36 @@ pub fn reference_speed<const D: usize>() -> Real {
     }
 }
 
+/// How `case` would be split over `ranks` ranks (`sphwave check --ranks N`): each
+/// rank's slabs, x range, particles and halo copies, from the case's particles sorted
+/// into the run's grid.
+///
+/// # Errors
+/// The case's build fails, or the grid has fewer slabs than `ranks`.
+pub fn plan<const D: usize>(
+    case: &Case<D>,
+    ranks: usize,
+) -> Result<Vec<sphwave::decompositions::SlabShare>, CliError> {
+    dispatch(case, PlanJob(case, ranks))
+}
+
+struct PlanJob<'a, const D: usize>(&'a Case<D>, usize);
+
+impl<const D: usize> ModelJob<D> for PlanJob<'_, D> {
+    type Output = Result<Vec<sphwave::decompositions::SlabShare>, CliError>;
+    fn run<K, V, Df>(self) -> Self::Output
+    where
+        K: Kernel<D> + FromParameters<Tait>,
+        V: Viscosity + FromParameters<Tait>,
+        Df: DensityDiffusion + FromParameters<Tait>,
+    {
+        let mut sim = build::<D, K, V, Df>(self.0, &Ranks(None))?;
+        // The first evaluation builds the grid the plan reads.
+        sim.first_time_step()?;
+        Ok(sim.slab_plan(self.1)?)
+    }
+}
+
 struct CheckJob<'a, const D: usize>(&'a Case<D>);
 
 impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
@@ -704,8 +734,7 @@ where
         return ranks.together(started);
     }
     // Every rank reads the checkpoint (a shared folder) and restores its share.
-    let runner = self::resume(sim, checkpoint, fingerprint(case));
-    let runner = ranks.together(runner)?;
+    let runner = self::resume(sim, checkpoint, fingerprint(case), ranks)?;
     let restored = outputs.map_or(Ok(()), |o| o.restore(runner, case));
     ranks.together(restored)?;
     progress.log(&format!(
@@ -1023,37 +1052,57 @@ where
     Ok(diagnose(&outcome, options.max_excluded_fraction, fluid))
 }
 
+/// Reads the checkpoint at `path`, which must be of the case of fingerprint `fp`; with
+/// the runner's own state from it.
+fn read_checkpoint<const D: usize>(
+    path: &Path,
+    fp: u32,
+) -> Result<(Checkpoint<D>, RunnerState), CliError> {
+    let checkpoint = Checkpoint::<D>::read(path)?;
+    let runner = RunnerState::decode(&checkpoint.extra)
+        .map_err(|why| refusal(path, &format!("its run state does not decode: {why}")))?;
+    if runner.fingerprint != fp {
+        return Err(refusal(
+            path,
+            &format!(
+                "it belongs to another case (or another version of this one): its case's \
+                 fingerprint is {:08x}, this case's {fp:08x}",
+                runner.fingerprint
+            ),
+        )
+        .into());
+    }
+    Ok((checkpoint, runner))
+}
+
+/// The refusal of the checkpoint at `path`, for `reason`.
+fn refusal(path: &Path, reason: &str) -> sphwave::Error {
+    sphwave::Error::Checkpoint {
+        path: path.to_path_buf(),
+        reason: reason.to_owned(),
+    }
+}
+
 /// Restores `sim` from the checkpoint at `path`, which must be of the case of
-/// fingerprint `fp`; returns the runner's own state from it.
+/// fingerprint `fp`; returns the runner's own state from it. On several ranks every
+/// rank reads the file, the ranks agree that all could, and restore together.
 fn resume<const D: usize, K, V, Df>(
     sim: &mut sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>,
     path: &Path,
     fp: u32,
+    ranks: &Ranks,
 ) -> Result<RunnerState, CliError>
 where
     K: Kernel<D>,
     V: Viscosity,
     Df: DensityDiffusion,
 {
-    let checkpoint = Checkpoint::<D>::read(path)?;
-    let refuse = |reason: &str| sphwave::Error::Checkpoint {
-        path: path.to_path_buf(),
-        reason: reason.to_owned(),
-    };
-    let runner = RunnerState::decode(&checkpoint.extra)
-        .map_err(|why| refuse(&format!("its run state does not decode: {why}")))?;
-    if runner.fingerprint != fp {
-        return Err(refuse(&format!(
-            "it belongs to another case (or another version of this one): its case's \
-             fingerprint is {:08x}, this case's {fp:08x}",
-            runner.fingerprint
-        ))
-        .into());
-    }
-    sim.restore(checkpoint).map_err(|e| match e {
-        sphwave::core::Error::StateMismatch { reason } => refuse(&reason),
-        e => e.into(),
-    })?;
+    let (checkpoint, runner) = ranks.together(read_checkpoint::<D>(path, fp))?;
+    let restored = sim.restore(checkpoint).map_err(|e| match e {
+        sphwave::core::Error::StateMismatch { reason } => refusal(path, &reason).into(),
+        e => CliError::from(e),
+    });
+    ranks.together(restored)?;
     Ok(runner)
 }
 

@@ -176,3 +176,37 @@ fn walk(dir: &Path) -> Vec<std::path::PathBuf> {
     }
     found
 }
+
+#[test]
+fn check_reports_the_split_over_ranks() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = write_case(dir.path(), SMALL);
+    let out = sphwave(&["check", &case, "--ranks", "3"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let total: usize = text
+        .lines()
+        .find(|l| l.contains("particles"))
+        .and_then(|l| l.split_whitespace().find_map(|w| w.parse().ok()))
+        .unwrap();
+    let shares: Vec<usize> = text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("rank "))
+        .map(|l| {
+            let before = l.split(" particles").next().unwrap();
+            before.rsplit(' ').next().unwrap().parse().unwrap()
+        })
+        .collect();
+    assert!(text.contains("on 3 ranks"), "{text}");
+    assert_eq!(shares.len(), 3, "{text}");
+    // Every particle in one share, and no share empty or more than twice the mean.
+    assert_eq!(shares.iter().sum::<usize>(), total, "{text}");
+    assert!(shares.iter().all(|&s| s > 0 && 3 * s < 2 * total), "{text}");
+    let refused = sphwave(&["check", &case, "--ranks", "100000"]);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("slabs"));
+}

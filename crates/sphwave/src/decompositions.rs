@@ -42,6 +42,74 @@ use sphwave_neighbours::CellGrid;
 use std::ops::Range;
 use std::sync::Arc;
 
+/// One rank's share of a run split by slabs ([`plan`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlabShare {
+    /// The grid's x-slabs the rank owns.
+    pub slabs: Range<usize>,
+    /// The x range of those slabs (m).
+    pub x: (Real, Real),
+    /// The particles in them.
+    pub particles: usize,
+    /// The halo copies the rank keeps: the particles of the slab on either side.
+    pub halo: usize,
+}
+
+/// How a run whose particles stand at `positions` in `grid` would be split over
+/// `ranks` ranks: the slab bounds that balance the particle counts, as a decomposed
+/// run chooses them at its first rebuild (`sphwave check --ranks N`).
+///
+/// # Errors
+/// Fewer slabs than ranks, or a position outside the grid ([`Error::Decomposition`]).
+///
+/// ```
+/// use sphwave::decompositions::plan;
+/// use sphwave::neighbours::CellGrid;
+/// use sphwave::core::Vector2;
+/// let grid = CellGrid::<2>::new(Vector2::zeros(), Vector2::new(1.0, 0.1), 0.1).unwrap();
+/// // Particles crowded in the left half: the first rank gets fewer slabs.
+/// let x: Vec<Vector2> = (0..100).map(|k| Vector2::new(0.005 * k as f64, 0.05)).collect();
+/// let shares = plan(&grid, &x, 2).unwrap();
+/// assert_eq!(shares[0].particles + shares[1].particles, 100);
+/// assert!(shares[0].slabs.len() < shares[1].slabs.len());
+/// ```
+pub fn plan<const D: usize>(
+    grid: &CellGrid<D>,
+    positions: &[Vector<D>],
+    ranks: usize,
+) -> Result<Vec<SlabShare>> {
+    if ranks == 0 || grid.slab_count() < ranks {
+        return Err(Error::Decomposition {
+            reason: format!(
+                "{ranks} ranks need between 1 and the grid's {} slabs",
+                grid.slab_count()
+            ),
+        });
+    }
+    let mut counts = vec![0u64; grid.slab_count()];
+    for s in slabs_of(grid, positions)? {
+        counts[s] += 1;
+    }
+    let bounds = balanced_bounds(&counts, ranks);
+    // Cells are radius + skin wide.
+    let width = grid.radius() + grid.skin();
+    let at = |s: usize| grid.min()[0] + width * s as Real;
+    let sum = |r: Range<usize>| counts[r].iter().sum::<u64>() as usize;
+    Ok((0..ranks)
+        .map(|r| {
+            let (first, end) = (bounds[r], bounds[r + 1]);
+            let halo = first.saturating_sub(1)..first;
+            let right = end..(end + 1).min(grid.slab_count());
+            SlabShare {
+                slabs: first..end,
+                x: (at(first), at(end)),
+                particles: sum(first..end),
+                halo: sum(halo) + sum(right),
+            }
+        })
+        .collect())
+}
+
 /// The default ratio of the largest rank's particle count to the mean above which a
 /// rebuild moves the slab bounds: 10 % of waiting on the slowest rank.
 pub const DEFAULT_REBALANCE_ABOVE: Real = 1.1;

@@ -447,6 +447,16 @@ where
         Ok((d.gather_particles_of(&self.excluded)?, counts))
     }
 
+    /// How this run's particles, as they stand, would be split over `ranks` ranks
+    /// ([`crate::decompositions::plan`]); on a decomposed run, a collective call.
+    ///
+    /// # Errors
+    /// Fewer slabs than ranks ([`Error::Decomposition`]).
+    pub fn slab_plan(&self, ranks: usize) -> Result<Vec<crate::decompositions::SlabShare>> {
+        let particles = self.gather_particles()?;
+        crate::decompositions::plan(&self.forces.grid, &particles.position, ranks)
+    }
+
     /// Whether this simulation is one rank of a run decomposed over several.
     pub fn is_decomposed(&self) -> bool {
         self.forces.decomposition.is_some()

@@ -52,6 +52,8 @@ struct Args {
 
 fn main() -> Result<()> {
     let args = Args::parse();
+    // Under `mpirun -np N` (built with `--features mpi`) the ranks share one run.
+    let launch = sphwave_cli::launches::launch()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()
@@ -65,12 +67,19 @@ fn main() -> Result<()> {
             shifting: args.shifting,
             ..DamBreakCase::default()
         };
+        let comm = launch.communicator.clone();
         match args.dim {
-            2 => run(&args, case.build().context("building the dam-break case")?),
+            2 => run(
+                &args,
+                case.build_on::<2>(0.0, comm)
+                    .context("building the dam-break case")?,
+                &launch,
+            ),
             3 => run(
                 &args,
-                case.build_in::<3>(args.span)
+                case.build_on::<3>(args.span, comm)
                     .context("building the 3D dam-break case")?,
+                &launch,
             ),
             d => anyhow::bail!("--dim must be 2 or 3, not {d}"),
         }
@@ -94,29 +103,39 @@ type Case<const D: usize, K> = Simulation<
     integrators::Symplectic,
 >;
 
-fn run<const D: usize, K: Kernel<D>>(args: &Args, mut sim: Case<D, K>) -> Result<()> {
-    let p = &sim.state().particles;
+fn run<const D: usize, K: Kernel<D>>(
+    args: &Args,
+    mut sim: Case<D, K>,
+    launch: &sphwave_cli::launches::Launch,
+) -> Result<()> {
+    let p = sim.gather_particles()?;
     let (n, fluid) = (p.len(), p.count_kind(ParticleKind::Fluid));
     let d = sim.derived();
-    println!(
-        "dam-break {D}D: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {} threads",
-        n - fluid,
-        args.dp,
-        d.h,
-        d.c0,
-        rayon::current_num_threads()
-    );
+    let (root, ranks) = (launch.is_root(), launch.rank_of().1);
+    if root {
+        println!(
+            "dam-break {D}D: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {} ranks x {} threads",
+            n - fluid,
+            args.dp,
+            d.h,
+            d.c0,
+            ranks,
+            rayon::current_num_threads()
+        );
+    }
     let start = Instant::now();
     let mut particle_steps: u64 = 0;
     let mut next_report = 0.1;
+    let mut excluded = 0;
     let done = |sim: &Case<D, K>| match args.steps {
         Some(s) => sim.state().step >= s,
         None => sim.time() >= args.t_end,
     };
     while !done(&sim) {
         let report = sim.step().context("stepping the dam break")?;
-        particle_steps += sim.state().len() as u64;
-        if report.time >= next_report {
+        particle_steps += (n - report.total_excluded) as u64;
+        excluded = report.total_excluded;
+        if report.time >= next_report && root {
             println!(
                 "  t = {:.3} s, step {}, dt = {:.3e} s, excluded {}",
                 report.time, report.step, report.dt, report.total_excluded
@@ -125,13 +144,16 @@ fn run<const D: usize, K: Kernel<D>>(args: &Args, mut sim: Case<D, K>) -> Result
         }
     }
     let wall = start.elapsed().as_secs_f64();
+    if !root {
+        return Ok(());
+    }
     let steps = sim.state().step;
     let rate = particle_steps as f64 / wall;
     println!(
         "steps: {steps}, wall time: {wall:.2} s, particle-steps/s: {rate:.3e} ({:.2} x DualSPHysics's 1.49e6), grid rebuilds: {}, excluded: {}",
         rate / 1.49e6,
         sim.forces().rebuilds(),
-        sim.exclusions().total()
+        excluded
     );
     // Neighbours listed per particle: a half list stores each pair once.
     let list = sim.forces().neighbour_list();

@@ -94,7 +94,10 @@ struct Args {
 
 fn main() -> Result<()> {
     let args = Args::parse();
-    let started = args.run.start(&args.out)?;
+    // Under `mpirun -np N` (built with `--features mpi`) each run is shared by the
+    // ranks; rank 0 writes and reports.
+    let started = args.run.start_on_ranks(&args.out)?;
+    let root = started.launch.is_root();
     let ratios = if args.paper {
         PAPER_RATIOS.to_vec()
     } else {
@@ -153,6 +156,19 @@ fn main() -> Result<()> {
         let built = case.case()?;
         let n = built.counts().total();
         let estimate = sphwave_cli::check(&built)?;
+        let options = sphwave_cli::runs::RunOptions {
+            communicator: started.launch.communicator.clone(),
+            ..args.run.options(&args.out, &built, &started.interrupt)
+        };
+        if !root {
+            let summary = started.pool.install(|| {
+                let mut quiet = sphwave_cli::runs::Quiet;
+                let mut none = sphwave_cli::runs::NoHook;
+                sphwave_cli::run(&built, &args.out, &options, &mut quiet, &mut none)
+            });
+            summary.with_context(|| format!("running H/d = {ratio}"))?;
+            continue;
+        }
         println!(
             "case B: H/d = {ratio}, dp = {} m (d0/dp = {:.0}), {} particles, flume {} to {} m, paddle starts at {} s, to t = {:.2} s",
             case.dp,
@@ -194,7 +210,6 @@ fn main() -> Result<()> {
                 )
             }
         );
-        let options = args.run.options(&args.out, &built, &started.interrupt);
         let tag = built.name.clone();
         let pictures = case.picture_times();
         let out = args.out.clone();
@@ -256,6 +271,9 @@ fn main() -> Result<()> {
         results.push(result);
         write_summary(&args.out.join("summary.csv"), &results)?;
         write_figures(&args.out, &results)?;
+    }
+    if !root {
+        return Ok(());
     }
     println!(
         "outputs in {}: summary.csv, *_gauges.csv, *_loads.csv, fig*.png, pictures, frames/*.pvd",

@@ -27,6 +27,9 @@ enum Command {
     Check {
         /// The scenario file (TOML).
         case: PathBuf,
+        /// Also show how a run over this many MPI ranks would split the case.
+        #[arg(long, value_name = "N")]
+        ranks: Option<usize>,
     },
     /// Run a scenario: gauge and load series (CSV) and ParaView frames.
     Run {
@@ -74,12 +77,12 @@ struct RunArgs {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
-        Command::Check { case } => {
+        Command::Check { case, ranks } => {
             let (scenario, text, dimension) = load(&case)?;
             let name = case.display().to_string();
             match dimension {
-                3 => check_case(&scenario.build_in::<3>(&name, &text)?),
-                _ => check_case(&scenario.build_in::<2>(&name, &text)?),
+                3 => check_case(&scenario.build_in::<3>(&name, &text)?, ranks),
+                _ => check_case(&scenario.build_in::<2>(&name, &text)?, ranks),
             }
         }
         Command::Run {
@@ -110,7 +113,7 @@ fn main() -> Result<()> {
 }
 
 /// `sphwave check`: the case's size, time step, cost and memory.
-fn check_case<const D: usize>(case: &sphwave_cli::Case<D>) -> Result<()> {
+fn check_case<const D: usize>(case: &sphwave_cli::Case<D>, ranks: Option<usize>) -> Result<()> {
     let r = check(case)?;
     println!("{}: valid ({D}D)", case.name);
     println!(
@@ -161,6 +164,21 @@ fn check_case<const D: usize>(case: &sphwave_cli::Case<D>) -> Result<()> {
         reference_speed::<D>()
     );
     println!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
+    if let Some(ranks) = ranks {
+        let shares = sphwave_cli::runs::plan(case, ranks)?;
+        let total: usize = shares.iter().map(|s| s.particles).sum();
+        let largest = shares.iter().map(|s| s.particles).max().unwrap_or(0);
+        println!(
+            "  on {ranks} ranks (slabs of the grid along x; the largest rank {:.1} % above the mean):",
+            100.0 * (largest as f64 * ranks as f64 / total.max(1) as f64 - 1.0)
+        );
+        for (r, s) in shares.iter().enumerate() {
+            println!(
+                "    rank {r}: slabs {}..{} (x {:.3} to {:.3} m), {} particles, {} halo copies",
+                s.slabs.start, s.slabs.end, s.x.0, s.x.1, s.particles, s.halo
+            );
+        }
+    }
     Ok(())
 }
 
