@@ -76,10 +76,11 @@ impl RunArgs {
         } else {
             Ok(())
         };
-        if let Some(comm) = &launch.communicator {
-            if comm.any(opened.is_err()) && opened.is_ok() {
-                bail!("rank 0 refused the output folder {}", out.display());
-            }
+        if let Some(comm) = &launch.communicator
+            && comm.any(opened.is_err())
+            && opened.is_ok()
+        {
+            bail!("rank 0 refused the output folder {}", out.display());
         }
         opened?;
         let pool = rayon::ThreadPoolBuilder::new()
