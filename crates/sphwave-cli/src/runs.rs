@@ -409,8 +409,8 @@ pub struct RunSummary {
 }
 
 impl RunSummary {
-    /// The summary on a rank other than 0 of a decomposed run: counts, steps and times,
-    /// no series (rank 0 holds them).
+    /// Counts, steps and times, no series: the summary on a rank other than 0 of a
+    /// decomposed run (rank 0 holds the series), and the base of rank 0's.
     fn of_rank<const D: usize, K, V, Df>(
         case: &Case<D>,
         sim: &RunSimulation<D, K, V, Df>,
@@ -842,9 +842,6 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
         V: Viscosity,
         Df: DensityDiffusion,
     {
-        let counts = case.counts();
-        let wall_time = start.elapsed().as_secs_f64();
-        let steps = sim.state().step;
         let recorders = &self.recorders;
         let (pressure_names, pressures) = recorders
             .pressures
@@ -855,11 +852,6 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
             .as_ref()
             .map_or_else(Default::default, |r| named(r.series()));
         RunSummary {
-            counts,
-            steps,
-            wall_time,
-            speed: (steps - first_step) as Real * counts.total() as Real / wall_time.max(1e-9),
-            excluded: exclusions.total(),
             gauge_names: case.gauges.iter().map(|g| g.name.clone()).collect(),
             gauges: recorders.gauges.samples().to_vec(),
             load_names: recorders.loads.columns().to_vec(),
@@ -875,7 +867,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
                 .collect(),
             max_speed: self.frames.max_speed(),
             frames: self.frames.frames().to_vec(),
-            complete,
+            ..RunSummary::of_rank(case, sim, first_step, complete, start, exclusions)
         }
     }
 }

@@ -4,10 +4,12 @@
 //! frames) on 2 and 3 ranks writes the files of the run on one process, byte for byte,
 //! and a run stopped on 2 ranks resumes on 3 to the same bytes.
 
+mod common;
+
+use common::{assert_same, files};
 use sphwave::communicators::{Communicator, InProcessRanks};
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
 use sphwave_cli::{Case, RunSummary, Scenario};
-use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -20,10 +22,6 @@ fn small() -> Case {
         .unwrap()
         .build("small.toml", &text)
         .unwrap()
-}
-
-fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    sphwave_cli::runs::output_files(dir).unwrap()
 }
 
 /// Runs `case` on `size` ranks (1: one process) into `dir`; rank 0's summary.
@@ -49,17 +47,6 @@ fn run_on(size: usize, case: &Case, dir: &Path, options: &RunOptions) -> RunSumm
             .collect();
         summaries.swap_remove(0)
     })
-}
-
-fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>, what: &str) {
-    assert_eq!(
-        a.keys().collect::<Vec<_>>(),
-        b.keys().collect::<Vec<_>>(),
-        "{what}: other files"
-    );
-    for (name, bytes) in a {
-        assert!(bytes == &b[name], "{what}: {name} differs");
-    }
 }
 
 #[test]

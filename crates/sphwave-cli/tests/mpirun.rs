@@ -4,7 +4,9 @@
 //! the PATH (`--oversubscribe` lets 3 ranks share 2 cores).
 #![cfg(feature = "mpi")]
 
-use std::collections::BTreeMap;
+mod common;
+
+use common::{assert_same, files};
 use std::path::Path;
 use std::process::Command;
 
@@ -36,21 +38,6 @@ fn sphwave(ranks: usize, args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     stdout
-}
-
-fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    sphwave_cli::runs::output_files(dir).unwrap()
-}
-
-fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>, what: &str) {
-    assert_eq!(
-        a.keys().collect::<Vec<_>>(),
-        b.keys().collect::<Vec<_>>(),
-        "{what}"
-    );
-    for (name, bytes) in a {
-        assert!(bytes == &b[name], "{what}: {name} differs");
-    }
 }
 
 #[test]

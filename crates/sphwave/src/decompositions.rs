@@ -354,14 +354,20 @@ impl SlabDecomposition {
     /// rank.
     pub(crate) fn gather<const D: usize>(&self, state: &State<D>) -> Result<Particles<D>> {
         let own: Vec<usize> = self.owned(state.len()).collect();
+        Ok(self.gather_rows(state, &own)?.particles)
+    }
+
+    /// `state`'s particles at `rows` on every rank, concatenated in rank order on every
+    /// rank (a collective call); time, step and bodies are left at their defaults.
+    fn gather_rows<const D: usize>(&self, state: &State<D>, rows: &[usize]) -> Result<State<D>> {
         let mut all = State::default();
         let decoded = self
             .comm
-            .all_gather(encode(state, &own))
+            .all_gather(encode(state, rows))
             .iter()
             .try_for_each(|message| decode(message, &mut all));
         self.together(decoded)?;
-        Ok(all.particles)
+        Ok(all)
     }
 
     /// The whole run's state in the single-process order (every rank's own particles
@@ -369,13 +375,7 @@ impl SlabDecomposition {
     /// every rank (a collective call).
     pub(crate) fn gather_state<const D: usize>(&self, state: &State<D>) -> Result<State<D>> {
         let own: Vec<usize> = self.owned(state.len()).collect();
-        let mut all = State::default();
-        let decoded = self
-            .comm
-            .all_gather(encode(state, &own))
-            .iter()
-            .try_for_each(|message| decode(message, &mut all));
-        self.together(decoded)?;
+        let mut all = self.gather_rows(state, &own)?;
         all.time = state.time;
         all.step = state.step;
         all.bodies = state.bodies.clone();
@@ -422,14 +422,7 @@ impl SlabDecomposition {
     ) -> Result<Particles<D>> {
         let state = State::new(particles.clone());
         let all: Vec<usize> = (0..state.len()).collect();
-        let mut gathered = State::default();
-        let decoded = self
-            .comm
-            .all_gather(encode(&state, &all))
-            .iter()
-            .try_for_each(|message| decode(message, &mut gathered));
-        self.together(decoded)?;
-        Ok(gathered.particles)
+        Ok(self.gather_rows(&state, &all)?.particles)
     }
 
     /// Splits a whole run's `state` (a checkpoint's, in the single-process order) as the

@@ -4,6 +4,7 @@
 
 mod common;
 
+use common::bits;
 use sphwave::SimulationBuilder;
 use sphwave::communicators::{Communicator, InProcessRanks};
 use sphwave_core::{ParticleKind, Particles, Vector};
@@ -87,24 +88,6 @@ fn run_ranks(size: usize) -> Outcome {
         first.rebalances = first.rebalances.max(other.rebalances);
     }
     first
-}
-
-fn bits(p: &Particles<2>) -> Vec<u64> {
-    let mut out = Vec::new();
-    for i in 0..p.len() {
-        out.extend(
-            p.position[i]
-                .iter()
-                .chain(p.velocity[i].iter())
-                .map(|c| c.to_bits()),
-        );
-        out.extend([
-            p.density[i].to_bits(),
-            p.pressure[i].to_bits(),
-            p.id[i] as u64,
-        ]);
-    }
-    out
 }
 
 #[test]

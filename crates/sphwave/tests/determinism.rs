@@ -2,6 +2,7 @@
 
 mod common;
 
+use common::bits;
 use sphwave::{
     SimulationBuilder, boundary_models::BoundaryVelocity, boundary_models::English2022Mdbc,
 };
@@ -44,24 +45,6 @@ fn run(threads: usize, mdbc: bool) -> (Particles<2>, Vec<u64>, Vec<u64>) {
             .collect();
         (state.particles.clone(), dts, rates)
     })
-}
-
-fn bits(p: &Particles<2>) -> Vec<u64> {
-    let mut out = Vec::new();
-    for i in 0..p.len() {
-        out.extend(
-            p.position[i]
-                .iter()
-                .chain(p.velocity[i].iter())
-                .map(|c| c.to_bits()),
-        );
-        out.extend([
-            p.density[i].to_bits(),
-            p.pressure[i].to_bits(),
-            p.id[i] as u64,
-        ]);
-    }
-    out
 }
 
 #[test]

@@ -4,6 +4,7 @@
 use sphwave::core::Real;
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
 use sphwave_cli::{Case, RunSummary};
+use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Runs `case` into `dir` with the default options, no progress and no frame hook.
@@ -19,4 +20,22 @@ pub fn mean_from(series: &[(Real, Real)], from: Real) -> Real {
         .map(|p| p.1)
         .collect();
     tail.iter().sum::<Real>() / tail.len() as Real
+}
+
+/// Every file under an output folder (`sphwave_cli::runs::output_files`), by name.
+pub fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    sphwave_cli::runs::output_files(dir).unwrap()
+}
+
+/// Asserts that two output folders' files (from [`files`]) have the same names and
+/// bytes; `what` names the comparison in the failure.
+pub fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>, what: &str) {
+    assert_eq!(
+        a.keys().collect::<Vec<_>>(),
+        b.keys().collect::<Vec<_>>(),
+        "{what}: other files"
+    );
+    for (name, bytes) in a {
+        assert!(bytes == &b[name], "{what}: {name} differs");
+    }
 }

@@ -154,3 +154,23 @@ pub fn top_fluid_height<const D: usize>(p: &Particles<D>) -> Real {
         .map(|i| p.position[i][D - 1])
         .fold(Real::NEG_INFINITY, Real::max)
 }
+
+/// Every particle's position, velocity, density, pressure and id as bits, in order: two
+/// states compare bit for bit through it.
+pub fn bits(p: &Particles<2>) -> Vec<u64> {
+    let mut out = Vec::new();
+    for i in 0..p.len() {
+        out.extend(
+            p.position[i]
+                .iter()
+                .chain(p.velocity[i].iter())
+                .map(|c| c.to_bits()),
+        );
+        out.extend([
+            p.density[i].to_bits(),
+            p.pressure[i].to_bits(),
+            p.id[i] as u64,
+        ]);
+    }
+    out
+}
