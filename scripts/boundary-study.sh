@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every solitary-box run here keeps coefsound 10, the main job's until 2026-12-21, when the
-# documented runs were made (the default is 20 since; docs/solitary-box.md).
+# Every run here keeps coefsound 10, the main job's until 2026-12-21, and the diffusion
+# switched off next to walls (--diffusion-scope away-from-walls), the default until
+# 2026-12-22, when the documented runs were made (docs/solitary-box.md).
 # The boundary study of docs/validation.md ("Boundaries: DBC and mDBC"): DBC against
 # mDBC (English et al. 2022) in
 #   flume:  issue 13's side-by-side flume (d = 0.2 m, H/d = 0.3, d/dp = 20, 6 m, gauges
@@ -24,7 +25,7 @@ flume() {
     shift
     echo "$name: $*"
     "$bin/solitary-flume" --depth 0.2 --ratios 0.3 --dp-ratio 0.05 --length 6 --gauge-x 2 \
-        --t-end 2.65 --coefsound 10 --out "$out/flume/$name" "$@" >"$out/flume/$name.log"
+        --t-end 2.65 --coefsound 10 --diffusion-scope away-from-walls --out "$out/flume/$name" "$@" >"$out/flume/$name.log"
 }
 if [[ $part == all || $part == flume ]]; then
     mkdir -p "$out/flume"
@@ -41,7 +42,7 @@ if [[ $part == all || $part == case-b ]]; then
         [[ $run == *perturbed ]] && extra=(--perturb 1e-6)
         if [[ ! -f $out/case-b/$run/summary.csv ]]; then
             echo "case B $run"
-            "$bin/solitary-box" --boundary mdbc --coefsound 10 --frame-interval 0 --resume \
+            "$bin/solitary-box" --boundary mdbc --coefsound 10 --diffusion-scope away-from-walls --frame-interval 0 --resume \
                 --out "$out/case-b/$run" "${extra[@]}" >"$out/case-b-$run.log"
         fi
     done

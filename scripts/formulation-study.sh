@@ -2,7 +2,11 @@
 # The formulation study of docs/validation.md ("Formulation and smoothing length"):
 # issue 13's side-by-side flume (d = 0.2 m, H/d = 0.3, d/dp = 20, a Rayleigh piston, a
 # 6 m flume, coefsound 10, alpha 0.01, delta 0.1), gauges at 1 and 2 m, run in each
-# configuration; then the table of crests and level drifts, from the gauge CSVs.
+# configuration; then the table of crests and level drifts, from the gauge CSVs. The
+# `sphwave` runs pin --diffusion-scope away-from-walls, the `sphwave` formulation's until
+# 2026-12-22; the documented runs (2026-12-16) also started from GenCase's masses, the
+# preset's start until commit 0815d35, which `--formulation sphwave` no longer gives.
+# `sphwave-fluid-pairs` is today's default, beside `sphwave-away-from-walls`.
 # Usage: scripts/formulation-study.sh [OUT_DIR]   (about 40 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,11 +26,13 @@ flume() {
 flume paper-molteni --formulation paper --diffusion molteni-colagrossi
 flume paper-no-diffusion --formulation paper --delta 0
 flume paper-no-diffusion-no-viscosity --formulation paper --delta 0 --alpha 0
-flume sphwave-molteni --formulation sphwave --diffusion molteni-colagrossi
+flume sphwave-molteni --formulation sphwave --diffusion-scope away-from-walls --diffusion molteni-colagrossi
 flume dualsphysics-molteni --formulation dualsphysics --diffusion molteni-colagrossi
 flume paper-fourtakas --formulation paper --diffusion fourtakas
-flume sphwave-fourtakas --formulation sphwave --diffusion fourtakas
+flume sphwave-fourtakas --formulation sphwave --diffusion-scope away-from-walls --diffusion fourtakas
 flume dualsphysics-fourtakas --formulation dualsphysics --diffusion fourtakas
-flume sphwave-fourtakas-coefh1.2 --formulation sphwave --diffusion fourtakas --coefh 1.2
-flume sphwave-fourtakas-coefh1.41 --formulation sphwave --diffusion fourtakas --coefh 1.41421356
+flume sphwave-fourtakas-coefh1.2 --formulation sphwave --diffusion-scope away-from-walls --diffusion fourtakas --coefh 1.2
+flume sphwave-fourtakas-coefh1.41 --formulation sphwave --diffusion-scope away-from-walls --diffusion fourtakas --coefh 1.41421356
+flume sphwave-away-from-walls --formulation sphwave --diffusion-scope away-from-walls --diffusion fourtakas --coefh 1.2
+flume sphwave-fluid-pairs --formulation sphwave --diffusion fourtakas --coefh 1.2
 "$bin/results-table" crests 0.06 "$out"/*/

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every solitary-box run here keeps coefsound 10, the main job's until 2026-12-21, when the
-# documented runs were made (the default is 20 since; docs/solitary-box.md).
+# Every run here keeps coefsound 10, the main job's until 2026-12-21, and the diffusion
+# switched off next to walls (--diffusion-scope away-from-walls), the default until
+# 2026-12-22, when the documented runs were made (docs/solitary-box.md).
 # The study of docs/validation.md ("A start in balance"): the paper's box in still water
 # (the main job's flume cut to 15 m around the box, paddle at 45 m, far wall at 60 m,
 # the paddle never started, 1.2 s from the start, C_z sampled every 0.005 s), DBC and
@@ -29,7 +30,7 @@ if [[ $part == all || $part == runs ]]; then
                 [[ -f $out/$name/summary.csv ]] && continue
                 echo "$name"
                 "$bin/solitary-box" --paddle-x 45 --end-x 60 --settle 1000 --t-end 1.2 \
-                    --frame-interval 0 --sample-interval 0.005 --force --boundary "$boundary" --coefsound 10 \
+                    --frame-interval 0 --sample-interval 0.005 --force --boundary "$boundary" --coefsound 10 --diffusion-scope away-from-walls \
                     --start "$start" --dp "$dp" --out "$out/$name" >"$out/$name.log"
             done
         done

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every solitary-box run here keeps coefsound 10, the main job's until 2026-12-21, when the
-# documented runs were made (the default is 20 since; docs/solitary-box.md).
+# Every run here keeps coefsound 10, the main job's until 2026-12-21, and the diffusion
+# switched off next to walls (--diffusion-scope away-from-walls), the default until
+# 2026-12-22, when the documented runs were made (docs/solitary-box.md).
 # The wall-layers study of docs/validation.md ("Wall layers"):
 #   still:  the main job's flume cut to 15 m around the box (paddle at 45 m, far wall at
 # 60 m), the paddle never started, 1.2 s from the hydrostatic start, C_z sampled every
@@ -26,7 +27,7 @@ still() {
     if [[ ! -f $out/still/$name/summary.csv ]]; then
         echo "$name: $*"
         "$bin/solitary-box" --paddle-x 45 --end-x 60 --settle 1000 --t-end 1.2 \
-            --frame-interval 0 --sample-interval 0.005 --force --coefsound 10 --out "$out/still/$name" "$@" \
+            --frame-interval 0 --sample-interval 0.005 --force --coefsound 10 --diffusion-scope away-from-walls --out "$out/still/$name" "$@" \
             >"$out/still/$name.log"
     fi
 }
@@ -42,7 +43,7 @@ fi
 if [[ $part == all || $part == case-b ]]; then
     if [[ ! -f $out/case-b/d0dp10-2layers/summary.csv ]]; then
         echo "case B, d0/dp = 10, two wall layers"
-        "$bin/solitary-box" --dp 0.1 --layers 2 --coefsound 10 --frame-interval 0 --force \
+        "$bin/solitary-box" --dp 0.1 --layers 2 --coefsound 10 --diffusion-scope away-from-walls --frame-interval 0 --force \
             --out "$out/case-b/d0dp10-2layers" >"$out/case-b-d0dp10-2layers.log"
     fi
 fi

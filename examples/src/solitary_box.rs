@@ -636,14 +636,14 @@ pub fn write_summary(path: &Path, results: &[BoxResult]) -> Result<()> {
     Ok(sphwave::files::write_atomic(path, s.as_bytes())?)
 }
 
-/// The finest run of the main job on record, as its `summary.csv`: the coefsound-20
-/// convergence study's d0/dp = 30 run (docs/solitary-box.md, "Convergence";
-/// `solitary-box --dp 0.0333 --coefsound 20 --t-end 15` with the solver of commit
-/// 30c6132, 2026-12-21, 60,678 particles, summarised again with today's load filter,
-/// [`BoxCase::load_filter_window`]). A run of the same configuration and H/d at a coarser
-/// dp states its distance from it ([`RecordedRun::finest_on_record`]).
+/// The finest run of the main job on record, as its `summary.csv`: the convergence
+/// study's d0/dp = 30 run at today's defaults (docs/solitary-box.md, "Convergence";
+/// `solitary-box --dp 0.0333 --t-end 15 --diffusion-scope fluid-pairs` with the binary
+/// of commit 4b30c26, which writes today's default run byte for byte, 2026-12-22, 60,678
+/// particles). A run of the same configuration and H/d at a coarser dp states its
+/// distance from it ([`RecordedRun::finest_on_record`]).
 pub const FINEST_ON_RECORD: &str =
-    include_str!("../../docs/data/case-b/convergence/d0dp30-cs20/summary.csv");
+    include_str!("../../docs/data/case-b/convergence/d0dp30-fp/summary.csv");
 
 /// The quantities a run is compared on with a finer one: name, and column of
 /// `summary.csv` ([`write_summary`]).

@@ -1,15 +1,16 @@
 //! Paper case A at CI-sized resolutions (d/dp = 20 for H/d = 0.4, 14 for 0.1): the
 //! Rayleigh piston makes the right solitary wave, and the gauge sees it.
 //!
-//! Bounds. With the default model (h = 1.70 dp, Fourtakas diffusion, no diffusion next
-//! to walls; docs/validation.md, "Formulation and smoothing length") the small wave
-//! meets the paper's own error at d/dp = 20 already at d/dp = 14, at a third of the
-//! cost: L2 below its 0.005 (0.0028 measured here on 2026-12-18, crest +2 %, arrival
-//! +0.4 %; 0.0024 in the documented run docs/data/case-a/d14, 0.0018 at d/dp = 20;
-//! 0.0057 at d/dp = 20 with the earlier h = 1.41 dp and Molteni-Colagrossi diffusion,
-//! which this bound fails). The high wave is held to L2 below 0.02 (0.0119 over 4 s
-//! measured) and to the crest within 10 % of H (it overshoots by 8.5 %, as at the
-//! paper's d/dp = 71 by 5.8 %); both to the arrival within 3 % of theory. Each L2 bound
+//! Bounds. With the default model (h = 1.70 dp, Fourtakas diffusion on every fluid
+//! pair; docs/validation.md, "Case A") the small wave meets the paper's own error at
+//! d/dp = 20 already at d/dp = 14, at a third of the cost: L2 below its 0.005 (0.0033
+//! measured here on 2026-12-22, crest +3.5 %, arrival +0.1 %; 0.0032 in the documented
+//! run docs/data/case-a/d14, 0.0020 at d/dp = 20; 0.0028 here with the diffusion off
+//! next to walls, the default until 2026-12-22; 0.0057 at d/dp = 20 with the earlier
+//! h = 1.41 dp and Molteni-Colagrossi diffusion, which this bound fails). The high wave
+//! is held to L2 below 0.02 (0.0147 over 4 s measured) and to the crest within 10 % of H
+//! (+1.0 % measured; the paper's d/dp = 71 overshoots by 5.8 %); both to the arrival
+//! within 3 % of theory. Each L2 bound
 //! is checked against the L2 of two wrong answers computed from theory itself: no wave
 //! at all (a paddle that does not move), and the right wave 10 % late (a wrong celerity
 //! or a mis-timed paddle).

@@ -227,12 +227,14 @@ pub const DEFAULT_COEFH: Real = 1.2;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum FormulationChoice {
-    /// `Formulation::default()`: the paper's eq. 3-4, no diffusion next to walls.
+    /// `Formulation::default()`: the paper's eq. 3-4, the diffusion on every fluid pair,
+    /// the balanced start.
     #[default]
     Sphwave,
     /// `Formulation::dualsphysics()`.
     Dualsphysics,
-    /// `Formulation::paper()`: the paper's eq. 3-5 as printed, diffusion on every fluid pair.
+    /// `Formulation::paper()`: the paper's eq. 3-5 as printed, diffusion on every fluid
+    /// pair, DualSPHysics's start (masses rho0 dp^D).
     Paper,
 }
 
@@ -265,6 +267,28 @@ impl StartChoice {
         match self {
             Self::Balanced => HydrostaticStart::Balanced,
             Self::ReferenceMass => HydrostaticStart::ReferenceMass,
+        }
+    }
+}
+
+/// `[physics] diffusion_scope`: where the density diffusion acts
+/// (`sphwave::fluid::DiffusionScope`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DiffusionScopeChoice {
+    /// Between every two fluid particles, walls or not.
+    FluidPairs,
+    /// Off for a fluid particle with a DBC wall particle in reach (DualSPHysics 5.4's).
+    AwayFromWalls,
+}
+
+impl DiffusionScopeChoice {
+    /// The scope.
+    pub fn scope(self) -> sphwave::fluid::DiffusionScope {
+        use sphwave::fluid::DiffusionScope;
+        match self {
+            Self::FluidPairs => DiffusionScope::FluidPairs,
+            Self::AwayFromWalls => DiffusionScope::AwayFromWalls,
         }
     }
 }
@@ -315,6 +339,10 @@ pub struct PhysicsSection {
     /// the lattice, masses rho dp^D) or `"reference-mass"` (DualSPHysics's GenCase,
     /// masses rho0 dp^D); default: the formulation's (balanced for `"sphwave"`).
     pub start: Option<StartChoice>,
+    /// Where the density diffusion acts: `"fluid-pairs"` (between every two fluid
+    /// particles) or `"away-from-walls"` (off for a fluid particle with a DBC wall
+    /// particle in reach, DualSPHysics 5.4's); default: the formulation's.
+    pub diffusion_scope: Option<DiffusionScopeChoice>,
     /// The boundary model: `"dbc"` (default; dynamic boundary particles) or `"mdbc"`
     /// (modified dynamic boundary particles, English et al. 2022: densities from ghost
     /// nodes mirrored into the fluid across the tank's faces, the bodies' faces and the
@@ -1618,6 +1646,9 @@ impl Scenario {
         p.formulation = ph.formulation.formulation();
         if let Some(start) = ph.start {
             p.formulation.start = start.start();
+        }
+        if let Some(scope) = ph.diffusion_scope {
+            p.formulation.diffusion_scope = scope.scope();
         }
         p.shifting = match ph.shifting {
             ShiftingChoice::None => None,

@@ -214,6 +214,41 @@ fn the_start_is_read_and_sets_the_masses() {
     assert!(err.contains("start") || err.contains("gencase"), "{err}");
 }
 
+/// `diffusion_scope` overrides the formulation's: every fluid pair by default (and in
+/// the file), off next to DBC walls with `"away-from-walls"`, DualSPHysics's default;
+/// an unknown scope is refused by name.
+#[test]
+fn the_diffusion_scope_is_read_and_overrides_the_formulation() {
+    use sphwave::fluid::{DiffusionScope, Formulation};
+    let ours = build(CASE_B).unwrap();
+    assert_eq!(ours.parameters.formulation, Formulation::default());
+    assert_eq!(
+        ours.parameters.formulation.diffusion_scope,
+        DiffusionScope::FluidPairs
+    );
+    let text = replace(
+        "diffusion_scope = \"fluid-pairs\"",
+        "diffusion_scope = \"away-from-walls\"",
+    );
+    let away = build(&text).unwrap();
+    assert_eq!(
+        away.parameters.formulation,
+        Formulation {
+            diffusion_scope: DiffusionScope::AwayFromWalls,
+            ..Formulation::default()
+        }
+    );
+    let text = replace(
+        "diffusion_scope = \"fluid-pairs\"",
+        "diffusion_scope = \"walls\"",
+    );
+    let Err(CliError::Parse { line, message, .. }) = Scenario::parse(&text, "case.toml") else {
+        panic!("an unknown scope parsed")
+    };
+    assert_eq!(line, line_of(&text, "diffusion_scope"));
+    assert!(message.contains("walls"), "{message}");
+}
+
 /// Issue 14: case B written with 3-component vectors everywhere was once reported valid
 /// and run as a 2D case with its vectors cut to two. Since issue 16 such a file is a 3D
 /// scenario ([`Scenario::dimension`]): built as a 2D case it is refused at its first

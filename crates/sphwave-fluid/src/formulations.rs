@@ -2,7 +2,8 @@
 //! still water starts: the choices in which SPH codes that share a nominal model differ.
 //!
 //! sphwave's default ([`Formulation::default`]) writes the paper's eq. 3 and 4 as printed
-//! and switches the density diffusion off next to walls; [`Formulation::dualsphysics`]
+//! and keeps the density diffusion on between every two fluid particles, walls or not;
+//! [`Formulation::dualsphysics`]
 //! is what DualSPHysics 5.4 does with dynamic boundary particles, so that a DualSPHysics
 //! run can be reproduced and compared. docs/validation.md ("Formulation") gives the
 //! measurements the default was chosen from.
@@ -54,17 +55,27 @@ pub enum DiffusionScope {
     /// fluid's own extrapolated, the diffusion acts on every fluid pair. Switched off
     /// next to mDBC walls it lets an acoustic mode under a fixed box grow without bound
     /// (measured 2026-12-16: the still box's C_z oscillating by 100 % of its buoyancy
-    /// within 3 s).
+    /// within 3 s). Next to DBC walls it does the same at fine resolution: the paper's
+    /// box in still water at d0/dp = 40 (coefsound 20) grows a 45.7 Hz oscillation of
+    /// C_z from 6 s on, e-folding in 1.5 s (docs/solitary-box.md, "Convergence"), which
+    /// [`FluidPairs`](Self::FluidPairs) does not; sphwave's default until 2026-12-22.
     ///
     /// Pair it with the Fourtakas et al. (2019) term. With Molteni & Colagrossi's, the
     /// cut kernel at the free surface (which at hydrostatic rest raises the top layer's
     /// density) is no longer balanced by the cut kernel at the bed, and the still water
     /// level creeps up (by 2 % of a wave's height in a second in the study of
     /// docs/validation.md).
-    #[default]
     AwayFromWalls,
-    /// Between every two fluid particles, walls or not (DualSPHysics's "Fourtakas
-    /// full").
+    /// Between every two fluid particles, walls or not (the paper's, and DualSPHysics's
+    /// "Fourtakas full"): sphwave's default since 2026-12-22. Next to a DBC wall the cut
+    /// kernel then adds the spurious source described above (about 0.7 points of a
+    /// wave's crest over 2 m of flume with the Fourtakas term, docs/validation.md,
+    /// "Formulation"), but the density noise of the fluid next to the wall stays damped:
+    /// the box in still water at d0/dp = 40 keeps C_z within 1 % of its buoyancy over
+    /// 8 s, its oscillation decaying from +-1 % at 1 s to +-0.2 %, where
+    /// [`AwayFromWalls`](Self::AwayFromWalls) grows one from +-0.4 % at 5 s to +-1.4 % at
+    /// 8 s and +-6 % at 10 s (docs/solitary-box.md, "Convergence").
+    #[default]
     FluidPairs,
 }
 
@@ -86,7 +97,7 @@ pub struct UnknownDiffusionScope(pub String);
 impl FromStr for DiffusionScope {
     type Err = UnknownDiffusionScope;
 
-    /// `"away-from-walls"` (the default) or `"fluid-pairs"`.
+    /// `"fluid-pairs"` (the default) or `"away-from-walls"`.
     ///
     /// ```
     /// use sphwave_fluid::DiffusionScope;
@@ -166,10 +177,11 @@ impl FromStr for HydrostaticStart {
 /// use sphwave_fluid::{DiffusionScope, Formulation, PressureForm};
 /// let ours = Formulation::default();
 /// assert_eq!(ours.pressure, PressureForm::OverDensitySquared);
-/// assert_eq!(ours.diffusion_scope, DiffusionScope::AwayFromWalls);
+/// assert_eq!(ours.diffusion_scope, DiffusionScope::FluidPairs);
 /// let theirs: Formulation = "dualsphysics".parse().unwrap();
 /// assert_eq!(theirs, Formulation::dualsphysics());
 /// assert_eq!(theirs.pressure, PressureForm::OverDensityProduct);
+/// assert_eq!(theirs.diffusion_scope, DiffusionScope::AwayFromWalls);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub struct Formulation {

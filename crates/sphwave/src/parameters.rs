@@ -58,8 +58,9 @@ pub struct Parameters {
     /// rebuilt only when a particle has moved half the skin.
     pub skin_fraction: Real,
     /// The discrete forms of the momentum and continuity equations and where the
-    /// density diffusion acts ([`Formulation::default`]: the paper's eq. 3-4, no
-    /// diffusion next to walls; [`Formulation::dualsphysics`] reproduces DualSPHysics).
+    /// density diffusion acts ([`Formulation::default`]: the paper's eq. 3-4, the
+    /// diffusion on every fluid pair; [`Formulation::dualsphysics`] reproduces
+    /// DualSPHysics).
     pub formulation: Formulation,
     /// Particle shifting after every step ([`Lind2012Shifting`]; `None`, the default:
     /// none).

@@ -5,8 +5,11 @@
 //! it sums over fluid neighbours only, so next to a wall its kernel is cut and its
 //! first-order part, about delta c0 |grad rho|, no longer cancels: a spurious source
 //! that bleeds away the pressure pulse a moving piston makes (docs/validation.md,
-//! "Formulation"). By default sphwave switches the term off at fluid particles with a
-//! boundary particle within reach, as DualSPHysics does; this test pins both facts.
+//! "Formulation"). `DiffusionScope::AwayFromWalls` switches the term off at fluid
+//! particles with a boundary particle within reach, as DualSPHysics does; the default,
+//! `DiffusionScope::FluidPairs`, keeps it, source and all, because switched off it
+//! leaves the density noise next to DBC walls undamped (the still box at d0/dp = 40,
+//! docs/solitary-box.md). This test pins both behaviours.
 
 use sphwave::{SimulationBuilder, parameters::Parameters, parameters::SoundSpeed};
 use sphwave_boundaries::{Lattice, TankFaces};
@@ -96,22 +99,26 @@ fn the_diffusion_of_a_linear_density_field_vanishes_also_next_to_walls() {
             .fold(0.0, Real::max)
     };
 
-    // Default: no spurious source anywhere. Inside, the lattice's symmetry cancels the
-    // first-order part; what remains is second order (V_j varies with rho_j).
-    let ours = diffusion_rates(Formulation::default());
-    assert_eq!(
-        Formulation::default().diffusion_scope,
-        DiffusionScope::AwayFromWalls
-    );
+    // Away from walls: no spurious source anywhere. Inside, the lattice's symmetry
+    // cancels the first-order part; what remains is second order (V_j varies with rho_j).
+    let away = Formulation {
+        diffusion_scope: DiffusionScope::AwayFromWalls,
+        ..Formulation::default()
+    };
+    let ours = diffusion_rates(away);
     let inside = largest(&ours, false);
     let near = largest(&ours, true);
     assert!(inside < 1e-3 * scale, "inside: {inside} against {scale}");
     assert_eq!(near, 0.0, "next to a wall: {near}");
 
-    // The term over fluid pairs only, next to walls too (the paper's formulation and
-    // DualSPHysics's "full" variant): the same inside, a source of the defect's size at
-    // the walls.
-    let cut = diffusion_rates(Formulation::paper());
+    // The term over every fluid pair, next to walls too (the default, the paper's
+    // formulation and DualSPHysics's "full" variant): the same inside, a source of the
+    // defect's size at the walls.
+    assert_eq!(
+        Formulation::default().diffusion_scope,
+        DiffusionScope::FluidPairs
+    );
+    let cut = diffusion_rates(Formulation::default());
     let inside_cut = largest(&cut, false);
     let near_cut = largest(&cut, true);
     assert!(

@@ -47,6 +47,11 @@ struct Args {
     /// "paper" (see sphwave_fluid::Formulation).
     #[arg(long, default_value = "sphwave", help_heading = "Physics")]
     formulation: sphwave::fluid::Formulation,
+    /// Where the density diffusion acts: "fluid-pairs" (every fluid pair) or
+    /// "away-from-walls" (off for a fluid particle with a DBC wall particle in reach,
+    /// DualSPHysics's); default: the formulation's.
+    #[arg(long, help_heading = "Physics")]
+    diffusion_scope: Option<sphwave::fluid::DiffusionScope>,
     /// The density diffusion: "fourtakas" (default), "molteni-colagrossi" (the paper's)
     /// or "none".
     #[arg(long, default_value = "fourtakas", help_heading = "Physics")]
@@ -67,6 +72,10 @@ struct Args {
 fn main() -> Result<()> {
     let args = Args::parse();
     let started = args.run.start(&args.out)?;
+    let mut formulation = args.formulation;
+    if let Some(scope) = args.diffusion_scope {
+        formulation.diffusion_scope = scope;
+    }
     started.pool.install(|| {
         for &ratio in &args.ratios {
             let case = FlumeCase {
@@ -82,7 +91,7 @@ fn main() -> Result<()> {
                 coefh: args.coefh,
                 alpha: args.alpha,
                 delta: args.delta,
-                formulation: args.formulation,
+                formulation,
                 diffusion: args.diffusion,
                 boundary: args.boundary,
                 shifting: args.shifting,

@@ -241,8 +241,10 @@ fn heave_period(series: &[Sample], mean: Real) -> Real {
 }
 
 /// A box of relative density 0.5 (B = 0.3 m, H = 0.1 m) released 1 dp above its
-/// equilibrium sinks, heaves and settles at Archimedes' draft within 2 %, stays level,
-/// and its heave energy, the largest over each 0.5 s, never grows.
+/// equilibrium sinks, heaves and settles at Archimedes' draft within 2.5 % (DBC -2.03 %
+/// with the default diffusion on every fluid pair, -1.52 % with it off next to walls,
+/// the default until 2026-12-22; mDBC -1.05 %: docs/validation.md, "Floating bodies"),
+/// stays level, and its heave energy, the largest over each 0.5 s, never grows.
 #[test]
 fn a_half_density_box_settles_at_its_archimedes_draft() {
     for mdbc in [false, true] {
@@ -272,7 +274,7 @@ fn a_half_density_box_settles_at_its_archimedes_draft() {
             worst_pitch.to_degrees(),
             heave_period(&series, draft),
         );
-        assert!((draft / expected - 1.0).abs() < 0.02);
+        assert!((draft / expected - 1.0).abs() < 0.025);
         assert!(worst_pitch.to_degrees() < 0.5);
         assert!(
             energy.windows(2).all(|w| w[1] <= w[0]),

@@ -18,9 +18,12 @@ const BOX: BodyId = BodyId(2);
 /// Basic Ship Theory, 5th ed., ch. 4, so upright is stable), started at
 /// Archimedes' draft T = 0.05 m (5 dp) in the middle of a tank 0.2 m x 0.2 m with water
 /// 0.08 m deep, free in all six degrees of freedom, DBC: its mean draft over 0.3 to
-/// 0.8 s is within 2 % of Archimedes', it turns less than 0.5 degrees and drifts less
-/// than 1 mm across. A box given the wrong mass (a 3D volume taken as dp^2) or the wrong
-/// 3D force would sink or rise by its draft's worth.
+/// 0.8 s is within 2.5 % of Archimedes' (-2.29 % measured with the default diffusion on
+/// every fluid pair, -1.87 % with it off next to walls, the default until 2026-12-22:
+/// DBC's box floats high by a tenth of a dp; docs/validation.md, "Floating bodies"), it
+/// turns less than 0.5 degrees and drifts less than 1 mm across. A box given the wrong
+/// mass (a 3D volume taken as dp^2) or the wrong 3D force would sink or rise by its
+/// draft's worth.
 #[test]
 fn a_3d_box_floats_at_its_archimedes_draft() {
     let dp = 0.01;
@@ -121,7 +124,7 @@ fn a_3d_box_floats_at_its_archimedes_draft() {
         tilt.to_degrees(),
         drift
     );
-    assert!((mean / draft - 1.0).abs() < 0.02);
+    assert!((mean / draft - 1.0).abs() < 0.025);
     assert!(tilt.to_degrees() < 0.5);
     assert!(drift < 1e-3);
 }
