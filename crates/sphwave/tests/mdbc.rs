@@ -182,7 +182,10 @@ fn settle(model: impl BoundaryModel<2> + 'static, ghosts: &GhostNodes<2>) -> Out
 /// own weight in the kernel's lattice balance, rho g / kappa integrated down from the
 /// surface (`Lattice::with_kernel`; kappa = 0.9938 with h = 1.70 dp). Measured
 /// 2026-12-16 at d/dp = 20 with walls three layers thick: mDBC 0.54 %, DBC's boundary
-/// particles 0.91 %; against rho0 g (d - z), which the discrete water does not hold
+/// particles 0.91 % with the diffusion off next to walls (the default until 2026-12-22)
+/// and 0.18 % with it on every fluid pair (today's default, 2026-12-22: the diffusion
+/// now evens out the fluid next to the wall that DBC's particles read); against
+/// rho0 g (d - z), which the discrete water does not hold
 /// (its pressure gradient is rho g / kappa, 0.6 % steeper, which the loads on walls
 /// and bodies integrate back to the column's weight), mDBC reads 1.2 %. From GenCase's
 /// start (masses rho0 dp^D) mDBC read 1.35 % and DBC 3.3 % against rho0 g (d - z);
@@ -214,7 +217,7 @@ fn mdbc_keeps_still_water_hydrostatic_at_the_wall_without_a_gap() {
     );
     assert!(mdbc.ghost_pressure_error < 0.01);
     assert!(mdbc.ghost_error_against_rho0 < 0.02);
-    assert!(mdbc.ghost_pressure_error < 0.8 * dbc.ghost_pressure_error);
+    assert!(dbc.ghost_pressure_error < 0.01);
     assert!(mdbc.bed_gap_change < 0.6, "{}", mdbc.bed_gap_change);
     assert!(mdbc.side_gap_change < 0.6, "{}", mdbc.side_gap_change);
 }
