@@ -28,5 +28,5 @@ pub use cases::{
     Case, GaugeSpec, OutputSpec, ParticleCounts, Physics, PistonSpec, PressureSpec, RunUpSpec,
 };
 pub use errors::CliError;
-pub use runs::{CheckReport, Progress, RunSummary, check, run};
+pub use runs::{CheckReport, Compiled, CompiledDimension, Progress, RunSummary, check, run};
 pub use scenarios::Scenario;

@@ -214,8 +214,11 @@ pub fn reference_speed<const D: usize>() -> Real {
 pub fn plan<const D: usize>(
     case: &Case<D>,
     ranks: usize,
-) -> Result<Vec<sphwave::decompositions::SlabShare>, CliError> {
-    dispatch(case, PlanJob(case, ranks))
+) -> Result<Vec<sphwave::decompositions::SlabShare>, CliError>
+where
+    Compiled: CompiledDimension<D>,
+{
+    Compiled::plan(case, ranks)
 }
 
 struct PlanJob<'a, const D: usize>(&'a Case<D>, usize);
@@ -263,8 +266,11 @@ impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
 }
 
 /// Builds the case (every check of the builder runs) and reports its size and cost.
-pub fn check<const D: usize>(case: &Case<D>) -> Result<CheckReport, CliError> {
-    dispatch(case, CheckJob(case))
+pub fn check<const D: usize>(case: &Case<D>) -> Result<CheckReport, CliError>
+where
+    Compiled: CompiledDimension<D>,
+{
+    Compiled::check(case)
 }
 
 /// Receives the progress of a run.
@@ -1114,18 +1120,91 @@ pub fn run<const D: usize>(
     options: &RunOptions,
     progress: &mut dyn Progress,
     hook: &mut dyn FrameHook<D>,
-) -> Result<RunSummary, CliError> {
-    dispatch(
-        case,
-        RunJob {
-            case,
-            out,
-            options,
-            progress,
-            hook,
-        },
-    )
+) -> Result<RunSummary, CliError>
+where
+    Compiled: CompiledDimension<D>,
+{
+    Compiled::run(case, out, options, progress, hook)
 }
+
+/// The dimensions the runner is compiled for: 2 and 3, the two impls of
+/// [`CompiledDimension`] on [`Compiled`].
+///
+/// [`run`], [`check`] and [`plan`] reach the whole solver, once for each kernel,
+/// viscosity and diffusion that [`dispatch`] can choose. In a release build generic
+/// code is compiled in every crate that names its type arguments, so when these were
+/// plain generic functions every binary and test binary that called them compiled the
+/// solver again (a minute of CPU each). Through these two non-generic impls it is
+/// compiled once, here, and callers link it.
+#[derive(Debug, Clone, Copy)]
+pub struct Compiled;
+
+/// The runner's entry points in `D` dimensions, compiled in this crate (see
+/// [`Compiled`]); implemented for `D` = 2 and 3 only.
+pub trait CompiledDimension<const D: usize> {
+    /// [`run`] in `D` dimensions.
+    ///
+    /// # Errors
+    /// As [`run`].
+    fn run(
+        case: &Case<D>,
+        out: &Path,
+        options: &RunOptions,
+        progress: &mut dyn Progress,
+        hook: &mut dyn FrameHook<D>,
+    ) -> Result<RunSummary, CliError>;
+    /// [`check`] in `D` dimensions.
+    ///
+    /// # Errors
+    /// As [`check`].
+    fn check(case: &Case<D>) -> Result<CheckReport, CliError>;
+    /// [`plan`] in `D` dimensions.
+    ///
+    /// # Errors
+    /// As [`plan`].
+    fn plan(
+        case: &Case<D>,
+        ranks: usize,
+    ) -> Result<Vec<sphwave::decompositions::SlabShare>, CliError>;
+}
+
+/// Implements [`CompiledDimension`] for one dimension by [`dispatch`]ing the jobs.
+macro_rules! compiled_dimension {
+    ($d:literal) => {
+        impl CompiledDimension<$d> for Compiled {
+            fn run(
+                case: &Case<$d>,
+                out: &Path,
+                options: &RunOptions,
+                progress: &mut dyn Progress,
+                hook: &mut dyn FrameHook<$d>,
+            ) -> Result<RunSummary, CliError> {
+                let job = RunJob {
+                    case,
+                    out,
+                    options,
+                    progress,
+                    hook,
+                };
+                dispatch(case, job)
+            }
+
+            fn check(case: &Case<$d>) -> Result<CheckReport, CliError> {
+                dispatch(case, CheckJob(case))
+            }
+
+            fn plan(
+                case: &Case<$d>,
+                ranks: usize,
+            ) -> Result<Vec<sphwave::decompositions::SlabShare>, CliError> {
+                dispatch(case, PlanJob(case, ranks))
+            }
+        }
+    };
+}
+
+compiled_dimension!(2);
+compiled_dimension!(3);
 
 /// Every file under an output folder, by path relative to it, with its bytes: to
 /// compare two runs byte for byte (a restart against an uninterrupted run, 1 thread

@@ -10,7 +10,7 @@ use sphwave::core::{ParticleKind, Real};
 use sphwave_cli::scenarios::FIRST_BODY;
 use sphwave_cli::{Case, Scenario};
 
-mod common;
+use crate::common;
 use common::mean_from;
 
 const FILE: &str = include_str!("../../../examples/still_tank_3d.toml");

@@ -4,7 +4,7 @@
 //! frames) on 2 and 3 ranks writes the files of the run on one process, byte for byte,
 //! and a run stopped on 2 ranks resumes on 3 to the same bytes.
 
-mod common;
+use crate::common;
 
 use common::{assert_same, files};
 use sphwave::communicators::{Communicator, InProcessRanks};

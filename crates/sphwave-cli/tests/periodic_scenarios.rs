@@ -7,7 +7,7 @@
 use sphwave::core::{ParticleKind, Real};
 use sphwave_cli::{Case, Scenario};
 
-mod common;
+use crate::common;
 use common::mean_from;
 
 const TWIN_2D: &str = include_str!("../../../examples/periodic/box_2d.toml");

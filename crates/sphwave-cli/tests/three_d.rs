@@ -11,7 +11,7 @@ use sphwave_cli::cases::{Case, GaugeSpec, KernelChoice, OutputSpec, Physics, sta
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions, output_files};
 use sphwave_outputs::loads::LoadProbe;
 
-mod common;
+use crate::common;
 use common::mean_from;
 
 const DP: Real = 0.02;

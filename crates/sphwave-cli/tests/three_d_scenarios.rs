@@ -7,7 +7,7 @@ use sphwave::core::{ParticleKind, Real};
 use sphwave_cli::scenarios::PADDLE;
 use sphwave_cli::{CliError, Scenario};
 
-mod common;
+use crate::common;
 
 /// A flume 1 m long and 0.12 m wide, 0.1 m deep, dp = 0.02 m (d/dp = 5), a Rayleigh
 /// piston at x = 0 making H/d = 0.3, gauges at x = 0.45 m a quarter of the width from

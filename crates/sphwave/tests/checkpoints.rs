@@ -2,7 +2,7 @@
 //! read back into a freshly built simulation, and N more give the same bits; damaged
 //! checkpoints are refused.
 
-mod common;
+use crate::common;
 
 use sphwave::{SimulationBuilder, checkpoints::Checkpoint};
 

@@ -1,6 +1,6 @@
 //! Conservation laws of the discrete equations.
 
-mod common;
+use crate::common;
 
 use sphwave::{SimulationBuilder, parameters::Parameters, parameters::SoundSpeed};
 use sphwave_core::{BodyId, ParticleKind, Particles, Real, Vector2};

@@ -2,7 +2,7 @@
 //! ranks here are threads of one process ([`InProcessRanks`]), the same code that runs
 //! over MPI in `sphwave-mpi`.
 
-mod common;
+use crate::common;
 
 use common::bits;
 use sphwave::SimulationBuilder;

@@ -1,6 +1,6 @@
 //! The state is bit-identical whatever the number of threads.
 
-mod common;
+use crate::common;
 
 use common::bits;
 use sphwave::{

@@ -1,7 +1,7 @@
 //! Particles that leave the domain, turn NaN or reach an impossible density are excluded
 //! and counted; a boundary particle in that state stops the run with an error.
 
-mod common;
+use crate::common;
 
 use sphwave::SimulationBuilder;
 use sphwave_core::{Error, ParticleKind, Real, Vector2};

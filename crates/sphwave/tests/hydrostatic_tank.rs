@@ -1,6 +1,6 @@
 //! A tank of still water must stay still and hydrostatic (issue 3's acceptance test).
 
-mod common;
+use crate::common;
 
 use common::*;
 use sphwave::{SimulationBuilder, models::FromParameters};

@@ -2,7 +2,7 @@
 //! water: the pressure at the walls' ghost nodes is hydrostatic, and no gap opens
 //! between the wall and the fluid (issue 13).
 
-mod common;
+use crate::common;
 
 use common::*;
 use sphwave::{

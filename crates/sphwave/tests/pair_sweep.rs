@@ -2,7 +2,7 @@
 //! against the plain definition: for every particle, the sum over all its neighbours
 //! found by an O(N^2) search, with the same pure pair terms.
 
-mod common;
+use crate::common;
 
 use sphwave::SimulationBuilder;
 use sphwave_core::{ParticleKind, Real, Vector};

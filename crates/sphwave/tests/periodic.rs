@@ -6,7 +6,7 @@
 //! along the axis by a fraction of the period evolves as the same flow, shifted; and
 //! the run is bit-identical on one, two and three threads.
 
-mod common;
+use crate::common;
 
 use common::{FLUID, WALLS};
 use sphwave::{SimulationBuilder, parameters::Parameters};

@@ -1,7 +1,7 @@
 //! Particle shifting (Lind et al. 2012): it evens out a disordered lattice, never pushes
 //! a particle out through a free surface, and leaves still water still (issue 13).
 
-mod common;
+use crate::common;
 
 use common::*;
 use sphwave::{SimulationBuilder, observers::StepReport, particle_shifts::shift_particles};

@@ -1,6 +1,6 @@
 //! A small 3D tank of still water stays still.
 
-mod common;
+use crate::common;
 
 use sphwave::SimulationBuilder;
 use sphwave_core::{ParticleKind, Real};

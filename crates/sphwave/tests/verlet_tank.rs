@@ -1,6 +1,6 @@
 //! The Verlet scheme runs the full solver too: a tank stays still.
 
-mod common;
+use crate::common;
 
 use sphwave::SimulationBuilder;
 use sphwave_integrators::Verlet;

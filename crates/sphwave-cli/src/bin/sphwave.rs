@@ -10,7 +10,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use sphwave_cli::runs::{NoHook, ProgressBar, Quiet, RunOptions, reference_speed};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
-use sphwave_cli::{Scenario, check, run};
+use sphwave_cli::{Compiled, CompiledDimension, Scenario, check, run};
 use std::path::{Path, PathBuf};
 
 /// Weakly compressible delta-SPH for free-surface flows: scenario files.
@@ -113,7 +113,10 @@ fn main() -> Result<()> {
 }
 
 /// `sphwave check`: the case's size, time step, cost and memory.
-fn check_case<const D: usize>(case: &sphwave_cli::Case<D>, ranks: Option<usize>) -> Result<()> {
+fn check_case<const D: usize>(case: &sphwave_cli::Case<D>, ranks: Option<usize>) -> Result<()>
+where
+    Compiled: CompiledDimension<D>,
+{
     let r = check(case)?;
     println!("{}: valid ({D}D)", case.name);
     println!(
@@ -183,7 +186,10 @@ fn check_case<const D: usize>(case: &sphwave_cli::Case<D>, ranks: Option<usize>)
 }
 
 /// `sphwave run`: runs the case to its end or to a checkpoint.
-fn run_case<const D: usize>(case: &sphwave_cli::Case<D>, args: RunArgs) -> Result<()> {
+fn run_case<const D: usize>(case: &sphwave_cli::Case<D>, args: RunArgs) -> Result<()>
+where
+    Compiled: CompiledDimension<D>,
+{
     let RunArgs {
         out,
         force,

@@ -3,12 +3,15 @@
 
 use sphwave::core::Real;
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
-use sphwave_cli::{Case, RunSummary};
+use sphwave_cli::{Case, Compiled, CompiledDimension, RunSummary};
 use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Runs `case` into `dir` with the default options, no progress and no frame hook.
-pub fn run_quietly<const D: usize>(case: &Case<D>, dir: &Path) -> RunSummary {
+pub fn run_quietly<const D: usize>(case: &Case<D>, dir: &Path) -> RunSummary
+where
+    Compiled: CompiledDimension<D>,
+{
     sphwave_cli::run(case, dir, &RunOptions::default(), &mut Quiet, &mut NoHook).unwrap()
 }
 
