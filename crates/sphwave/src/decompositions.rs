@@ -309,43 +309,85 @@ impl SlabDecomposition {
     /// Between rebuilds, before each evaluation: the halos' positions, velocities and
     /// densities from their owners (the particles and their order stay).
     pub(crate) fn refresh_halos<const D: usize>(&self, state: &mut State<D>) -> Result<()> {
-        let (me, ranks) = (self.comm.rank(), self.comm.size());
         let n = state.len();
+        let p = &state.particles;
+        let outgoing = self.halo_messages(n, |w, i| {
+            w.vector(&p.position[i]);
+            w.vector(&p.velocity[i]);
+            w.real(p.density[i]);
+        });
+        let p = &mut state.particles;
+        self.read_halo_messages(n, outgoing, |r, i| {
+            p.position[i] = r.vector()?;
+            p.velocity[i] = r.vector()?;
+            p.density[i] = r.real()?;
+            Ok(())
+        })
+    }
+
+    /// The halo copies' entries of `values`, one per local particle, from their owners:
+    /// for a quantity each rank computes for its own particles only, because a halo
+    /// copy lacks the neighbours beyond the halo (the shifting pass's concentration
+    /// gradients, [`crate::particle_shifts`]).
+    pub(crate) fn refresh_halo_values<const D: usize>(
+        &self,
+        values: &mut [(Vector<D>, Real)],
+    ) -> Result<()> {
+        let n = values.len();
+        let outgoing = self.halo_messages(n, |w, i| {
+            w.vector(&values[i].0);
+            w.real(values[i].1);
+        });
+        self.read_halo_messages(n, outgoing, |r, i| {
+            values[i] = (r.vector()?, r.real()?);
+            Ok(())
+        })
+    }
+
+    /// Each neighbour's message: what `write` puts out for the rank's own particles in
+    /// its first slab (to the left neighbour) and in its last (to the right one), among
+    /// `n` local particles.
+    fn halo_messages(&self, n: usize, mut write: impl FnMut(&mut Writer, usize)) -> Vec<Vec<u8>> {
+        let (me, ranks) = (self.comm.rank(), self.comm.size());
         let own = self.owned(n);
-        let values = |range: Range<usize>| {
+        let mut message = |range: Range<usize>| {
             let mut w = Writer::default();
-            let p = &state.particles;
-            for i in range {
-                w.vector(&p.position[i]);
-                w.vector(&p.velocity[i]);
-                w.real(p.density[i]);
-            }
+            range.for_each(|i| write(&mut w, i));
             w.0
         };
         let mut outgoing = vec![Vec::new(); ranks];
         if me > 0 {
-            outgoing[me - 1] = values(own.start..own.start + self.first_slab);
+            outgoing[me - 1] = message(own.start..own.start + self.first_slab);
         }
         if me + 1 < ranks {
-            outgoing[me + 1] = values(own.end - self.last_slab..own.end);
+            outgoing[me + 1] = message(own.end - self.last_slab..own.end);
         }
+        outgoing
+    }
+
+    /// Exchanges the [`Self::halo_messages`] and lets `read` take each halo copy's
+    /// values, left halo then right, in order; every rank goes on, or none.
+    fn read_halo_messages(
+        &self,
+        n: usize,
+        outgoing: Vec<Vec<u8>>,
+        mut read: impl FnMut(&mut Reader<'_>, usize) -> Result<()>,
+    ) -> Result<()> {
+        let (me, ranks) = (self.comm.rank(), self.comm.size());
         let incoming = self.comm.exchange(outgoing);
-        let mut read = |message: &[u8], range: Range<usize>| -> Result<()> {
+        let mut take = |message: &[u8], range: Range<usize>| -> Result<()> {
             let mut r = Reader::new(message);
-            let p = &mut state.particles;
             for i in range {
-                p.position[i] = r.vector()?;
-                p.velocity[i] = r.vector()?;
-                p.density[i] = r.real()?;
+                read(&mut r, i)?;
             }
             r.finish()
         };
         let mut result = Ok(());
         if me > 0 {
-            result = read(&incoming[me - 1], 0..self.left_halo);
+            result = take(&incoming[me - 1], 0..self.left_halo);
         }
         if me + 1 < ranks && result.is_ok() {
-            result = read(&incoming[me + 1], n - self.right_halo..n);
+            result = take(&incoming[me + 1], n - self.right_halo..n);
         }
         self.together(result)
     }

@@ -1,11 +1,13 @@
 //! The particle-shifting pass: after a step, every fluid particle moves by the shift of
 //! [`Lind2012Shifting`] from the concentration gradient over its neighbours.
 
+use crate::decompositions::SlabDecomposition;
 use rayon::prelude::*;
-use sphwave_core::{ParticleKind, Particles, Real, Vector};
+use sphwave_core::{ParticleKind, Particles, Real, Result, Vector};
 use sphwave_fluid::Lind2012Shifting;
 use sphwave_kernels::Kernel;
 use sphwave_neighbours::{CellGrid, NO_SHIFT};
+use std::ops::Range;
 
 /// Particles below this count form one rayon task.
 const CHUNK: usize = 512;
@@ -87,24 +89,71 @@ impl<const D: usize> ParticleShifter<D> {
         shifting: &Lind2012Shifting,
         dt: Real,
     ) {
-        let n = particles.len();
-        let h = kernel.smoothing_length();
-        let threshold = shifting.free_surface_threshold;
-        self.gradients.resize(n, (Vector::zeros(), 0.0));
-        self.shifts.resize(n, Vector::zeros());
-        let p = &*particles;
+        let own = 0..particles.len();
+        self.gradients(particles, grid, kernel, own.clone());
+        self.apply(particles, grid, kernel, shifting, dt, own);
+    }
+
+    /// [`Self::shift`] on one rank of a decomposed run: the gradients of the rank's own
+    /// particles, `own`, then its halo copies' from their owners (a copy lacks the
+    /// neighbours beyond the halo), then the shifts of its own particles; the halo
+    /// copies' positions come from their owners before the next evaluation. Each
+    /// particle's sums are the single process's, in its order (the halo is a slab
+    /// wide, no narrower than the support), so the shift is too.
+    pub(crate) fn shift_on_rank<K: Kernel<D>>(
+        &mut self,
+        particles: &mut Particles<D>,
+        grid: &CellGrid<D>,
+        kernel: &K,
+        shifting: &Lind2012Shifting,
+        dt: Real,
+        decomposition: &SlabDecomposition,
+    ) -> Result<()> {
+        let own = decomposition.owned(particles.len());
+        self.gradients(particles, grid, kernel, own.clone());
+        decomposition.refresh_halo_values(&mut self.gradients)?;
+        self.apply(particles, grid, kernel, shifting, dt, own);
+        Ok(())
+    }
+
+    /// Step (1): grad C and div r of the fluid particles in `rows` (boundary particles
+    /// and the other rows: no gradient, never a surface particle).
+    fn gradients<K: Kernel<D>>(
+        &mut self,
+        p: &Particles<D>,
+        grid: &CellGrid<D>,
+        kernel: &K,
+        rows: Range<usize>,
+    ) {
+        self.gradients.resize(p.len(), (Vector::zeros(), 0.0));
         self.gradients
             .par_iter_mut()
             .enumerate()
             .with_min_len(CHUNK)
             .for_each(|(k, g)| {
-                // Boundary particles never count as surface particles.
-                *g = if p.kind[k] == ParticleKind::Fluid {
+                *g = if rows.contains(&k) && p.kind[k] == ParticleKind::Fluid {
                     concentration_gradient(p, grid, kernel, k)
                 } else {
                     (Vector::zeros(), Real::INFINITY)
                 };
             });
+    }
+
+    /// Steps (2) and (3): the shifts of the fluid particles in `rows` (zero elsewhere)
+    /// from the gradients, then all applied at once.
+    fn apply<K: Kernel<D>>(
+        &mut self,
+        particles: &mut Particles<D>,
+        grid: &CellGrid<D>,
+        kernel: &K,
+        shifting: &Lind2012Shifting,
+        dt: Real,
+        rows: Range<usize>,
+    ) {
+        let h = kernel.smoothing_length();
+        let threshold = shifting.free_surface_threshold;
+        self.shifts.resize(particles.len(), Vector::zeros());
+        let p = &*particles;
         let gradients = &self.gradients;
         let r2max = kernel.support_radius().powi(2);
         self.shifts
@@ -113,7 +162,7 @@ impl<const D: usize> ParticleShifter<D> {
             .with_min_len(CHUNK)
             .for_each(|(k, shift)| {
                 *shift = Vector::zeros();
-                if p.kind[k] != ParticleKind::Fluid {
+                if !rows.contains(&k) || p.kind[k] != ParticleKind::Fluid {
                     return;
                 }
                 let (grad, div) = gradients[k];

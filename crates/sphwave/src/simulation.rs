@@ -94,14 +94,17 @@ where
         }
         if let Some(shifting) = self.derived.parameters.shifting {
             // The shift's sums need a grid exact for the corrected positions.
+            // On a rank of a decomposed run this also brings the halo copies' positions.
             self.forces.update_grid(&mut self.state)?;
-            self.shifter.shift(
-                &mut self.state.particles,
-                &self.forces.grid,
-                &self.forces.kernel,
-                &shifting,
-                info.dt,
-            );
+            let (p, f) = (&mut self.state.particles, &self.forces);
+            match &f.decomposition {
+                Some(d) => self
+                    .shifter
+                    .shift_on_rank(p, &f.grid, &f.kernel, &shifting, info.dt, d)?,
+                None => self
+                    .shifter
+                    .shift(p, &f.grid, &f.kernel, &shifting, info.dt),
+            }
         }
         let excluded = self.exclude_failed();
         // A boundary particle lost on one rank stops every rank.
@@ -713,7 +716,7 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     ///
     /// On more than one rank [`Self::build`] refuses what is not decomposed yet: a
     /// periodic x axis, floating bodies, mDBC (or any boundary model that sets
-    /// densities), particle shifting. [`Simulation::checkpoint`] then gathers the whole
+    /// densities). [`Simulation::checkpoint`] then gathers the whole
     /// run (the checkpoint one process would write), and [`Simulation::restore`] splits
     /// one, from any number of ranks, among this run's.
     pub fn communicator(mut self, communicator: Arc<dyn Communicator>) -> Self {
@@ -865,9 +868,6 @@ where
             }
             if forces.boundary_model().sets_densities() {
                 return refuse("a boundary model that sets densities (mDBC)");
-            }
-            if parameters.shifting.is_some() {
-                return refuse("particle shifting");
             }
             if !(self.rebalance_above >= 1.0) {
                 return Err(Error::Decomposition {

@@ -7,6 +7,7 @@ use crate::common;
 use common::bits;
 use sphwave::SimulationBuilder;
 use sphwave::communicators::{Communicator, InProcessRanks};
+use sphwave::fluid::Lind2012Shifting;
 use sphwave_core::{ParticleKind, Particles, Vector};
 use std::sync::Arc;
 
@@ -14,7 +15,13 @@ use std::sync::Arc;
 /// thrown at the far wall at 2 m/s, so that a few hundred steps move it across slabs
 /// and ranks.
 fn builder() -> SimulationBuilder<2> {
-    let (mut particles, parameters, lo, hi) = common::dam_break(0.005, 0.2, 0.4, 0.8);
+    builder_with(None)
+}
+
+/// [`builder`] with particle shifting as given.
+fn builder_with(shifting: Option<Lind2012Shifting>) -> SimulationBuilder<2> {
+    let (mut particles, mut parameters, lo, hi) = common::dam_break(0.005, 0.2, 0.4, 0.8);
+    parameters.shifting = shifting;
     for i in 0..particles.len() {
         if particles.kind[i] == ParticleKind::Fluid {
             particles.velocity[i] = Vector::<2>::new(2.0, 0.0);
@@ -36,8 +43,12 @@ struct Outcome {
 const STEPS: usize = 600;
 
 fn run_single() -> Outcome {
-    let mut sim = builder().build().unwrap();
-    let dts = (0..STEPS)
+    run_single_with(None, STEPS)
+}
+
+fn run_single_with(shifting: Option<Lind2012Shifting>, steps: usize) -> Outcome {
+    let mut sim = builder_with(shifting).build().unwrap();
+    let dts = (0..steps)
         .map(|_| sim.step().unwrap().dt.to_bits())
         .collect();
     Outcome {
@@ -49,6 +60,10 @@ fn run_single() -> Outcome {
 }
 
 fn run_ranks(size: usize) -> Outcome {
+    run_ranks_with(size, None, STEPS)
+}
+
+fn run_ranks_with(size: usize, shifting: Option<Lind2012Shifting>, steps: usize) -> Outcome {
     let ranks = InProcessRanks::new(size);
     let outcomes: Vec<Outcome> = std::thread::scope(|s| {
         let handles: Vec<_> = ranks
@@ -56,7 +71,7 @@ fn run_ranks(size: usize) -> Outcome {
             .map(|comm| {
                 s.spawn(move || {
                     let comm: Arc<dyn Communicator> = Arc::new(comm);
-                    let mut sim = builder()
+                    let mut sim = builder_with(shifting)
                         .communicator(comm)
                         .rebalance_above(1.0)
                         .build()
@@ -64,7 +79,7 @@ fn run_ranks(size: usize) -> Outcome {
                     sim.step().unwrap();
                     let first = sim.owned().len();
                     let mut dts = vec![sim.state().time.to_bits()];
-                    for _ in 1..STEPS {
+                    for _ in 1..steps {
                         dts.push(sim.step().unwrap().dt.to_bits());
                     }
                     let last = sim.owned().len();
@@ -112,6 +127,30 @@ fn a_dam_break_on_two_and_three_ranks_gives_the_single_process_bits() {
         assert!(many.owned.iter().all(|&(a, b)| a > 0 && b > 0));
         assert!(many.owned.iter().any(|&(a, b)| a != b));
         assert!(many.rebalances > 0);
+    }
+}
+
+/// Particle shifting on ranks: each rank shifts its own particles from gradients that
+/// its halo copies take from their owners, so the run is the single process's, bit for
+/// bit; and the shifting did move particles (the run differs from one without it).
+#[test]
+fn a_dam_break_with_particle_shifting_on_two_and_three_ranks_gives_the_single_process_bits() {
+    const SHIFTED_STEPS: usize = 300;
+    let shifting = Some(Lind2012Shifting::for_dimension::<2>());
+    let one = run_single_with(shifting, SHIFTED_STEPS);
+    let plain = run_single_with(None, SHIFTED_STEPS);
+    assert!(
+        bits(&one.particles) != bits(&plain.particles),
+        "shifting changed nothing"
+    );
+    for size in [2, 3] {
+        let many = run_ranks_with(size, shifting, SHIFTED_STEPS);
+        assert_eq!(many.dts, one.dts, "time steps differ on {size} ranks");
+        assert!(
+            bits(&many.particles) == bits(&one.particles),
+            "the shifted particles differ between 1 and {size} ranks"
+        );
+        assert!(many.owned.iter().any(|&(a, b)| a != b));
     }
 }
 
