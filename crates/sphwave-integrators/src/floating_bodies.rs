@@ -28,6 +28,7 @@
 use crate::State;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
+use std::ops::Range;
 
 /// The point or vector `v` of D dimensions in three components: (x, 0, z) in 2D.
 pub fn spatial<const D: usize>(v: &Vector<D>) -> Vector3<Real> {
@@ -405,12 +406,44 @@ fn index_of(bodies: &[FloatingBody], body: BodyId) -> Option<usize> {
     bodies.iter().position(|b| b.body == body)
 }
 
-/// Sums the fluid's force and moment on every floating body from the current rates
-/// (`State::acceleration` of its particles), in particle order, adds gravity, stores
-/// them in the bodies, and returns the largest acceleration of a body's particle,
-/// |A| + |d omega/dt| r + |omega|^2 r with r the farthest particle's distance from the
-/// centre, for the time step.
-pub(crate) fn apply_loads<const D: usize>(state: &mut State<D>, gravity: &Vector<D>) -> Real {
+/// One floating boundary particle's part in its body's load: its body, m_i a_i from
+/// the current rates, and its position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyLoad<const D: usize> {
+    /// The body the particle belongs to.
+    pub body: BodyId,
+    /// m_i a_i (N, or N/m in 2D).
+    pub force: Vector<D>,
+    /// The particle's position (m).
+    pub position: Vector<D>,
+}
+
+/// The [`BodyLoad`]s of the floating boundary particles among `rows` of `state`, in
+/// particle order (none when the state has no floating body).
+pub fn body_loads<const D: usize>(state: &State<D>, rows: Range<usize>) -> Vec<BodyLoad<D>> {
+    if state.bodies.is_empty() {
+        return Vec::new();
+    }
+    let p = &state.particles;
+    rows.filter(|&i| p.kind[i] == ParticleKind::FloatingBoundary)
+        .map(|i| BodyLoad {
+            body: p.body[i],
+            force: state.acceleration[i] * p.mass[i],
+            position: p.position[i],
+        })
+        .collect()
+}
+
+/// Sums the fluid's force and moment on every floating body from `loads` (every
+/// floating boundary particle's [`BodyLoad`] of the run, in particle order), adds
+/// gravity, stores them in the bodies, and returns the largest acceleration of a body's
+/// particle, |A| + |d omega/dt| r + |omega|^2 r with r the farthest particle's distance
+/// from the centre, for the time step.
+pub(crate) fn apply_loads<const D: usize>(
+    state: &mut State<D>,
+    loads: &[BodyLoad<D>],
+    gravity: &Vector<D>,
+) -> Real {
     if state.bodies.is_empty() {
         return 0.0;
     }
@@ -418,16 +451,12 @@ pub(crate) fn apply_loads<const D: usize>(state: &mut State<D>, gravity: &Vector
     let mut force = vec![Vector3::zeros(); count];
     let mut moment = vec![Vector3::zeros(); count];
     let mut reach: Vec<Real> = vec![0.0; count];
-    let p = &state.particles;
-    for i in 0..p.len() {
-        if p.kind[i] != ParticleKind::FloatingBoundary {
-            continue;
-        }
-        let Some(b) = index_of(&state.bodies, p.body[i]) else {
+    for load in loads {
+        let Some(b) = index_of(&state.bodies, load.body) else {
             continue;
         };
-        let f = spatial(&(state.acceleration[i] * p.mass[i]));
-        let r = spatial(&p.position[i]) - state.bodies[b].centre;
+        let f = spatial(&load.force);
+        let r = spatial(&load.position) - state.bodies[b].centre;
         force[b] += f;
         moment[b] += r.cross(&f);
         reach[b] = reach[b].max(r.norm());

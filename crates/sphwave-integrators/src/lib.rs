@@ -24,7 +24,9 @@ mod systems;
 mod time_steps;
 mod verlet;
 
-pub use floating_bodies::{BodyMass, Constraints, FloatingBody, planar, spatial};
+pub use floating_bodies::{
+    BodyLoad, BodyMass, Constraints, FloatingBody, body_loads, planar, spatial,
+};
 pub use integrator::{Integrator, StepInfo};
 pub use states::State;
 pub use symplectic::Symplectic;

@@ -33,7 +33,8 @@ impl<const D: usize> Integrator<D> for Symplectic {
     ) -> Result<StepInfo> {
         let gravity = system.gravity();
         let mut rates = system.evaluate(state)?;
-        let body_acceleration = apply_loads(state, &gravity);
+        let loads = system.body_loads(state)?;
+        let body_acceleration = apply_loads(state, &loads, &gravity);
         rates.max_acceleration = rates.max_acceleration.max(body_acceleration);
         let (dt, clamped) = control.dt(&rates);
         let t = state.time;
@@ -68,7 +69,8 @@ impl<const D: usize> Integrator<D> for Symplectic {
 
         // Corrector.
         system.evaluate(state)?;
-        apply_loads(state, &gravity);
+        let loads = system.body_loads(state)?;
+        apply_loads(state, &loads, &gravity);
         {
             let p = &mut state.particles;
             p.position

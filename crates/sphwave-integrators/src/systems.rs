@@ -1,6 +1,6 @@
 //! What an integrator needs from the physics.
 
-use crate::State;
+use crate::{BodyLoad, State};
 use sphwave_core::{Real, Result, Vector};
 
 /// The extreme values of one rate evaluation, from which the time step follows.
@@ -31,5 +31,18 @@ pub trait System<const D: usize> {
     /// centre of mass (`crate::FloatingBody`). None by default.
     fn gravity(&self) -> Vector<D> {
         Vector::zeros()
+    }
+
+    /// Every floating boundary particle's [`BodyLoad`] in the run, in particle order,
+    /// from which the integrator sums the bodies' force and moment. By default
+    /// [`crate::body_loads`] over the whole state; a system whose state is one rank's
+    /// share of a decomposed run gathers every rank's own particles' loads in rank
+    /// order (the single process's order), so that every rank sums the same terms in
+    /// the same order.
+    ///
+    /// # Errors
+    /// A failed exchange between ranks.
+    fn body_loads(&self, state: &State<D>) -> Result<Vec<BodyLoad<D>>> {
+        Ok(crate::body_loads(state, 0..state.len()))
     }
 }

@@ -50,7 +50,8 @@ impl<const D: usize> Integrator<D> for Verlet {
     ) -> Result<StepInfo> {
         let gravity = system.gravity();
         let mut rates = system.evaluate(state)?;
-        let body_acceleration = apply_loads(state, &gravity);
+        let loads = system.body_loads(state)?;
+        let body_acceleration = apply_loads(state, &loads, &gravity);
         rates.max_acceleration = rates.max_acceleration.max(body_acceleration);
         let (dt, clamped) = control.dt(&rates);
         let t = state.time;

@@ -36,8 +36,8 @@
 //! ([`Communicator::max`]); an error on one rank stops every rank.
 
 use crate::communicators::Communicator;
-use sphwave_core::{Error, ParticleKind, Particles, Real, Result, Vector};
-use sphwave_integrators::State;
+use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
+use sphwave_integrators::{BodyLoad, State};
 use sphwave_neighbours::CellGrid;
 use std::ops::Range;
 use std::sync::Arc;
@@ -454,6 +454,37 @@ impl SlabDecomposition {
         if missing {
             all.clear();
         }
+        Ok(all)
+    }
+
+    /// Every rank's floating-body loads ([`BodyLoad`], this rank's from its own
+    /// particles, in their order), concatenated in rank order on every rank: the single
+    /// process's particle order, so that each rank sums a body's load as it would.
+    pub(crate) fn gather_body_loads<const D: usize>(
+        &self,
+        local: &[BodyLoad<D>],
+    ) -> Result<Vec<BodyLoad<D>>> {
+        let mut w = Writer::default();
+        for load in local {
+            w.0.extend_from_slice(&load.body.0.to_le_bytes());
+            w.vector(&load.force);
+            w.vector(&load.position);
+        }
+        let mut all = Vec::new();
+        let decoded = self.comm.all_gather(w.0).iter().try_for_each(|message| {
+            let mut r = Reader::new(message);
+            while !r.is_empty() {
+                let body = BodyId(r.word()?);
+                let (force, position) = (r.vector()?, r.vector()?);
+                all.push(BodyLoad {
+                    body,
+                    force,
+                    position,
+                });
+            }
+            Ok(())
+        });
+        self.together(decoded)?;
         Ok(all)
     }
 

@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use sphwave_boundaries::{Motion, dbc_density_floor};
 use sphwave_core::{BodyId, ParticleKind, Real, Result, Vector};
 use sphwave_fluid::{DensityDiffusion, DiffusionScope, EquationOfState, Formulation, Viscosity};
-use sphwave_integrators::{Rates, State, System};
+use sphwave_integrators::{BodyLoad, Rates, State, System, body_loads};
 use sphwave_kernels::Kernel;
 use sphwave_neighbours::{CellGrid, NeighbourList};
 use std::ops::Range;
@@ -453,6 +453,19 @@ where
 
     fn gravity(&self) -> Vector<D> {
         self.gravity
+    }
+
+    /// On a rank of a decomposed run, the loads of every rank's own particles gathered
+    /// in rank order (the halo copies' rates lack the neighbours past the halo).
+    fn body_loads(&self, state: &State<D>) -> Result<Vec<BodyLoad<D>>> {
+        // Every rank holds every body, so all of them skip the exchange or none does.
+        if state.bodies.is_empty() {
+            return Ok(Vec::new());
+        }
+        match &self.decomposition {
+            Some(d) => d.gather_body_loads(&body_loads(state, d.owned(state.len()))),
+            None => Ok(body_loads(state, 0..state.len())),
+        }
     }
 
     fn constrain(&self, state: &mut State<D>) {

@@ -163,14 +163,27 @@ where
     /// Stops the run ([`Error::FloatingBodyContact`]) when a floating body's particle
     /// has come within one dp of another body's boundary particle: their surfaces, half
     /// a dp out from each, touch. With no contact model, the body would pass through.
+    ///
+    /// On a rank of a decomposed run each rank looks at its own particles (their
+    /// neighbours within a dp are in its halo), and a contact on one stops every rank.
     fn check_contacts(&mut self) -> Result<()> {
         self.forces.update_grid(&mut self.state)?;
+        let found = self.find_contact();
+        match &self.forces.decomposition {
+            Some(d) => d.together(found),
+            None => found,
+        }
+    }
+
+    /// [`Self::check_contacts`]'s search over this process's own particles.
+    fn find_contact(&self) -> Result<()> {
         let grid = &self.forces.grid;
         let p = &self.state.particles;
         // Lattice neighbours of two bodies that touch from the start are one dp apart,
         // to round-off.
         let reach2 = ((1.0 - 1e-9) * self.derived.parameters.dp).powi(2);
-        let touching = (0..p.len())
+        let touching = self
+            .owned()
             .into_par_iter()
             .with_min_len(1024)
             .filter(|&i| p.kind[i] == ParticleKind::FloatingBoundary)
@@ -715,8 +728,8 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     /// particles are its own), and [`Simulation::gather_particles`] the whole run's.
     ///
     /// On more than one rank [`Self::build`] refuses what is not decomposed yet: a
-    /// periodic x axis, floating bodies, mDBC (or any boundary model that sets
-    /// densities). [`Simulation::checkpoint`] then gathers the whole
+    /// periodic x axis, mDBC (or any boundary model that sets densities).
+    /// [`Simulation::checkpoint`] then gathers the whole
     /// run (the checkpoint one process would write), and [`Simulation::restore`] splits
     /// one, from any number of ranks, among this run's.
     pub fn communicator(mut self, communicator: Arc<dyn Communicator>) -> Self {
@@ -862,9 +875,6 @@ where
             };
             if periodic[0] {
                 return refuse("a periodic x axis");
-            }
-            if !state.bodies.is_empty() {
-                return refuse("a floating body");
             }
             if forces.boundary_model().sets_densities() {
                 return refuse("a boundary model that sets densities (mDBC)");

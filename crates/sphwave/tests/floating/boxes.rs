@@ -5,6 +5,7 @@
 
 use nalgebra::Rotation2;
 use sphwave::boundary_models::{BoundaryVelocity, English2022Mdbc};
+use sphwave::communicators::{Communicator, InProcessRanks};
 use sphwave::parameters::SoundSpeed;
 use sphwave::{SimulationBuilder, parameters::Parameters, parameters::SmoothingLength};
 use sphwave_boundaries::{BodyShape, BoundaryShape, GhostNodes, Lattice, Polygon, TankFaces};
@@ -13,6 +14,7 @@ use sphwave_fluid::{EquationOfState, Tait};
 use sphwave_integrators::{BodyMass, Constraints, FloatingBody};
 use sphwave_kernels::WendlandC2;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 const FLUID: BodyId = BodyId(0);
 const WALLS: BodyId = BodyId(1);
@@ -68,6 +70,11 @@ impl FloatingTank {
         sphwave_fluid::Fourtakas2019,
         sphwave_integrators::Symplectic,
     > {
+        self.builder().build().unwrap()
+    }
+
+    /// The tank with its box, ready to build.
+    fn builder(&self) -> SimulationBuilder<2> {
         let dp = self.dp;
         let mut parameters = Parameters::new(dp);
         parameters.smoothing = SmoothingLength::Coefh(1.2);
@@ -150,7 +157,7 @@ impl FloatingTank {
             let ghosts = GhostNodes::from_shapes(&particles, &shapes).unwrap();
             builder = builder.boundary_model(English2022Mdbc::new(ghosts, BoundaryVelocity::Wall));
         }
-        builder.build().unwrap()
+        builder
     }
 
     /// The draft at equilibrium by Archimedes, T = (rho_b / rho0) H.
@@ -478,6 +485,62 @@ fn a_floating_body_is_bit_identical_across_threads_and_checkpoints() {
         assert_eq!(one.particles, other.particles);
         assert_eq!(one.bodies, other.bodies);
         assert_eq!(one.time.to_bits(), other.time.to_bits());
+    }
+}
+
+/// The heeled box on 2 and 3 ranks (threads of one process, [`InProcessRanks`]; the box
+/// spans more than one rank's slabs): each rank sums its own particles' part of the
+/// box's load, gathered in rank order, so every rank moves the box as one process does,
+/// and the run is the single process's, bit for bit.
+#[test]
+fn a_floating_box_on_two_and_three_ranks_gives_the_single_process_bits() {
+    let tank = FloatingTank {
+        dp: 0.02,
+        width: 0.62,
+        ..heeled_box(0.3, 0.1)
+    };
+    const STEPS: usize = 300;
+    let mut one = tank.build();
+    for _ in 0..STEPS {
+        one.step().unwrap();
+    }
+    let (particles, bodies) = (one.gather_particles().unwrap(), one.state().bodies.clone());
+    assert!(bodies[0].pitch().abs() > 1e-3, "the box did not turn");
+    for size in [2, 3] {
+        let runs: Vec<_> = std::thread::scope(|s| {
+            let handles: Vec<_> = InProcessRanks::new(size)
+                .into_iter()
+                .map(|comm| {
+                    s.spawn(move || {
+                        let comm: Arc<dyn Communicator> = Arc::new(comm);
+                        let mut sim = tank.builder().communicator(comm).build().unwrap();
+                        let mut floating = false;
+                        for _ in 0..STEPS {
+                            sim.step().unwrap();
+                            let p = &sim.state().particles;
+                            floating |= sim
+                                .owned()
+                                .any(|i| p.kind[i] == ParticleKind::FloatingBoundary);
+                        }
+                        (
+                            sim.gather_particles().unwrap(),
+                            sim.state().bodies.clone(),
+                            floating,
+                        )
+                    })
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        let holding = runs.iter().filter(|r| r.2).count();
+        assert!(holding >= 2, "the box lay on {holding} of {size} ranks");
+        for (p, b, _) in &runs {
+            assert_eq!(b, &bodies, "the box differs between 1 and {size} ranks");
+            assert_eq!(
+                p, &particles,
+                "the particles differ between 1 and {size} ranks"
+            );
+        }
     }
 }
 
