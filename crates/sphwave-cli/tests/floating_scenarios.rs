@@ -8,35 +8,7 @@ use std::path::Path;
 
 /// A box of half the water's density, 0.3 m x 0.1 m, released 1 cm above its
 /// equilibrium draft of 0.05 m in a tank 0.62 m wide, with a load probe on it.
-const FLOATING: &str = r#"
-name = "float"
-[domain]
-min = [-0.2, -0.2]
-max = [0.82, 0.6]
-[physics]
-dp = 0.02
-coefsound = 10.0
-[[fluid]]
-min = [0.0, 0.0]
-max = [0.62, 0.2]
-[tank]
-min = [0.0, 0.0]
-max = [0.62, 0.4]
-[[body]]
-name = "pontoon"
-min = [0.16, 0.16]
-max = [0.46, 0.26]
-floating = true
-density = 500.0
-[[load]]
-name = "pontoon"
-body = "pontoon"
-area = 0.3
-[output]
-t_end = 0.3
-sample_interval = 0.01
-frame_interval = 0.1
-"#;
+const FLOATING: &str = include_str!("floating_small.toml");
 
 fn case(text: &str) -> Case {
     Scenario::parse(text, "float.toml")

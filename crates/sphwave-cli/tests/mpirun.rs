@@ -1,7 +1,8 @@
 //! `mpirun -np N sphwave run` (issue 18): the small flume on 2 and 3 MPI ranks writes
 //! the files of the run on one process, byte for byte, and a run stopped on 2 ranks
-//! resumes on 3 to the same bytes. Needs the `mpi` feature and Open MPI's `mpirun` on
-//! the PATH (`--oversubscribe` lets 3 ranks share 2 cores).
+//! resumes on 3 to the same bytes; a floating box with particle shifting does too.
+//! Needs the `mpi` feature and Open MPI's `mpirun` on the PATH (`--oversubscribe` lets
+//! 3 ranks share 2 cores).
 #![cfg(feature = "mpi")]
 
 mod common;
@@ -11,6 +12,7 @@ use std::path::Path;
 use std::process::Command;
 
 const SMALL: &str = include_str!("restarts_small.toml");
+const FLOATING: &str = include_str!("floating_small.toml");
 
 /// `sphwave args...`, under `mpirun -np ranks` when ranks > 1; its stdout.
 fn sphwave(ranks: usize, args: &[&str]) -> String {
@@ -82,4 +84,29 @@ fn mpirun_on_two_and_three_ranks_writes_the_one_process_bytes_and_resumes_across
         &files(Path::new(&out("resumed"))),
         "2 ranks, then 3",
     );
+}
+
+/// A floating box with particle shifting on: on 2 and 3 ranks the body's loads are
+/// gathered over the ranks and the shifting's gradients cross them, and the files are
+/// the one process's, byte for byte.
+#[test]
+fn mpirun_moves_a_floating_box_with_shifting_as_one_process_does() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = dir.path().join("float.toml");
+    let text = FLOATING.replace(
+        "coefsound = 10.0",
+        "coefsound = 10.0\nshifting = \"lind2012\"",
+    );
+    assert!(text.contains("lind2012"));
+    std::fs::write(&case, text).unwrap();
+    let case = case.display().to_string();
+    let out = |name: &str| dir.path().join(name).display().to_string();
+    sphwave(1, &["run", &case, "--out", &out("one")]);
+    let expected = files(Path::new(&out("one")));
+    assert!(expected.keys().any(|k| k.ends_with("_motion.csv")));
+    for ranks in [2, 3] {
+        let name = format!("ranks{ranks}");
+        sphwave(ranks, &["run", &case, "--out", &out(&name)]);
+        assert_same(&expected, &files(Path::new(&out(&name))), &name);
+    }
 }
