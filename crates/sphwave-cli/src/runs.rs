@@ -685,15 +685,14 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
             progress,
         )?;
         let first_step = sim.state().step;
-        let complete = step_to_end(
-            &mut sim,
-            outputs.as_mut(),
+        let stepping = Stepping {
             case,
             options,
-            &ranks,
-            progress,
+            ranks: &ranks,
+            checkpoint: &checkpoint,
             start,
-        )?;
+        };
+        let complete = step_to_end(&mut sim, outputs.as_mut(), &stepping, progress)?;
         let (_, exclusions) = sim.gather_exclusions()?;
         Ok(match outputs {
             Some(outputs) => outputs.summary(case, &sim, first_step, complete, start, exclusions),
@@ -878,11 +877,13 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
     }
 }
 
-/// Writes a checkpoint of the whole run, with the runner's state, into rank 0's
-/// checkpoint file: a collective call (every rank gathers; rank 0 writes).
+/// Writes a checkpoint of the whole run, with the runner's state, at `checkpoint`: a
+/// collective call ([`sphwave::Simulation::write_checkpoint`]: one file in one process;
+/// on several ranks each rank's piece, then rank 0's manifest).
 fn save<const D: usize, K, V, Df>(
     sim: &RunSimulation<D, K, V, Df>,
     outputs: Option<&RunOutputs<'_, D, K>>,
+    checkpoint: &Path,
     ranks: &Ranks,
 ) -> Result<(), CliError>
 where
@@ -894,14 +895,20 @@ where
         Some(o) => o.runner_state().encode(),
         None => Ok(Vec::new()),
     };
-    let written = extra.and_then(|extra| {
-        let checkpoint = sim.checkpoint(extra)?;
-        match outputs {
-            Some(o) => Ok(checkpoint.write(&o.checkpoint)?),
-            None => Ok(()),
-        }
-    });
-    ranks.together(written)
+    let extra = ranks.together(extra)?;
+    // Rank 0's path went through the output folder's checks.
+    let path = outputs.map_or(checkpoint, |o| o.checkpoint.as_path());
+    Ok(sim.write_checkpoint(path, extra)?)
+}
+
+/// What [`step_to_end`] steps by: the case, the options, the ranks, the checkpoint's
+/// path (every rank's) and the wall-clock start of this call.
+struct Stepping<'a, const D: usize> {
+    case: &'a Case<D>,
+    options: &'a RunOptions,
+    ranks: &'a Ranks,
+    checkpoint: &'a Path,
+    start: Instant,
 }
 
 /// Steps `sim` to the case's end time, recording every step: true at the end (with a
@@ -917,17 +924,21 @@ where
 fn step_to_end<const D: usize, K, V, Df>(
     sim: &mut RunSimulation<D, K, V, Df>,
     mut outputs: Option<&mut RunOutputs<'_, D, K>>,
-    case: &Case<D>,
-    options: &RunOptions,
-    ranks: &Ranks,
+    stepping: &Stepping<'_, D>,
     progress: &mut dyn Progress,
-    start: Instant,
 ) -> Result<bool, CliError>
 where
     K: Kernel<D>,
     V: Viscosity,
     Df: DensityDiffusion,
 {
+    let &Stepping {
+        case,
+        options,
+        ranks,
+        checkpoint,
+        start,
+    } = stepping;
     let counts = case.counts();
     let t_end = case.output.t_end;
     let first_step = sim.state().step;
@@ -978,7 +989,7 @@ where
                     None => Ok(()),
                 };
                 ranks.together(framed)?;
-                save(sim, outputs.as_deref(), ranks)?;
+                save(sim, outputs.as_deref(), checkpoint, ranks)?;
                 return Err(CliError::RunFailed {
                     step: report.step,
                     time: report.time,
@@ -997,7 +1008,7 @@ where
         let speed = (report.step - first_step) as Real * counts.total() as Real / elapsed;
         progress.step(&report, speed);
         if flags & (SAVE | INTERRUPT) != 0 {
-            save(sim, outputs.as_deref(), ranks)?;
+            save(sim, outputs.as_deref(), checkpoint, ranks)?;
         }
         if flags & INTERRUPT != 0 {
             return Err(CliError::Interrupted {
@@ -1014,7 +1025,7 @@ where
         }
     }
     // The final state, for a later look or a longer run.
-    save(sim, outputs.as_deref(), ranks)?;
+    save(sim, outputs.as_deref(), checkpoint, ranks)?;
     Ok(true)
 }
 

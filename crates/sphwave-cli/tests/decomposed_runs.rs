@@ -6,7 +6,7 @@
 
 use crate::common;
 
-use common::{assert_same, files};
+use common::{assert_same, checkpoint_pieces, files};
 use sphwave::communicators::{Communicator, InProcessRanks};
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
 use sphwave_cli::{Case, RunSummary, Scenario};
@@ -66,6 +66,8 @@ fn a_flume_run_on_two_and_three_ranks_writes_the_one_process_bytes() {
         assert_eq!(many.gauges, s.gauges);
         assert_eq!(many.loads, s.loads);
         assert_same(&expected, &files(dir.path()), &format!("{size} ranks"));
+        // Written as one piece per rank, which no rank gathered.
+        assert_eq!(checkpoint_pieces(dir.path()).len(), size);
     }
 }
 

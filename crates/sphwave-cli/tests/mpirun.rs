@@ -1,13 +1,14 @@
 //! `mpirun -np N sphwave run` (issue 18): the small flume on 2 and 3 MPI ranks writes
 //! the files of the run on one process, byte for byte, and a run stopped on 2 ranks
-//! resumes on 3 to the same bytes; a floating box with particle shifting does too.
+//! resumes on 3 to the same bytes (its checkpoint written in one piece per rank); a
+//! floating box with particle shifting does too.
 //! Needs the `mpi` feature and Open MPI's `mpirun` on the PATH (`--oversubscribe` lets
 //! 3 ranks share 2 cores).
 #![cfg(feature = "mpi")]
 
 mod common;
 
-use common::{assert_same, files};
+use common::{assert_same, checkpoint_pieces, files};
 use std::path::Path;
 use std::process::Command;
 
@@ -58,6 +59,8 @@ fn mpirun_on_two_and_three_ranks_writes_the_one_process_bytes_and_resumes_across
         // Rank 0 alone reports.
         assert_eq!(printed.matches("steps in").count(), 1, "{printed}");
         assert_same(&expected, &files(Path::new(&out(&name))), &name);
+        // The checkpoint in one piece per rank, beside its manifest.
+        assert_eq!(checkpoint_pieces(Path::new(&out(&name))).len(), ranks);
     }
     let steps: u64 = report
         .split(" steps in")

@@ -11,6 +11,18 @@
 //! positions (so that the restored run sorts and sums exactly as the uninterrupted one),
 //! the excluded particles and counters, and
 //! an opaque block for the caller's own state (gauges, outputs).
+//!
+//! A run decomposed over several ranks writes one such file per rank, its *piece*
+//! (the rank's own particles, in the single-process order, with its excluded particles
+//! and counts), named `<checkpoint>.step<N>.rank<R>-of-<P>` beside the checkpoint, and
+//! then, at the checkpoint's own path, a [`CheckpointManifest`]: a TOML file that lists
+//! the pieces with their lengths and CRC-32s. No rank gathers the whole run to write it.
+//! [`Checkpoint::read`] reads either kind: the pieces of a manifest concatenated in rank
+//! order ([`Checkpoint::assemble`]) are the checkpoint that one process writes, byte for
+//! byte, so a run resumes from it on any number of ranks. The manifest is written after
+//! every piece is whole and replaces the previous one atomically; the previous pieces
+//! (other step numbers) are removed only then, so a run stopped at any instant leaves
+//! one complete checkpoint.
 
 use crate::ExclusionCounts;
 use crate::{Error, Result};
@@ -158,15 +170,284 @@ impl<const D: usize> Checkpoint<D> {
         crate::files::write_atomic(path, &self.to_bytes()?)
     }
 
-    /// Reads a checkpoint file.
+    /// Reads a checkpoint file, or the pieces that the manifest at `path` lists
+    /// ([`CheckpointManifest`]), assembled.
     ///
     /// # Errors
-    /// An I/O error, or [`Checkpoint::from_bytes`]'s.
+    /// An I/O error, or [`Checkpoint::from_bytes`]'s; for a manifest, also a piece
+    /// missing, not the one the manifest lists (its length or CRC-32 differ), or
+    /// pieces of different steps, each naming the file.
     pub fn read(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
         let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-        Self::from_bytes(&bytes, path)
+        match CheckpointManifest::parse(&bytes) {
+            Some(manifest) => manifest
+                .map_err(|reason| Error::Checkpoint {
+                    path: path.to_path_buf(),
+                    reason,
+                })?
+                .read_pieces(path),
+            None => Self::from_bytes(&bytes, path),
+        }
     }
+
+    /// The checkpoint of a whole run from its ranks' pieces, in rank order: their
+    /// particles (with their rates, grid positions and excluded particles) concatenated,
+    /// their exclusion counts summed, the rest (time, step, bodies, counters, the
+    /// caller's block) rank 0's. A decomposed run's ranks own consecutive runs of the
+    /// single-process order, so this is the checkpoint that one process writes.
+    ///
+    /// # Errors
+    /// A reason, if there are no pieces or they are not of one step.
+    pub fn assemble(pieces: Vec<Self>) -> std::result::Result<Self, String> {
+        let mut pieces = pieces.into_iter();
+        let mut whole = pieces.next().ok_or("a checkpoint of no pieces")?;
+        let mut grid_present = whole.grid_positions.len() == whole.state.len();
+        for (rank, piece) in pieces.enumerate() {
+            let (t, s) = (&whole.state, &piece.state);
+            if s.step != t.step || s.time.to_bits() != t.time.to_bits() {
+                return Err(format!(
+                    "piece {} is of step {} (t = {} s), piece 0 of step {} (t = {} s)",
+                    rank + 1,
+                    s.step,
+                    s.time,
+                    t.step,
+                    t.time
+                ));
+            }
+            grid_present &= piece.grid_positions.len() == piece.state.len();
+            whole.append(piece);
+        }
+        if !grid_present {
+            whole.grid_positions.clear();
+        }
+        whole.check_lengths()?;
+        Ok(whole)
+    }
+
+    /// Appends another rank's piece ([`Checkpoint::assemble`]).
+    fn append(&mut self, piece: Self) {
+        let (s, p) = (&mut self.state, piece.state);
+        extend_particles(&mut s.particles, p.particles);
+        s.acceleration.extend(p.acceleration);
+        s.density_rate.extend(p.density_rate);
+        s.stash_position.extend(p.stash_position);
+        s.stash_velocity.extend(p.stash_velocity);
+        s.stash_density.extend(p.stash_density);
+        s.origin.extend(p.origin);
+        self.grid_positions.extend(piece.grid_positions);
+        extend_particles(&mut self.excluded, piece.excluded);
+        let (e, x) = (&mut self.exclusions, piece.exclusions);
+        e.outside += x.outside;
+        e.non_finite += x.non_finite;
+        e.density += x.density;
+    }
+}
+
+/// Appends `more` to `particles`, ids and all.
+fn extend_particles<const D: usize>(particles: &mut Particles<D>, more: Particles<D>) {
+    particles.position.extend(more.position);
+    particles.velocity.extend(more.velocity);
+    particles.density.extend(more.density);
+    particles.pressure.extend(more.pressure);
+    particles.mass.extend(more.mass);
+    particles.kind.extend(more.kind);
+    particles.body.extend(more.body);
+    particles.id.extend(more.id);
+}
+
+/// The `format` line that makes a TOML file a checkpoint manifest.
+pub const MANIFEST_FORMAT: &str = "sphwave checkpoint manifest";
+
+/// The checkpoint of a run decomposed over several ranks: the list of its pieces (one
+/// checkpoint file per rank, [`Checkpoint`]'s format, each holding that rank's own
+/// particles), written as TOML at the checkpoint's path once every piece is whole.
+///
+/// ```
+/// use sphwave::checkpoints::{CheckpointManifest, CheckpointPiece};
+/// let manifest = CheckpointManifest::new::<2>(120, 0.5, vec![CheckpointPiece {
+///     file: String::from("case.checkpoint.step120.rank0-of-1"),
+///     particles: 10,
+///     bytes: 900,
+///     crc32: 7,
+/// }]);
+/// let text = manifest.to_toml();
+/// assert!(text.contains("sphwave checkpoint manifest"));
+/// assert_eq!(CheckpointManifest::parse(text.as_bytes()), Some(Ok(manifest)));
+/// ```
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CheckpointManifest {
+    /// [`MANIFEST_FORMAT`].
+    pub format: String,
+    /// The pieces' format version ([`CHECKPOINT_VERSION`]).
+    pub version: u32,
+    /// The dimension, 2 or 3.
+    pub dimension: u32,
+    /// The step the checkpoint was taken at.
+    pub step: u64,
+    /// The simulated time (s) at that step (for people; the pieces hold its bits).
+    pub time: f64,
+    /// The pieces, in rank order.
+    pub pieces: Vec<CheckpointPiece>,
+}
+
+/// One rank's piece of a [`CheckpointManifest`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CheckpointPiece {
+    /// The piece's file name, in the manifest's folder.
+    pub file: String,
+    /// The rank's own particles.
+    pub particles: u64,
+    /// The file's length in bytes.
+    pub bytes: u64,
+    /// The CRC-32 (IEEE) of the whole file, which pairs the manifest with these pieces.
+    pub crc32: u32,
+}
+
+impl CheckpointManifest {
+    /// The manifest of a `D`-dimensional checkpoint of `step` at time `time` (s).
+    pub fn new<const D: usize>(step: u64, time: f64, pieces: Vec<CheckpointPiece>) -> Self {
+        Self {
+            format: String::from(MANIFEST_FORMAT),
+            version: CHECKPOINT_VERSION,
+            dimension: D as u32,
+            step,
+            time,
+            pieces,
+        }
+    }
+
+    /// The manifest as TOML, under a comment that says what it is.
+    pub fn to_toml(&self) -> String {
+        let body = toml::to_string(self).unwrap_or_default();
+        format!(
+            "# A sphwave checkpoint of a run on {} ranks: resume with --resume, on any \
+             number of ranks.\n{body}",
+            self.pieces.len()
+        )
+    }
+
+    /// `None` if `bytes` are not a manifest at all (a checkpoint file, say); otherwise
+    /// the manifest, or why it cannot be read.
+    pub fn parse(bytes: &[u8]) -> Option<std::result::Result<Self, String>> {
+        let text = std::str::from_utf8(bytes).ok()?;
+        if bytes.starts_with(CHECKPOINT_MAGIC) || !text.contains(MANIFEST_FORMAT) {
+            return None;
+        }
+        Some(
+            toml::from_str::<Self>(text)
+                .map_err(|e| format!("its manifest does not parse: {}", e.message())),
+        )
+    }
+
+    /// Reads and assembles the pieces, which lie beside the manifest at `path`.
+    fn read_pieces<const D: usize>(&self, path: &Path) -> Result<Checkpoint<D>> {
+        let refuse = |path: &Path, reason: String| Error::Checkpoint {
+            path: path.to_path_buf(),
+            reason,
+        };
+        if self.format != MANIFEST_FORMAT || self.version != CHECKPOINT_VERSION {
+            return Err(refuse(
+                path,
+                format!(
+                    "a manifest of format version {}, but this build reads version \
+                     {CHECKPOINT_VERSION}",
+                    self.version
+                ),
+            ));
+        }
+        if self.dimension as usize != D {
+            return Err(refuse(
+                path,
+                format!("a {}D checkpoint, not {D}D", self.dimension),
+            ));
+        }
+        let folder = path.parent().unwrap_or(Path::new("."));
+        let mut pieces = Vec::with_capacity(self.pieces.len());
+        for piece in &self.pieces {
+            if Path::new(&piece.file).file_name() != Some(std::ffi::OsStr::new(&piece.file)) {
+                return Err(refuse(
+                    path,
+                    format!("its piece {:?} is not a plain file name", piece.file),
+                ));
+            }
+            let at = folder.join(&piece.file);
+            let bytes = std::fs::read(&at).map_err(|e| Error::io(&at, e))?;
+            if bytes.len() as u64 != piece.bytes || crc32fast::hash(&bytes) != piece.crc32 {
+                return Err(refuse(
+                    &at,
+                    format!(
+                        "it is not the piece that {} lists (its length or CRC-32 differ)",
+                        path.display()
+                    ),
+                ));
+            }
+            let read = Checkpoint::<D>::from_bytes(&bytes, &at)?;
+            if read.state.len() as u64 != piece.particles || read.state.step != self.step {
+                return Err(refuse(
+                    &at,
+                    format!("its particles or step differ from {}'s", path.display()),
+                ));
+            }
+            pieces.push(read);
+        }
+        Checkpoint::assemble(pieces).map_err(|reason| refuse(path, reason))
+    }
+}
+
+/// The file name of rank `rank`'s piece (of `ranks`) of the checkpoint at `path` taken
+/// at `step`: `<name>.step<step>.rank<rank>-of-<ranks>`.
+pub fn piece_name(path: &Path, step: u64, rank: usize, ranks: usize) -> String {
+    format!("{}.step{step}.rank{rank}-of-{ranks}", file_name(path))
+}
+
+/// Whether `name` is a piece's name ([`piece_name`]) of the checkpoint at `path`.
+fn is_piece_of(name: &str, path: &Path) -> bool {
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    let Some(rest) = name
+        .strip_prefix(file_name(path).as_str())
+        .and_then(|r| r.strip_prefix(".step"))
+    else {
+        return false;
+    };
+    let Some((step, rest)) = rest.split_once(".rank") else {
+        return false;
+    };
+    let Some((rank, ranks)) = rest.split_once("-of-") else {
+        return false;
+    };
+    digits(step) && digits(rank) && digits(ranks)
+}
+
+/// `path`'s file name.
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+/// Removes the pieces of the checkpoint at `path` (earlier ones, or those of a write
+/// that was stopped before its manifest) other than `keep`: only files beside it whose
+/// names are its pieces' ([`piece_name`]).
+///
+/// # Errors
+/// [`Error::Io`] if the folder cannot be listed or a piece cannot be removed.
+pub fn remove_other_pieces(path: &Path, keep: &[String]) -> Result<()> {
+    let folder = match path.parent() {
+        Some(f) if !f.as_os_str().is_empty() => f,
+        _ => Path::new("."),
+    };
+    for entry in std::fs::read_dir(folder).map_err(|e| Error::io(folder, e))? {
+        let entry = entry.map_err(|e| Error::io(folder, e))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let is_file = entry.file_type().is_ok_and(|t| t.is_file());
+        if is_file && is_piece_of(&name, path) && !keep.contains(&name) {
+            std::fs::remove_file(entry.path()).map_err(|e| Error::io(entry.path(), e))?;
+        }
+    }
+    Ok(())
 }
 
 /// What postcard's refusal means for a checkpoint's reader.

@@ -424,6 +424,19 @@ impl SlabDecomposition {
         Ok(all)
     }
 
+    /// This rank's own particles of `state` (with their rates), and its time, step and
+    /// bodies: its piece of the whole run's state ([`Self::gather_state`] concatenates
+    /// every rank's). Not a collective call.
+    pub(crate) fn own_state<const D: usize>(&self, state: &State<D>) -> Result<State<D>> {
+        let own: Vec<usize> = self.owned(state.len()).collect();
+        let mut mine = State::default();
+        decode(&encode(state, &own), &mut mine)?;
+        mine.time = state.time;
+        mine.step = state.step;
+        mine.bodies = state.bodies.clone();
+        Ok(mine)
+    }
+
     /// `local[own]` of every rank, concatenated in rank order on every rank (the grid's
     /// build positions, for a checkpoint), or empty where any rank's is empty (a grid
     /// that must be rebuilt).

@@ -1,7 +1,7 @@
 //! The simulation and its typed builder.
 
 use crate::boundary_models::{BoundaryModel, Crespo2007Dbc};
-use crate::checkpoints::Checkpoint;
+use crate::checkpoints::{self, Checkpoint, CheckpointManifest, CheckpointPiece};
 use crate::communicators::Communicator;
 use crate::decompositions::SlabDecomposition;
 use crate::forces::{BodyMotion, WcsphForces};
@@ -19,6 +19,7 @@ use sphwave_integrators::{FloatingBody, Integrator, State, Symplectic, System, T
 use sphwave_kernels::{Kernel, WendlandC2};
 use sphwave_neighbours::CellGrid;
 use std::marker::PhantomData;
+use std::path::Path;
 use std::sync::Arc;
 
 /// Why fluid particles were excluded from the computation.
@@ -323,6 +324,95 @@ where
             exclusions,
             clamped_steps: self.clamped_steps,
             extra,
+        })
+    }
+
+    /// This rank's piece of a checkpoint (a checkpoint file of its own particles, rates,
+    /// grid positions and excluded particles, with the caller's `extra` bytes): what a
+    /// rank of a decomposed run writes instead of gathering the whole run
+    /// ([`crate::checkpoints`]; [`Checkpoint::assemble`] joins the ranks' pieces into
+    /// [`Simulation::checkpoint`]'s). In one process, [`Simulation::checkpoint`]. Not a
+    /// collective call.
+    ///
+    /// # Errors
+    /// None in practice (the rows are copied through the ranks' message format).
+    pub fn checkpoint_piece(&self, extra: Vec<u8>) -> Result<Checkpoint<D>> {
+        let Some(decomposition) = &self.forces.decomposition else {
+            return self.checkpoint(extra);
+        };
+        let own = self.owned();
+        let positions = self.forces.grid.sorted_positions();
+        Ok(Checkpoint {
+            state: decomposition.own_state(&self.state)?,
+            grid_positions: positions.get(own).map(<[_]>::to_vec).unwrap_or_default(),
+            rebuilds: self.forces.rebuilds(),
+            excluded: self.excluded.clone(),
+            exclusions: self.exclusions,
+            clamped_steps: self.clamped_steps,
+            extra,
+        })
+    }
+
+    /// Writes a checkpoint of the run, with rank 0's `extra` bytes, at `path`: in one
+    /// process one file ([`Checkpoint::write`]); on a rank of a decomposed run (a
+    /// collective call) each rank's piece ([`Simulation::checkpoint_piece`]) beside
+    /// `path`, then, from rank 0 once every piece is whole, the manifest at `path`
+    /// ([`crate::checkpoints::CheckpointManifest`]). Either way [`Checkpoint::read`] of
+    /// `path` gives [`Simulation::checkpoint`]'s checkpoint, which resumes on any number
+    /// of ranks. The pieces of earlier checkpoints at `path` are removed afterwards.
+    ///
+    /// # Errors
+    /// [`crate::Error::Io`] naming the file that could not be written (on every rank of a
+    /// decomposed run: the ranks agree); the previous checkpoint at `path` is then
+    /// still whole.
+    pub fn write_checkpoint(&self, path: &Path, extra: Vec<u8>) -> crate::Result<()> {
+        let Some(decomposition) = &self.forces.decomposition else {
+            self.checkpoint(extra)?.write(path)?;
+            return checkpoints::remove_other_pieces(path, &[]);
+        };
+        let comm = decomposition.communicator();
+        let piece = agree(comm, self.write_piece(path, extra, comm))?;
+        let entry = postcard::to_stdvec(&piece).unwrap_or_default();
+        let pieces: crate::Result<Vec<CheckpointPiece>> = comm
+            .all_gather(entry)
+            .iter()
+            .map(|m| {
+                postcard::from_bytes(m).map_err(|_| {
+                    crate::Error::from(Error::Decomposition {
+                        reason: String::from("a malformed checkpoint piece's entry"),
+                    })
+                })
+            })
+            .collect();
+        let manifest = pieces.and_then(|pieces| {
+            if comm.rank() > 0 {
+                return Ok(());
+            }
+            let names: Vec<String> = pieces.iter().map(|p| p.file.clone()).collect();
+            let manifest = CheckpointManifest::new::<D>(self.state.step, self.time(), pieces);
+            crate::files::write_atomic(path, manifest.to_toml().as_bytes())?;
+            checkpoints::remove_other_pieces(path, &names)
+        });
+        agree(comm, manifest)
+    }
+
+    /// Writes this rank's piece of the checkpoint at `path` ([`Simulation::write_checkpoint`])
+    /// beside it; its manifest entry.
+    fn write_piece(
+        &self,
+        path: &Path,
+        extra: Vec<u8>,
+        comm: &dyn Communicator,
+    ) -> crate::Result<CheckpointPiece> {
+        let file = checkpoints::piece_name(path, self.state.step, comm.rank(), comm.size());
+        let piece = self.checkpoint_piece(extra)?;
+        let bytes = piece.to_bytes()?;
+        crate::files::write_atomic(path.with_file_name(&file), &bytes)?;
+        Ok(CheckpointPiece {
+            file,
+            particles: piece.state.len() as u64,
+            bytes: bytes.len() as u64,
+            crc32: crc32fast::hash(&bytes),
         })
     }
 
@@ -912,6 +1002,18 @@ where
             shifter: ParticleShifter::new(),
         })
     }
+}
+
+/// `result` on every rank, or an error on each rank whose own result was fine where
+/// another rank's failed (a collective call: every rank learns of a failure).
+fn agree<T>(comm: &dyn Communicator, result: crate::Result<T>) -> crate::Result<T> {
+    if comm.any(result.is_err()) && result.is_ok() {
+        return Err(Error::Decomposition {
+            reason: String::from("another rank failed (its error is reported there)"),
+        }
+        .into());
+    }
+    result
 }
 
 /// Checks that the floating particles and the floating bodies match one to one, that no

@@ -1,6 +1,7 @@
 //! Checkpoints: a run of 2N steps straight and one of N steps, a checkpoint written and
 //! read back into a freshly built simulation, and N more give the same bits; damaged
-//! checkpoints are refused.
+//! checkpoints are refused, and so are manifests of damaged, missing or misplaced
+//! pieces.
 
 use crate::common;
 
@@ -14,10 +15,76 @@ fn build() -> sphwave::Simulation<
     sphwave::fluid::Fourtakas2019,
     sphwave::integrators::Symplectic,
 > {
+    builder().build().unwrap()
+}
+
+fn builder() -> SimulationBuilder<2> {
     let (particles, parameters, lo, hi) = common::dam_break(0.02, 0.2, 0.3, 0.8);
     SimulationBuilder::new(particles, parameters, lo, hi)
-        .build()
-        .unwrap()
+}
+
+#[test]
+fn a_manifest_of_damaged_missing_or_misplaced_pieces_is_refused() {
+    use sphwave::communicators::{Communicator, InProcessRanks};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.checkpoint");
+    std::thread::scope(|s| {
+        for comm in InProcessRanks::new(2) {
+            let path = &path;
+            s.spawn(move || {
+                let comm: std::sync::Arc<dyn Communicator> = std::sync::Arc::new(comm);
+                let mut sim = builder().communicator(comm).build().unwrap();
+                for _ in 0..5 {
+                    sim.step().unwrap();
+                }
+                sim.write_checkpoint(path, Vec::new()).unwrap();
+            });
+        }
+    });
+    // A piece of a later write that stopped before its manifest changes nothing.
+    let orphan = dir.path().join("run.checkpoint.step9.rank0-of-2");
+    std::fs::write(&orphan, b"half a piece").unwrap();
+    assert_eq!(Checkpoint::<2>::read(&path).unwrap().state.step, 5);
+    let refused = |what: &str| {
+        let err = Checkpoint::<2>::read(&path).unwrap_err().to_string();
+        assert!(err.contains(what), "{err} does not say {what}");
+        err
+    };
+    let piece = dir.path().join("run.checkpoint.step5.rank1-of-2");
+    let good = std::fs::read(&piece).unwrap();
+    let mut flipped = good.clone();
+    flipped[40] ^= 1;
+    std::fs::write(&piece, &flipped).unwrap();
+    let err = refused("is not the piece that");
+    assert!(err.contains("rank1-of-2"), "{err}");
+    std::fs::remove_file(&piece).unwrap();
+    let err = refused("rank1-of-2");
+    assert!(err.contains("I/O error"), "{err}");
+    std::fs::write(&piece, &good).unwrap();
+    let manifest = std::fs::read_to_string(&path).unwrap();
+    let edit = |from: &str, to: &str| {
+        assert!(manifest.contains(from), "{manifest}");
+        std::fs::write(&path, manifest.replace(from, to)).unwrap();
+    };
+    edit(
+        "\"run.checkpoint.step5.rank1",
+        "\"../run.checkpoint.step5.rank1",
+    );
+    refused("is not a plain file name");
+    edit("pieces", "parts");
+    refused("its manifest does not parse");
+    edit("dimension = 2", "dimension = 3");
+    refused("a 3D checkpoint, not 2D");
+    std::fs::write(&path, &manifest).unwrap();
+    let err = Checkpoint::<3>::read(&path).unwrap_err().to_string();
+    assert!(err.contains("a 2D checkpoint, not 3D"), "{err}");
+    assert_eq!(Checkpoint::<2>::read(&path).unwrap().state.step, 5);
+    // One process's checkpoint at the same path removes every piece, and only pieces.
+    let notes = dir.path().join("run.checkpoint.step-notes.txt");
+    std::fs::write(&notes, b"mine").unwrap();
+    build().write_checkpoint(&path, Vec::new()).unwrap();
+    assert!(!orphan.exists() && !piece.exists() && notes.exists());
+    assert_eq!(Checkpoint::<2>::read(&path).unwrap().state.step, 0);
 }
 
 #[test]

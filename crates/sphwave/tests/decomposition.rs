@@ -196,29 +196,63 @@ fn on_ranks<T: Send>(size: usize, body: impl Fn(Sim) -> T + Sync) -> T {
     })
 }
 
+/// The files in `dir`, by name.
+fn names_in(dir: &std::path::Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
 #[test]
-fn a_checkpoint_taken_on_two_ranks_resumes_bit_for_bit_on_one_and_on_three() {
+fn a_checkpoint_written_in_pieces_on_two_ranks_resumes_bit_for_bit_on_one_and_on_three() {
+    use sphwave::checkpoints::Checkpoint;
     const HALF: u64 = (STEPS / 2) as u64;
     let one = run_single();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("dam.checkpoint");
     let checkpoint_at_half = |size: usize| {
         on_ranks(size, |mut sim| {
             step_to(&mut sim, HALF);
+            if size == 2 {
+                sim.write_checkpoint(&path, b"runner".to_vec()).unwrap();
+            }
             sim.checkpoint(b"runner".to_vec())
                 .unwrap()
                 .to_bytes()
                 .unwrap()
         })
     };
-    // The gathered checkpoint is the one process's, byte for byte.
+    // The gathered checkpoint is the one process's, byte for byte, and so is the one
+    // assembled from the two ranks' pieces, which no rank gathered.
     let bytes = checkpoint_at_half(2);
     assert!(
         bytes == checkpoint_at_half(1),
         "2 ranks' checkpoint differs from 1's"
     );
+    assert_eq!(
+        names_in(dir.path()),
+        [
+            "dam.checkpoint",
+            "dam.checkpoint.step300.rank0-of-2",
+            "dam.checkpoint.step300.rank1-of-2"
+        ]
+    );
+    let manifest = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        manifest.contains("sphwave checkpoint manifest"),
+        "{manifest}"
+    );
+    let assembled = Checkpoint::<2>::read(&path).unwrap();
+    assert!(
+        assembled.to_bytes().unwrap() == bytes,
+        "the pieces assembled differ from the one process's checkpoint"
+    );
     for size in [1, 3] {
         let (dts, particles) = on_ranks(size, |mut sim| {
-            let checkpoint = sphwave::checkpoints::Checkpoint::from_bytes(&bytes, "test").unwrap();
-            sim.restore(checkpoint).unwrap();
+            sim.restore(Checkpoint::read(&path).unwrap()).unwrap();
             let dts = step_to(&mut sim, STEPS as u64);
             (dts, sim.gather_particles().unwrap())
         });
@@ -232,4 +266,22 @@ fn a_checkpoint_taken_on_two_ranks_resumes_bit_for_bit_on_one_and_on_three() {
             "the particles after resuming on {size} rank(s) differ from the uninterrupted run's"
         );
     }
+    // A later checkpoint on 3 ranks replaces the 2 ranks' pieces; one process's, all.
+    on_ranks(3, |mut sim| {
+        sim.restore(Checkpoint::read(&path).unwrap()).unwrap();
+        step_to(&mut sim, HALF + 1);
+        sim.write_checkpoint(&path, Vec::new()).unwrap();
+    });
+    assert_eq!(names_in(dir.path()).len(), 4, "{:?}", names_in(dir.path()));
+    assert!(names_in(dir.path()).iter().all(|n| !n.contains("of-2")));
+    on_ranks(1, |mut sim| {
+        sim.restore(Checkpoint::read(&path).unwrap()).unwrap();
+        sim.write_checkpoint(&path, Vec::new()).unwrap();
+    });
+    assert_eq!(names_in(dir.path()), ["dam.checkpoint"]);
+    assert_eq!(
+        Checkpoint::<2>::read(&path).unwrap().state.step,
+        HALF + 1,
+        "the one process's file holds the 3 ranks' step"
+    );
 }

@@ -1,6 +1,7 @@
 //! Helpers shared by the runner's integration tests.
 #![allow(dead_code)]
 
+use sphwave::checkpoints::{Checkpoint, CheckpointManifest};
 use sphwave::core::Real;
 use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
 use sphwave_cli::{Case, Compiled, CompiledDimension, RunSummary};
@@ -25,9 +26,37 @@ pub fn mean_from(series: &[(Real, Real)], from: Real) -> Real {
     tail.iter().sum::<Real>() / tail.len() as Real
 }
 
-/// Every file under an output folder (`sphwave_cli::runs::output_files`), by name.
+/// Every file under an output folder (`sphwave_cli::runs::output_files`), by name; a
+/// decomposed run's checkpoint (a manifest and one piece per rank) as the one
+/// checkpoint file that its pieces assemble into ([`Checkpoint::read`]), so that it
+/// compares with one process's byte for byte.
 pub fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    sphwave_cli::runs::output_files(dir).unwrap()
+    let mut files = sphwave_cli::runs::output_files(dir).unwrap();
+    let manifests: Vec<(String, u32)> = files
+        .iter()
+        .filter_map(|(name, bytes)| {
+            CheckpointManifest::parse(bytes).map(|m| (name.clone(), m.unwrap().dimension))
+        })
+        .collect();
+    for (name, dimension) in manifests {
+        files.retain(|n, _| !n.starts_with(&format!("{name}.step")));
+        let path = dir.join(&name);
+        let bytes = match dimension {
+            2 => Checkpoint::<2>::read(&path).unwrap().to_bytes(),
+            _ => Checkpoint::<3>::read(&path).unwrap().to_bytes(),
+        };
+        files.insert(name, bytes.unwrap());
+    }
+    files
+}
+
+/// The pieces of a decomposed run's checkpoints in `dir` (`<name>.checkpoint.step...`).
+pub fn checkpoint_pieces(dir: &Path) -> Vec<String> {
+    sphwave_cli::runs::output_files(dir)
+        .unwrap()
+        .into_keys()
+        .filter(|n| n.contains(".checkpoint.step"))
+        .collect()
 }
 
 /// Asserts that two output folders' files (from [`files`]) have the same names and
