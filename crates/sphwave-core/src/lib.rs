@@ -32,5 +32,5 @@ pub use dimensions::{Real, Vector, Vector2, Vector3, assert_supported_dimension,
 pub use errors::{Error, Result};
 pub use particles::{BodyId, ParticleKind, Particles, retain_by_mask};
 pub use periods::wrap_into_period;
-pub use permutations::permute_into;
+pub use permutations::{InPlacePermuter, permute_into};
 pub use pseudo_randoms::SplitMix64;

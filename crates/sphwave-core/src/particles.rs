@@ -1,6 +1,6 @@
 //! Structure-of-arrays particle storage.
 
-use crate::{Error, Real, Result, Vector, permute_into};
+use crate::{Error, InPlacePermuter, Real, Result, Vector};
 
 /// What a particle is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -249,9 +249,9 @@ impl<const D: usize> Particles<D> {
         Ok(())
     }
 
-    /// Reorders every array so that particle `k` of the result is particle `order[k]` of
-    /// the input. `scratch` holds the previous arrays afterwards and is reused, so a
-    /// solver that keeps one scratch set reorders without allocating.
+    /// Reorders every array in place so that particle `k` of the result is particle
+    /// `order[k]` of the input ([`InPlacePermuter`]: no copy of the arrays; a solver
+    /// that keeps one permuter reorders without allocating).
     ///
     /// ```
     /// use sphwave_core::{Vector2, Particles, ParticleKind, BodyId};
@@ -259,24 +259,23 @@ impl<const D: usize> Particles<D> {
     /// for x in [0.0, 1.0, 2.0] {
     ///     p.push(Vector2::new(x, 0.0), Vector2::zeros(), 1000.0, 1.0, ParticleKind::Fluid, BodyId(0));
     /// }
-    /// let mut scratch = Particles::new();
-    /// p.permute(&[2, 0, 1], &mut scratch);
+    /// let mut permuter = sphwave_core::InPlacePermuter::default();
+    /// p.permute(&[2, 0, 1], &mut permuter);
     /// assert_eq!(p.id, [2, 0, 1]);
     /// assert_eq!(p.position[0].x, 2.0);
     /// ```
     ///
     /// # Panics
-    /// Panics if `order` holds an index out of range.
-    pub fn permute(&mut self, order: &[usize], scratch: &mut Particles<D>) {
-        permute_into(&self.position, order, &mut scratch.position);
-        permute_into(&self.velocity, order, &mut scratch.velocity);
-        permute_into(&self.density, order, &mut scratch.density);
-        permute_into(&self.pressure, order, &mut scratch.pressure);
-        permute_into(&self.mass, order, &mut scratch.mass);
-        permute_into(&self.kind, order, &mut scratch.kind);
-        permute_into(&self.body, order, &mut scratch.body);
-        permute_into(&self.id, order, &mut scratch.id);
-        std::mem::swap(self, scratch);
+    /// Panics if `order` is not a permutation of the particles' indices.
+    pub fn permute(&mut self, order: &[usize], permuter: &mut InPlacePermuter) {
+        permuter.apply(&mut self.position, order);
+        permuter.apply(&mut self.velocity, order);
+        permuter.apply(&mut self.density, order);
+        permuter.apply(&mut self.pressure, order);
+        permuter.apply(&mut self.mass, order);
+        permuter.apply(&mut self.kind, order);
+        permuter.apply(&mut self.body, order);
+        permuter.apply(&mut self.id, order);
     }
 }
 
@@ -318,8 +317,8 @@ mod tests {
     fn permutation_keeps_each_particle_whole() {
         let mut p = three();
         p.density[1] = 1010.0;
-        let mut scratch = Particles::new();
-        p.permute(&[1, 2, 0], &mut scratch);
+        let mut permuter = InPlacePermuter::default();
+        p.permute(&[1, 2, 0], &mut permuter);
         assert_eq!(p.id, [1, 2, 0]);
         assert_eq!(p.density[0], 1010.0);
         assert_eq!(p.body[2], BodyId(0));

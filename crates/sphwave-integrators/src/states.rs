@@ -1,7 +1,7 @@
 //! The full per-particle state that a time step reads and writes.
 
 use crate::FloatingBody;
-use sphwave_core::{Particles, Real, Vector, permute_into, retain_by_mask};
+use sphwave_core::{InPlacePermuter, Particles, Real, Vector, retain_by_mask};
 
 /// The particles, their rates, and the per-particle data the integrators keep between
 /// stages and steps. Every array follows the particles through reorderings
@@ -34,11 +34,7 @@ pub struct State<const D: usize> {
     /// The number of steps taken.
     pub step: u64,
     #[cfg_attr(feature = "serde", serde(skip))]
-    scratch_vectors: Vec<Vector<D>>,
-    #[cfg_attr(feature = "serde", serde(skip))]
-    scratch_reals: Vec<Real>,
-    #[cfg_attr(feature = "serde", serde(skip))]
-    scratch_particles: Particles<D>,
+    permuter: InPlacePermuter,
 }
 
 impl<const D: usize> State<D> {
@@ -56,9 +52,7 @@ impl<const D: usize> State<D> {
             bodies: Vec::new(),
             time: 0.0,
             step: 0,
-            scratch_vectors: Vec::new(),
-            scratch_reals: Vec::new(),
-            scratch_particles: Particles::default(),
+            permuter: InPlacePermuter::default(),
         }
     }
 
@@ -72,22 +66,22 @@ impl<const D: usize> State<D> {
         self.particles.is_empty()
     }
 
-    /// Reorders every per-particle array: entry k becomes entry `order[k]`. Allocation
-    /// free once the scratch buffers have grown to size.
+    /// Reorders every per-particle array in place: entry k becomes entry `order[k]`.
+    /// Needs no copy of the arrays ([`InPlacePermuter`]: one bit a particle), and no
+    /// allocation once that has grown to size.
     pub fn permute(&mut self, order: &[usize]) {
-        self.particles.permute(order, &mut self.scratch_particles);
+        let permuter = &mut self.permuter;
+        self.particles.permute(order, permuter);
         for v in [
             &mut self.acceleration,
             &mut self.stash_position,
             &mut self.stash_velocity,
             &mut self.origin,
         ] {
-            permute_into(v, order, &mut self.scratch_vectors);
-            std::mem::swap(v, &mut self.scratch_vectors);
+            permuter.apply(v, order);
         }
         for v in [&mut self.density_rate, &mut self.stash_density] {
-            permute_into(v, order, &mut self.scratch_reals);
-            std::mem::swap(v, &mut self.scratch_reals);
+            permuter.apply(v, order);
         }
     }
 

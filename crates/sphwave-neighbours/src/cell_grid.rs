@@ -51,8 +51,8 @@ pub struct CellGrid<const D: usize> {
     sorted_cell: Vec<u32>,
     /// Sorted index -> input index.
     order: Vec<usize>,
-    /// Input index -> sorted index.
-    rank: Vec<usize>,
+    /// Input index -> sorted index (u32, as the neighbour lists' indices).
+    rank: Vec<u32>,
     /// Positions in sorted order.
     sorted_positions: Vec<Vector<D>>,
     /// The cell of each input particle (scratch).
@@ -308,7 +308,7 @@ impl<const D: usize> CellGrid<D> {
     /// The sorted index of input particle `i`.
     #[inline]
     pub fn sorted_index_of(&self, i: usize) -> usize {
-        self.rank[i]
+        self.rank[i] as usize
     }
 
     /// The positions in sorted order.
@@ -414,7 +414,7 @@ impl<const D: usize> CellGrid<D> {
         for (i, &k) in self.keys.iter().enumerate() {
             let slot = &mut self.cell_start[k as usize];
             self.order[*slot] = i;
-            self.rank[i] = *slot;
+            self.rank[i] = *slot as u32;
             self.sorted_cell[*slot] = k;
             *slot += 1;
         }

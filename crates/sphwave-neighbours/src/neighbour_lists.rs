@@ -5,12 +5,16 @@ use crate::{CellGrid, NO_SHIFT};
 use rayon::prelude::*;
 use sphwave_core::{Real, Vector};
 
-const CHUNK: usize = 1024;
+/// Rows per block: each block is filled by one task, in row order, so the lists do not
+/// depend on the thread count.
+const BLOCK: usize = 256;
 
 /// The neighbours of every particle within `radius + skin` of it at the last build, in
-/// the grid's fixed visiting order, stored as rows of a fixed stride (the longest row
-/// with some room to spare), so that rebuilding allocates nothing once the storage has
-/// grown to size.
+/// the grid's fixed visiting order, stored compactly: the rows of each block of
+/// 256 particles one after another in one array of u32 indices, with the start of
+/// each row (4 bytes a particle and 4 a stored neighbour, plus at most an eighth
+/// spare). The blocks keep their storage between builds, so rebuilding allocates
+/// nothing once it has grown to size.
 ///
 /// While no particle has moved more than `skin / 2` since the build (the rule that
 /// [`CellGrid::is_valid_for`] checks), two particles now closer than `radius` were closer
@@ -28,13 +32,69 @@ const CHUNK: usize = 1024;
 /// `x_j + grid.shift(code)`, and the pair's separation is `(x_k - x_j) - shift`.
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourList {
-    stride: usize,
+    blocks: Vec<Block>,
+    len: usize,
+    /// Whether the entries carry image codes.
+    periodic: bool,
+    radius: Real,
+    half: bool,
+}
+
+/// Calls its second argument with `(j, image code)` for every kept candidate of row k.
+type Candidates<'a> = dyn Fn(usize, &mut dyn FnMut(usize, u8)) + Sync + 'a;
+
+/// The rows of [`BLOCK`] consecutive particles.
+#[derive(Debug, Clone, Default)]
+struct Block {
+    /// Row r's entries are `indices[starts[r] .. starts[r + 1]]`.
+    starts: Vec<u32>,
     indices: Vec<u32>,
     /// The image code of each entry (empty without periodic axes).
     shifts: Vec<u8>,
-    counts: Vec<u32>,
-    radius: Real,
-    half: bool,
+}
+
+impl Block {
+    /// Refills the block with the rows `rows`, whose candidates `within` visits.
+    fn fill(
+        &mut self,
+        rows: std::ops::Range<usize>,
+        periodic: bool,
+        within: &Candidates<'_>,
+    ) {
+        self.starts.clear();
+        self.indices.clear();
+        self.shifts.clear();
+        self.starts.reserve_exact(rows.len() + 1);
+        self.starts.push(0);
+        for k in rows {
+            within(k, &mut |j, code| {
+                self.indices.push(j as u32);
+                if periodic {
+                    self.shifts.push(code);
+                }
+            });
+            self.starts.push(self.indices.len() as u32);
+        }
+        // Growing by doubling may have left up to as much spare room as data.
+        trim(&mut self.indices);
+        trim(&mut self.shifts);
+    }
+
+    fn row(&self, r: usize) -> std::ops::Range<usize> {
+        self.starts[r] as usize..self.starts[r + 1] as usize
+    }
+
+    fn bytes(&self) -> usize {
+        4 * (self.starts.capacity() + self.indices.capacity()) + self.shifts.capacity()
+    }
+}
+
+/// Shrinks `v`'s capacity to at most an eighth (and a few entries) above its length.
+fn trim<T>(v: &mut Vec<T>) {
+    let room = v.len() + v.len() / 8 + 16;
+    if v.capacity() > room {
+        v.shrink_to(room);
+    }
 }
 
 impl NeighbourList {
@@ -44,8 +104,9 @@ impl NeighbourList {
     }
 
     /// Rebuilds the lists from `grid` (just built) for neighbours closer than
-    /// `grid.radius() + grid.skin()` at the grid's build positions. Each row is filled by
-    /// one task in the grid's order, so the result does not depend on the thread count.
+    /// `grid.radius() + grid.skin()` at the grid's build positions. Each block of rows
+    /// is filled by one task in the grid's order, so the result does not depend on the
+    /// thread count.
     pub fn rebuild<const D: usize>(&mut self, grid: &CellGrid<D>) {
         self.rebuild_with(grid, |_, _| true);
     }
@@ -122,68 +183,33 @@ impl NeighbourList {
                 }
             }
         };
-        self.counts.resize(n, 0);
-        // One pass fills rows of the last build's capacity and counts every row; only if
-        // a row outgrew it (rare: particles move little between builds) is the pass
-        // repeated with the capacity the counts call for.
-        let mut stride = self.stride.max(1);
-        loop {
-            self.indices.resize(n * stride, 0);
-            self.shifts
-                .resize(if periodic { n * stride } else { 0 }, NO_SHIFT);
-            let rows = self.indices.par_chunks_mut(stride);
-            let counts = self.counts.par_iter_mut();
-            let fill_row = |k: usize, row: &mut [u32], codes: &mut [u8], count: &mut u32| {
-                let mut m = 0;
-                within(k, &mut |j, code| {
-                    if let Some(slot) = row.get_mut(m) {
-                        *slot = j as u32;
-                        if let Some(c) = codes.get_mut(m) {
-                            *c = code;
-                        }
-                    }
-                    m += 1;
-                });
-                *count = m as u32;
-            };
-            if periodic {
-                rows.zip(self.shifts.par_chunks_mut(stride))
-                    .zip(counts)
-                    .enumerate()
-                    .with_min_len(CHUNK / 8)
-                    .for_each(|(k, ((row, codes), count))| fill_row(k, row, codes, count));
-            } else {
-                rows.zip(counts)
-                    .enumerate()
-                    .with_min_len(CHUNK / 8)
-                    .for_each(|(k, (row, count))| fill_row(k, row, &mut [], count));
-            }
-            let longest = self.counts.par_iter().copied().max().unwrap_or(0) as usize;
-            if longest <= stride {
-                break;
-            }
-            // Room for a few more neighbours than now, so that the next build fits.
-            stride = longest + longest / 8 + 1;
-        }
-        self.stride = stride;
+        self.blocks.resize_with(n.div_ceil(BLOCK), Block::default);
+        self.blocks
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(b, block)| {
+                block.fill(b * BLOCK..n.min((b + 1) * BLOCK), periodic, &within)
+            });
+        self.len = n;
+        self.periodic = periodic;
         self.radius = grid.radius();
     }
 
     /// The number of particles.
     pub fn len(&self) -> usize {
-        self.counts.len()
+        self.len
     }
 
     /// Whether the list is empty.
     pub fn is_empty(&self) -> bool {
-        self.counts.is_empty()
+        self.len == 0
     }
 
     /// The stored candidates of particle `k` (within radius + skin at the build).
     #[inline]
     pub fn candidates(&self, k: usize) -> &[u32] {
-        let start = k * self.stride;
-        &self.indices[start..start + self.counts[k] as usize]
+        let block = &self.blocks[k / BLOCK];
+        &block.indices[block.row(k % BLOCK)]
     }
 
     /// The image codes of particle `k`'s candidates, one per entry of
@@ -191,23 +217,23 @@ impl NeighbourList {
     /// candidate is then seen where it is).
     #[inline]
     pub fn candidate_shifts(&self, k: usize) -> &[u8] {
-        if self.shifts.is_empty() {
+        if !self.periodic {
             return &[];
         }
-        let start = k * self.stride;
-        &self.shifts[start..start + self.counts[k] as usize]
+        let block = &self.blocks[k / BLOCK];
+        &block.shifts[block.row(k % BLOCK)]
     }
 
     /// Whether the entries carry image codes (the grid had a periodic axis).
     #[inline]
     pub fn has_shifts(&self) -> bool {
-        !self.shifts.is_empty()
+        self.periodic
     }
 
     /// The total number of stored entries: the number of pairs in a half list, twice
     /// it in a full one.
     pub fn pairs(&self) -> usize {
-        self.counts.iter().map(|&c| c as usize).sum()
+        self.blocks.iter().map(|b| b.indices.len()).sum()
     }
 
     /// The interaction radius the lists serve (the grid's, without the skin): the
@@ -217,10 +243,11 @@ impl NeighbourList {
         self.radius
     }
 
-    /// The row capacity: at least the most neighbours within radius + skin of any
-    /// particle (a little more once the lists have grown, so that the next build fits).
-    pub fn stride(&self) -> usize {
-        self.stride
+    /// The bytes the lists hold allocated: 4 a particle and 4 an entry (5 with image
+    /// codes), and the spare room of each block's arrays (at most an eighth).
+    pub fn heap_bytes(&self) -> usize {
+        self.blocks.iter().map(Block::bytes).sum::<usize>()
+            + self.blocks.capacity() * std::mem::size_of::<Block>()
     }
 
     /// Calls `f(j, x_k - x_j, |x_k - x_j|^2)` for every neighbour `j` of particle `k`

@@ -262,7 +262,10 @@ proptest! {
             reused.rebuild_half_with(&grid, |_, _| true);
             let mut fresh = sphwave_neighbours::NeighbourList::new();
             fresh.rebuild_half_with(&grid, |_, _| true);
-            prop_assert!(reused.stride() >= (0..points.len()).map(|k| fresh.candidates(k).len()).max().unwrap_or(0));
+            // Compact: 4 bytes a particle and an entry, an eighth spare at most (and
+            // each block's few spare entries and bookkeeping).
+            let tight = 4 * (points.len() + reused.pairs()) * 9 / 8 + 64 * 16 + 4096;
+            prop_assert!(reused.heap_bytes() <= tight, "{} bytes > {tight}", reused.heap_bytes());
             for k in 0..points.len() {
                 prop_assert_eq!(reused.candidates(k), fresh.candidates(k));
             }

@@ -118,7 +118,7 @@ fn settle(model: impl BoundaryModel<2> + 'static, ghosts: &GhostNodes<2>) -> Out
         grid.build(&p.position, None).unwrap();
         // The probe needs the particles in the grid's order.
         let mut sorted = p.clone();
-        sorted.permute(grid.order(), &mut Particles::new());
+        sorted.permute(grid.order(), &mut sphwave_core::InPlacePermuter::default());
         let input = BoundaryInput {
             particles: &sorted,
             grid: &grid,

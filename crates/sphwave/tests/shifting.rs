@@ -27,7 +27,7 @@ fn shift_once(p: &mut Particles<2>, shifting: &Lind2012Shifting, speed: Real, dt
     )
     .unwrap();
     grid.build(&p.position, None).unwrap();
-    p.permute(grid.order(), &mut Particles::new());
+    p.permute(grid.order(), &mut sphwave_core::InPlacePermuter::default());
     for (v, k) in p.velocity.iter_mut().zip(&p.kind) {
         *v = if *k == ParticleKind::Fluid {
             Vector2::new(speed, 0.0)

@@ -88,8 +88,18 @@ fn main() -> Result<()> {
 
 /// The peak resident memory of this process (VmHWM), in bytes, where Linux tells it.
 fn peak_memory() -> Option<u64> {
+    memory_line("VmHWM:")
+}
+
+/// The resident memory of this process now (VmRSS), in bytes, where Linux tells it.
+fn resident_memory() -> Option<u64> {
+    memory_line("VmRSS:")
+}
+
+/// A `/proc/self/status` line's value in bytes.
+fn memory_line(key: &str) -> Option<u64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let line = status.lines().find(|l| l.starts_with(key))?;
     let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kb * 1024)
 }
@@ -108,8 +118,12 @@ fn run<const D: usize, K: Kernel<D>>(
     mut sim: Case<D, K>,
     launch: &sphwave_cli::launches::Launch,
 ) -> Result<()> {
-    let p = sim.gather_particles()?;
-    let (n, fluid) = (p.len(), p.count_kind(ParticleKind::Fluid));
+    // Counted from a gathered copy, dropped at once so that it does not count in the
+    // peak memory reported below.
+    let (n, fluid) = {
+        let p = sim.gather_particles()?;
+        (p.len(), p.count_kind(ParticleKind::Fluid))
+    };
     let d = sim.derived();
     let (root, ranks) = (launch.is_root(), launch.rank_of().1);
     if root {
@@ -182,10 +196,11 @@ fn run<const D: usize, K: Kernel<D>>(
     }
     match peak_memory() {
         Some(bytes) => println!(
-            "neighbours per particle (within 2h + skin): {:.1}, peak memory: {:.1} MB, {:.0} bytes per particle",
+            "neighbours per particle (within 2h + skin): {:.1}, peak memory: {:.1} MB, {:.0} bytes per particle (at the end {:.1} MB)",
             pairs as f64 / n as f64,
             bytes as f64 / 1e6,
-            bytes as f64 / n as f64
+            bytes as f64 / n as f64,
+            resident_memory().unwrap_or(0) as f64 / 1e6
         ),
         None => println!(
             "neighbours per particle (within 2h + skin): {:.1}",
