@@ -637,13 +637,12 @@ pub fn write_summary(path: &Path, results: &[BoxResult]) -> Result<()> {
 }
 
 /// The finest run of the main job on record, as its `summary.csv`: the convergence
-/// study's d0/dp = 30 run at today's defaults (docs/solitary-box.md, "Convergence";
-/// `solitary-box --dp 0.0333 --t-end 15 --diffusion-scope fluid-pairs` with the binary
-/// of commit 4b30c26, which writes today's default run byte for byte, 2026-12-22, 60,678
-/// particles). A run of the same configuration and H/d at a coarser dp states its
+/// study's d0/dp = 40 run at today's defaults (docs/solitary-box.md, "Convergence";
+/// `solitary-box --dp 0.025 --t-end 15` with the binary of commit a3dc36b, 2026-12-23,
+/// 105,298 particles). A run of the same configuration and H/d at a coarser dp states its
 /// distance from it ([`RecordedRun::finest_on_record`]).
 pub const FINEST_ON_RECORD: &str =
-    include_str!("../../docs/data/case-b/convergence/d0dp30-fp/summary.csv");
+    include_str!("../../docs/data/case-b/convergence/d0dp40-fp/summary.csv");
 
 /// The quantities a run is compared on with a finer one: name, and column of
 /// `summary.csv` ([`write_summary`]).

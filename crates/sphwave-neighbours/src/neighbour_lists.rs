@@ -55,12 +55,7 @@ struct Block {
 
 impl Block {
     /// Refills the block with the rows `rows`, whose candidates `within` visits.
-    fn fill(
-        &mut self,
-        rows: std::ops::Range<usize>,
-        periodic: bool,
-        within: &Candidates<'_>,
-    ) {
+    fn fill(&mut self, rows: std::ops::Range<usize>, periodic: bool, within: &Candidates<'_>) {
         self.starts.clear();
         self.indices.clear();
         self.shifts.clear();
