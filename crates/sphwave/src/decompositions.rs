@@ -206,14 +206,18 @@ impl SlabDecomposition {
     /// Stops every rank if any has failed: `Ok` where none has, this rank's own error
     /// where it failed, and a [`Error::Decomposition`] naming the first failed rank on
     /// the others.
-    pub(crate) fn together<T>(&self, result: Result<T>) -> Result<T> {
+    pub(crate) fn together<T, E: From<Error>>(
+        &self,
+        result: std::result::Result<T, E>,
+    ) -> std::result::Result<T, E> {
         let failed = self.comm.all_gather(vec![u8::from(result.is_err())]);
         match failed.iter().position(|m| m.first() == Some(&1)) {
             None => result,
             Some(_) if result.is_err() => result,
             Some(rank) => Err(Error::Decomposition {
                 reason: format!("rank {rank} failed (its own error is reported there)"),
-            }),
+            }
+            .into()),
         }
     }
 

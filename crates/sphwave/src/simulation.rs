@@ -371,7 +371,7 @@ where
             return checkpoints::remove_other_pieces(path, &[]);
         };
         let comm = decomposition.communicator();
-        let piece = agree(comm, self.write_piece(path, extra, comm))?;
+        let piece = decomposition.together(self.write_piece(path, extra, comm))?;
         let entry = postcard::to_stdvec(&piece).unwrap_or_default();
         let pieces: crate::Result<Vec<CheckpointPiece>> = comm
             .all_gather(entry)
@@ -393,7 +393,7 @@ where
             crate::files::write_atomic(path, manifest.to_toml().as_bytes())?;
             checkpoints::remove_other_pieces(path, &names)
         });
-        agree(comm, manifest)
+        decomposition.together(manifest)
     }
 
     /// Writes this rank's piece of the checkpoint at `path` ([`Simulation::write_checkpoint`])
@@ -1002,18 +1002,6 @@ where
             shifter: ParticleShifter::new(),
         })
     }
-}
-
-/// `result` on every rank, or an error on each rank whose own result was fine where
-/// another rank's failed (a collective call: every rank learns of a failure).
-fn agree<T>(comm: &dyn Communicator, result: crate::Result<T>) -> crate::Result<T> {
-    if comm.any(result.is_err()) && result.is_ok() {
-        return Err(Error::Decomposition {
-            reason: String::from("another rank failed (its error is reported there)"),
-        }
-        .into());
-    }
-    result
 }
 
 /// Checks that the floating particles and the floating bodies match one to one, that no
