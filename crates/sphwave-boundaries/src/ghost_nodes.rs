@@ -318,6 +318,30 @@ impl<const D: usize> GhostNodes<D> {
         self.offset(id).map(|o| o.normalize())
     }
 
+    /// The length of the longest ghost offset |x_g - x_b| (0 with no ghost node): how
+    /// far from its boundary particle a ghost node's interpolation is centred.
+    ///
+    /// ```
+    /// use sphwave_boundaries::{BodyShape, BoundaryShape, GhostNodes, Lattice, TankFaces};
+    /// use sphwave_core::{BodyId, Vector2};
+    ///
+    /// let lattice = Lattice::new(0.1).unwrap();
+    /// let (min, max) = (Vector2::new(0.0, 0.0), Vector2::new(1.0, 1.0));
+    /// let walls = lattice.tank_walls(min, max, 3, TankFaces::open_top(), 1000.0, BodyId(1));
+    /// let shapes = [BodyShape { body: BodyId(1), shape: BoundaryShape::Container { min, max } }];
+    /// let ghosts = GhostNodes::from_shapes(&walls, &shapes).unwrap();
+    /// // The outermost corner particle, 2.5 dp outside both faces, mirrored through
+    /// // the corner: 5 dp along each axis.
+    /// assert!((ghosts.largest_offset() - 0.5 * 2f64.sqrt()).abs() < 1e-12);
+    /// ```
+    pub fn largest_offset(&self) -> Real {
+        self.offsets
+            .iter()
+            .flatten()
+            .map(|o| o.norm())
+            .fold(0.0, Real::max)
+    }
+
     /// How many particles have a ghost node.
     pub fn count(&self) -> usize {
         self.offsets.iter().filter(|o| o.is_some()).count()

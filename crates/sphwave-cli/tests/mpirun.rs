@@ -89,27 +89,30 @@ fn mpirun_on_two_and_three_ranks_writes_the_one_process_bytes_and_resumes_across
     );
 }
 
-/// A floating box with particle shifting on: on 2 and 3 ranks the body's loads are
-/// gathered over the ranks and the shifting's gradients cross them, and the files are
-/// the one process's, byte for byte.
+/// A floating box with particle shifting on, and one with mDBC walls and box: on 2 and
+/// 3 ranks the body's loads are gathered over the ranks, the shifting's gradients and
+/// the mDBC boundary values cross them (mDBC's halos three slabs deep), and the files
+/// are the one process's, byte for byte.
 #[test]
-fn mpirun_moves_a_floating_box_with_shifting_as_one_process_does() {
-    let dir = tempfile::tempdir().unwrap();
-    let case = dir.path().join("float.toml");
-    let text = FLOATING.replace(
-        "coefsound = 10.0",
-        "coefsound = 10.0\nshifting = \"lind2012\"",
-    );
-    assert!(text.contains("lind2012"));
-    std::fs::write(&case, text).unwrap();
-    let case = case.display().to_string();
-    let out = |name: &str| dir.path().join(name).display().to_string();
-    sphwave(1, &["run", &case, "--out", &out("one")]);
-    let expected = files(Path::new(&out("one")));
-    assert!(expected.keys().any(|k| k.ends_with("_motion.csv")));
-    for ranks in [2, 3] {
-        let name = format!("ranks{ranks}");
-        sphwave(ranks, &["run", &case, "--out", &out(&name)]);
-        assert_same(&expected, &files(Path::new(&out(&name))), &name);
+fn mpirun_moves_a_floating_box_with_shifting_or_mdbc_as_one_process_does() {
+    for (variant, physics) in [
+        ("shifting", "shifting = \"lind2012\""),
+        ("mdbc", "boundary = \"mdbc\""),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let case = dir.path().join("float.toml");
+        let text = FLOATING.replace("coefsound = 10.0", &format!("coefsound = 10.0\n{physics}"));
+        assert!(text.contains(physics));
+        std::fs::write(&case, text).unwrap();
+        let case = case.display().to_string();
+        let out = |name: &str| dir.path().join(name).display().to_string();
+        sphwave(1, &["run", &case, "--out", &out("one")]);
+        let expected = files(Path::new(&out("one")));
+        assert!(expected.keys().any(|k| k.ends_with("_motion.csv")));
+        for ranks in [2, 3] {
+            let name = format!("{variant}-ranks{ranks}");
+            sphwave(ranks, &["run", &case, "--out", &out(&name)]);
+            assert_same(&expected, &files(Path::new(&out(&name))), &name);
+        }
     }
 }

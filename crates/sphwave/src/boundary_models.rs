@@ -20,12 +20,13 @@ use sphwave_boundaries::{GhostInterpolation, GhostNodes, dbc_density_floor};
 use sphwave_core::{ParticleKind, Particles, Real, Vector};
 use sphwave_integrators::FloatingBody;
 use sphwave_neighbours::{CellGrid, NO_SHIFT};
+use std::ops::Range;
 
 /// Particles below this count form one rayon task.
 const CHUNK: usize = 256;
 
 /// What a boundary model reads at the start of a stage: the particles in the grid's
-/// order, the grid, and the kernel.
+/// order, the grid, the kernel, and which particles' values it sets.
 pub struct BoundaryInput<'a, const D: usize> {
     /// The particles (sorted in the grid's cell order).
     pub particles: &'a Particles<D>,
@@ -39,6 +40,9 @@ pub struct BoundaryInput<'a, const D: usize> {
     pub rho0: Real,
     /// The floating bodies, whose particles' ghost offsets turn with them.
     pub bodies: &'a [FloatingBody],
+    /// The particles whose values to set: all of them in one process; on a rank of a
+    /// decomposed run its own, whose halo copies then take them from the rank.
+    pub owned: Range<usize>,
 }
 
 /// A boundary model: sets the boundary particles' density, and the velocity they show
@@ -54,9 +58,16 @@ pub trait BoundaryModel<const D: usize>: Send + Sync + std::fmt::Debug {
     /// Whether the fluid sees boundary velocities other than the walls' own motion.
     fn sets_velocities(&self) -> bool;
 
-    /// Writes, for the boundary particles it governs, `density[i]` and, if
-    /// [`BoundaryModel::sets_velocities`], `velocity[i]` (the velocity that the pair
-    /// terms use for particle i; it starts as the particles' own). Entries of other
+    /// How far from a boundary particle (m) the sums of
+    /// [`BoundaryModel::set_boundary_values`] read the fluid, beyond the kernel's
+    /// support: 0 where it sets nothing; for a ghost node, the longest offset to it. A
+    /// run decomposed over ranks keeps halos that deep
+    /// ([`crate::decompositions::halo_slabs`]).
+    fn reach(&self) -> Real;
+
+    /// Writes, for the boundary particles it governs among `input.owned`, `density[i]`
+    /// and, if [`BoundaryModel::sets_velocities`], `velocity[i]` (the velocity that the
+    /// pair terms use for particle i; it starts as the particles' own). Entries of other
     /// particles are left as they are.
     fn set_boundary_values(
         &self,
@@ -82,6 +93,10 @@ impl<const D: usize> BoundaryModel<D> for Crespo2007Dbc {
 
     fn sets_velocities(&self) -> bool {
         false
+    }
+
+    fn reach(&self) -> Real {
+        0.0
     }
 
     fn set_boundary_values(&self, _: &BoundaryInput<'_, D>, _: &mut [Real], _: &mut [Vector<D>]) {}
@@ -214,6 +229,11 @@ impl<const D: usize> BoundaryModel<D> for English2022Mdbc<D> {
         self.velocity != BoundaryVelocity::Wall
     }
 
+    /// The longest ghost offset (a floating body's turn with it, keeping their length).
+    fn reach(&self) -> Real {
+        self.ghosts.largest_offset()
+    }
+
     fn set_boundary_values(
         &self,
         input: &BoundaryInput<'_, D>,
@@ -222,12 +242,14 @@ impl<const D: usize> BoundaryModel<D> for English2022Mdbc<D> {
     ) {
         let rho0 = input.rho0;
         let mode = self.velocity;
-        density
+        let own = input.owned.clone();
+        density[own.clone()]
             .par_iter_mut()
-            .zip(velocity.par_iter_mut())
+            .zip(velocity[own.clone()].par_iter_mut())
             .enumerate()
             .with_min_len(CHUNK)
-            .for_each(|(i, (rho, v))| {
+            .for_each(|(k, (rho, v))| {
+                let i = own.start + k;
                 let Some((offset, sums)) = self.ghost_sums(input, i) else {
                     return;
                 };

@@ -1,7 +1,8 @@
 //! Domain decomposition by slabs of the neighbour grid: each rank owns a contiguous
 //! range of the grid's x-slabs and keeps, besides its own particles, copies of the
-//! slab on either side (its halo), so that the pair sweep over its slabs reads every
-//! neighbour it needs.
+//! slabs on either side (its halo: one slab for the pair sweep, more where the
+//! boundary model reads the fluid farther away, [`halo_slabs`]), so that the sweeps
+//! over its slabs read every neighbour they need.
 //!
 //! # The same bits on any number of ranks
 //!
@@ -30,6 +31,14 @@
 //! lie in slabs of their own, before and after the rank's. Exclusions remove particles
 //! without reordering the rest.
 //!
+//! A boundary model that sets boundary particles' values from sums over the fluid
+//! (mDBC's ghost nodes) keeps the same argument: each rank sets its own boundary
+//! particles' values, from the fluid within the kernel's support of their ghost nodes,
+//! which [`halo_slabs`] keeps on the rank; those fluid particles stand in the global
+//! order restricted to the rank, and the sum visits the grid's cells in the same order,
+//! so each value is the single process's bit for bit. The halo copies' values come
+//! from their owners.
+//!
 //! Everything a rank could decide alone is decided together: a rebuild happens when any
 //! rank's own particles call for one ([`Communicator::any`]), which is exactly when the
 //! single-process run rebuilds; the time step's rates are maxima, exact in any order
@@ -51,16 +60,60 @@ pub struct SlabShare {
     pub x: (Real, Real),
     /// The particles in them.
     pub particles: usize,
-    /// The halo copies the rank keeps: the particles of the slab on either side.
+    /// The halo copies the rank keeps: the particles of the halo's slabs on either
+    /// side.
     pub halo: usize,
 }
 
+/// How many slabs deep a rank's halo must be for a boundary model that reads the fluid
+/// up to `reach` (m) from a boundary particle beyond the kernel's support
+/// ([`crate::boundary_models::BoundaryModel::reach`]; 0 for DBC): 1 + ceil(reach / w)
+/// for slabs w = 2h + skin wide.
+///
+/// A particle of the rank's first slab and a fluid particle within reach + 2h of it
+/// now were within reach + 2h + skin = reach + w of each other when the grid was built
+/// (each has moved less than half the skin since, or the grid would have been rebuilt),
+/// and slabs are assigned at the build: the fluid particle's slab is at most
+/// 1 + ceil(reach / w) slabs away. The pair sweep itself (reach 0) needs one.
+///
+/// ```
+/// use sphwave::decompositions::halo_slabs;
+/// use sphwave::neighbours::CellGrid;
+/// use sphwave::core::Vector2;
+/// // Slabs 0.11 m wide (2h = 0.1 m, skin 0.01 m).
+/// let grid = CellGrid::<2>::with_skin(Vector2::zeros(), Vector2::new(2.0, 1.0), 0.1, 0.01).unwrap();
+/// assert_eq!(halo_slabs(&grid, 0.0), 1);
+/// assert_eq!(halo_slabs(&grid, 0.11), 2);
+/// assert_eq!(halo_slabs(&grid, 0.12), 3);
+/// ```
+pub fn halo_slabs<const D: usize>(grid: &CellGrid<D>, reach: Real) -> usize {
+    let width = grid.radius() + grid.skin();
+    1 + (reach.max(0.0) / width).ceil() as usize
+}
+
+/// Errors unless the grid has `halo` slabs for each of `ranks` ranks: a rank's halo
+/// comes from its neighbours' own slabs alone.
+fn check_slab_count<const D: usize>(grid: &CellGrid<D>, ranks: usize, halo: usize) -> Result<()> {
+    if grid.slab_count() < ranks * halo {
+        return Err(Error::Decomposition {
+            reason: format!(
+                "{ranks} ranks with halos {halo} slab(s) deep need {} slabs of the grid; it has {}",
+                ranks * halo,
+                grid.slab_count()
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// How a run whose particles stand at `positions` in `grid` would be split over
-/// `ranks` ranks: the slab bounds that balance the particle counts, as a decomposed
-/// run chooses them at its first rebuild (`sphwave check --ranks N`).
+/// `ranks` ranks with halos `halo` slabs deep ([`halo_slabs`]): the slab bounds that
+/// balance the particle counts, as a decomposed run chooses them at its first rebuild
+/// (`sphwave check --ranks N`).
 ///
 /// # Errors
-/// Fewer slabs than ranks, or a position outside the grid ([`Error::Decomposition`]).
+/// Fewer than `halo` slabs a rank, or a position outside the grid
+/// ([`Error::Decomposition`]).
 ///
 /// ```
 /// use sphwave::decompositions::plan;
@@ -69,7 +122,7 @@ pub struct SlabShare {
 /// let grid = CellGrid::<2>::new(Vector2::zeros(), Vector2::new(1.0, 0.1), 0.1).unwrap();
 /// // Particles crowded in the left half: the first rank gets fewer slabs.
 /// let x: Vec<Vector2> = (0..100).map(|k| Vector2::new(0.005 * k as f64, 0.05)).collect();
-/// let shares = plan(&grid, &x, 2).unwrap();
+/// let shares = plan(&grid, &x, 2, 1).unwrap();
 /// assert_eq!(shares[0].particles + shares[1].particles, 100);
 /// assert!(shares[0].slabs.len() < shares[1].slabs.len());
 /// ```
@@ -77,20 +130,19 @@ pub fn plan<const D: usize>(
     grid: &CellGrid<D>,
     positions: &[Vector<D>],
     ranks: usize,
+    halo: usize,
 ) -> Result<Vec<SlabShare>> {
-    if ranks == 0 || grid.slab_count() < ranks {
+    if ranks == 0 {
         return Err(Error::Decomposition {
-            reason: format!(
-                "{ranks} ranks need between 1 and the grid's {} slabs",
-                grid.slab_count()
-            ),
+            reason: String::from("a run needs at least one rank"),
         });
     }
+    check_slab_count(grid, ranks, halo)?;
     let mut counts = vec![0u64; grid.slab_count()];
     for s in slabs_of(grid, positions)? {
         counts[s] += 1;
     }
-    let bounds = balanced_bounds(&counts, ranks);
+    let bounds = balanced_bounds(&counts, ranks, halo);
     // Cells are radius + skin wide.
     let width = grid.radius() + grid.skin();
     let at = |s: usize| grid.min()[0] + width * s as Real;
@@ -98,13 +150,13 @@ pub fn plan<const D: usize>(
     Ok((0..ranks)
         .map(|r| {
             let (first, end) = (bounds[r], bounds[r + 1]);
-            let halo = first.saturating_sub(1)..first;
-            let right = end..(end + 1).min(grid.slab_count());
+            let left = first.saturating_sub(halo)..first;
+            let right = end..(end + halo).min(grid.slab_count());
             SlabShare {
                 slabs: first..end,
                 x: (at(first), at(end)),
                 particles: sum(first..end),
-                halo: sum(halo) + sum(right),
+                halo: sum(left) + sum(right),
             }
         })
         .collect())
@@ -121,14 +173,17 @@ pub(crate) struct SlabDecomposition {
     comm: Arc<dyn Communicator>,
     /// Rank r owns slabs `bounds[r] .. bounds[r + 1]`.
     bounds: Vec<usize>,
-    /// The halo copies before the rank's own particles (the slab left of its first).
+    /// How many slabs deep the halos are ([`halo_slabs`]); every rank owns at least as
+    /// many slabs.
+    halo_slabs: usize,
+    /// The halo copies before the rank's own particles (the slabs left of its first).
     left_halo: usize,
-    /// The halo copies after them (the slab right of its last).
+    /// The halo copies after them (the slabs right of its last).
     right_halo: usize,
-    /// How many of the rank's own particles lie in its first and in its last slab: the
-    /// neighbours' halos, sent at every evaluation.
-    first_slab: usize,
-    last_slab: usize,
+    /// How many of the rank's own particles lie in its first and in its last
+    /// `halo_slabs` slabs: the neighbours' halos, sent at every evaluation.
+    first_slabs: usize,
+    last_slabs: usize,
     /// The largest rank's particle count over the mean above which a rebuild moves the
     /// slab bounds.
     rebalance_above: Real,
@@ -140,38 +195,34 @@ impl SlabDecomposition {
     /// `state` keeps this rank's contiguous share of them, in their order, so that the
     /// ranks' shares in rank order are the whole run in its order (what a frame of the
     /// start shows). The grid is not built yet, so the first evaluation moves every
-    /// particle to the owner of its slab (bounds balanced here by slab counts).
+    /// particle to the owner of its slab (bounds balanced here by slab counts). The
+    /// halos are `halo_slabs` slabs deep ([`halo_slabs`]).
     ///
-    /// Errors: fewer slabs than ranks, a particle outside the grid.
+    /// Errors: fewer than `halo_slabs` slabs a rank, a particle outside the grid.
     pub(crate) fn new<const D: usize>(
         comm: Arc<dyn Communicator>,
         grid: &CellGrid<D>,
         state: &mut State<D>,
         rebalance_above: Real,
+        halo_slabs: usize,
     ) -> Result<Self> {
         let ranks = comm.size();
-        if grid.slab_count() < ranks {
-            return Err(Error::Decomposition {
-                reason: format!(
-                    "{ranks} ranks need at least as many slabs of the grid; it has {}",
-                    grid.slab_count()
-                ),
-            });
-        }
+        check_slab_count(grid, ranks, halo_slabs)?;
         let slabs = slabs_of(grid, &state.particles.position)?;
         let mut counts = vec![0u64; grid.slab_count()];
         for &s in &slabs {
             counts[s] += 1;
         }
-        let bounds = balanced_bounds(&counts, ranks);
+        let bounds = balanced_bounds(&counts, ranks, halo_slabs);
         state.retain(&chunk_of(state.len(), comm.rank(), ranks));
         Ok(Self {
             comm,
             bounds,
+            halo_slabs,
             left_halo: 0,
             right_halo: 0,
-            first_slab: 0,
-            last_slab: 0,
+            first_slabs: 0,
+            last_slabs: 0,
             rebalance_above,
             rebalances: 0,
         })
@@ -187,9 +238,12 @@ impl SlabDecomposition {
         self.left_halo..n.saturating_sub(self.right_halo)
     }
 
-    /// The first slab past this rank's own: the right halo, whose rows are not swept.
-    pub(crate) fn end_slab(&self) -> usize {
-        self.bounds[self.comm.rank() + 1]
+    /// The slabs whose rows the rank's pair sweep visits: the slab left of its first
+    /// (whose pairs reach into its first) and its own; the rows of the slabs beyond
+    /// reach only halo copies.
+    pub(crate) fn swept_slabs(&self) -> Range<usize> {
+        let me = self.comm.rank();
+        self.bounds[me].saturating_sub(1)..self.bounds[me + 1]
     }
 
     /// How many times the slab bounds have moved to rebalance the ranks.
@@ -274,24 +328,28 @@ impl SlabDecomposition {
         order.sort_by_key(|&i| cells[i]);
         state.permute(&order);
 
-        // The halos: each rank's first slab to its left neighbour, its last to its right.
+        // The halos: each rank's first `halo_slabs` slabs to its left neighbour, its
+        // last ones to its right (the particles are sorted, x slowest).
         let slab = |i: usize| grid.slab_of(&state.particles.position[i]);
-        let (first, last) = (self.bounds[me], self.bounds[me + 1] - 1);
+        let k = self.halo_slabs;
+        let (first, end) = (self.bounds[me], self.bounds[me + 1]);
         let n = state.len();
-        let first_slab: Vec<usize> = (0..n).take_while(|&i| slab(i) == Some(first)).collect();
-        let last_slab: Vec<usize> = (0..n)
-            .rev()
-            .take_while(|&i| slab(i) == Some(last))
+        let first_slabs: Vec<usize> = (0..n)
+            .take_while(|&i| slab(i).is_some_and(|s| s < first + k))
             .collect();
-        let last_slab: Vec<usize> = last_slab.into_iter().rev().collect();
-        self.first_slab = first_slab.len();
-        self.last_slab = last_slab.len();
+        let last_slabs: Vec<usize> = (0..n)
+            .rev()
+            .take_while(|&i| slab(i).is_some_and(|s| s + k >= end))
+            .collect();
+        let last_slabs: Vec<usize> = last_slabs.into_iter().rev().collect();
+        self.first_slabs = first_slabs.len();
+        self.last_slabs = last_slabs.len();
         let mut outgoing = vec![Vec::new(); ranks];
         if me > 0 {
-            outgoing[me - 1] = encode(state, &first_slab);
+            outgoing[me - 1] = encode(state, &first_slabs);
         }
         if me + 1 < ranks {
-            outgoing[me + 1] = encode(state, &last_slab);
+            outgoing[me + 1] = encode(state, &last_slabs);
         }
         let incoming = self.comm.exchange(outgoing);
         let mut left = State::default();
@@ -329,6 +387,33 @@ impl SlabDecomposition {
         })
     }
 
+    /// The halo copies' boundary values, the density and the velocity shown to the
+    /// fluid that a boundary model set ([`crate::boundary_models::BoundaryModel`]), from
+    /// their owners: a halo copy's own ghost node may reach past the halo. Fluid
+    /// particles' entries are left as they are (`kind` marks them; it is the same on
+    /// the owner and on the copy).
+    pub(crate) fn refresh_halo_boundary_values<const D: usize>(
+        &self,
+        kind: &[ParticleKind],
+        density: &mut [Real],
+        velocity: &mut [Vector<D>],
+    ) -> Result<()> {
+        let n = density.len();
+        let outgoing = self.halo_messages(n, |w, i| {
+            if kind[i] != ParticleKind::Fluid {
+                w.real(density[i]);
+                w.vector(&velocity[i]);
+            }
+        });
+        self.read_halo_messages(n, outgoing, |r, i| {
+            if kind[i] != ParticleKind::Fluid {
+                density[i] = r.real()?;
+                velocity[i] = r.vector()?;
+            }
+            Ok(())
+        })
+    }
+
     /// The halo copies' entries of `values`, one per local particle, from their owners:
     /// for a quantity each rank computes for its own particles only, because a halo
     /// copy lacks the neighbours beyond the halo (the shifting pass's concentration
@@ -349,8 +434,8 @@ impl SlabDecomposition {
     }
 
     /// Each neighbour's message: what `write` puts out for the rank's own particles in
-    /// its first slab (to the left neighbour) and in its last (to the right one), among
-    /// `n` local particles.
+    /// its first halo-deep slabs (to the left neighbour) and in its last ones (to the
+    /// right one), among `n` local particles.
     fn halo_messages(&self, n: usize, mut write: impl FnMut(&mut Writer, usize)) -> Vec<Vec<u8>> {
         let (me, ranks) = (self.comm.rank(), self.comm.size());
         let own = self.owned(n);
@@ -361,10 +446,10 @@ impl SlabDecomposition {
         };
         let mut outgoing = vec![Vec::new(); ranks];
         if me > 0 {
-            outgoing[me - 1] = message(own.start..own.start + self.first_slab);
+            outgoing[me - 1] = message(own.start..own.start + self.first_slabs);
         }
         if me + 1 < ranks {
-            outgoing[me + 1] = message(own.end - self.last_slab..own.end);
+            outgoing[me + 1] = message(own.end - self.last_slabs..own.end);
         }
         outgoing
     }
@@ -518,7 +603,7 @@ impl SlabDecomposition {
     /// Splits a whole run's `state` (a checkpoint's, in the single-process order) as the
     /// decomposed run had it just after the grid's last build: each rank keeps the
     /// particles whose slab at `grid_positions` (that build's positions) it owns, and
-    /// its halos, the slab on either side. Returns this rank's share of
+    /// its halos, the halo-deep slabs on either side. Returns this rank's share of
     /// `grid_positions`; with none (a grid to rebuild), the split goes by the current
     /// positions, without halos, as at the start.
     pub(crate) fn split<const D: usize>(
@@ -539,11 +624,12 @@ impl SlabDecomposition {
         for &s in &slabs {
             counts[s] += 1;
         }
-        split.bounds = balanced_bounds(&counts, self.comm.size());
+        let k = self.halo_slabs;
+        split.bounds = balanced_bounds(&counts, self.comm.size(), k);
         let me = self.comm.rank();
         let (first, end) = (split.bounds[me], split.bounds[me + 1]);
         let reach = if by_build {
-            first.saturating_sub(1)..(end + 1).min(grid.slab_count())
+            first.saturating_sub(k)..(end + k).min(grid.slab_count())
         } else {
             first..end
         };
@@ -554,19 +640,17 @@ impl SlabDecomposition {
         } else {
             chunk_of(slabs.len(), me, self.comm.size())
         };
-        let count = |slab: usize| slabs.iter().filter(|&&s| s == slab).count();
-        split.left_halo = if by_build && first > 0 {
-            count(first - 1)
+        let count = |range: Range<usize>| slabs.iter().filter(|&s| range.contains(s)).count();
+        (split.left_halo, split.right_halo) = if by_build {
+            (
+                count(first.saturating_sub(k)..first),
+                count(end..(end + k).min(grid.slab_count())),
+            )
         } else {
-            0
+            (0, 0)
         };
-        split.right_halo = if by_build && end < grid.slab_count() {
-            count(end)
-        } else {
-            0
-        };
-        split.first_slab = count(first);
-        split.last_slab = count(end - 1);
+        split.first_slabs = count(first..first + k);
+        split.last_slabs = count(end - k..end);
         let positions = if by_build {
             (0..slabs.len())
                 .filter(|&i| keep[i])
@@ -622,7 +706,7 @@ impl SlabDecomposition {
             .max()
             .unwrap_or(0);
         if largest as Real > self.rebalance_above * total as Real / ranks as Real {
-            let bounds = balanced_bounds(&counts, ranks);
+            let bounds = balanced_bounds(&counts, ranks, self.halo_slabs);
             if bounds != self.bounds {
                 self.bounds = bounds;
                 self.rebalances += 1;
@@ -651,11 +735,11 @@ fn slabs_of<const D: usize>(grid: &CellGrid<D>, positions: &[Vector<D>]) -> Resu
 }
 
 /// Slab bounds for `ranks` ranks (`ranks + 1` of them, from 0 to the slab count), each
-/// rank at least one slab, that split the particle `counts` per slab as evenly as
-/// contiguous ranges allow: rank r's range ends where the running count comes nearest
-/// (r + 1) / ranks of the total (at the first slab that reaches it, or the one
-/// before).
-fn balanced_bounds(counts: &[u64], ranks: usize) -> Vec<usize> {
+/// rank at least `fewest` slabs (at least `ranks * fewest` of them), that split the
+/// particle `counts` per slab as evenly as contiguous ranges allow: rank r's range ends
+/// where the running count comes nearest (r + 1) / ranks of the total (at the first
+/// slab that reaches it, or the one before).
+fn balanced_bounds(counts: &[u64], ranks: usize, fewest: usize) -> Vec<usize> {
     let total: u64 = counts.iter().sum();
     let slabs = counts.len();
     let mut bounds = vec![0usize];
@@ -663,9 +747,9 @@ fn balanced_bounds(counts: &[u64], ranks: usize) -> Vec<usize> {
     let mut s = 0usize;
     for r in 1..ranks {
         let target = (total as u128 * r as u128).div_ceil(ranks as u128) as u64;
-        // At least one slab for this rank, and one left for each rank after it.
-        let lowest = bounds[r - 1] + 1;
-        let highest = slabs - (ranks - r);
+        // At least `fewest` slabs for this rank, and as many left for each rank after it.
+        let lowest = bounds[r - 1] + fewest;
+        let highest = slabs - (ranks - r) * fewest;
         while s < lowest || (s < highest && running < target) {
             running += counts[s];
             s += 1;
@@ -865,14 +949,42 @@ mod tests {
 
     #[test]
     fn balanced_bounds_give_every_rank_a_slab_and_split_the_count() {
-        assert_eq!(balanced_bounds(&[10, 10, 10, 10], 2), vec![0, 2, 4]);
-        assert_eq!(balanced_bounds(&[10, 10, 10, 10], 4), vec![0, 1, 2, 3, 4]);
+        assert_eq!(balanced_bounds(&[10, 10, 10, 10], 2, 1), vec![0, 2, 4]);
+        assert_eq!(
+            balanced_bounds(&[10, 10, 10, 10], 4, 1),
+            vec![0, 1, 2, 3, 4]
+        );
         // All particles in the first slab: the others still get one slab each.
-        assert_eq!(balanced_bounds(&[40, 0, 0, 0], 3), vec![0, 1, 2, 4]);
-        assert_eq!(balanced_bounds(&[0, 0, 0, 40], 3), vec![0, 2, 3, 4]);
+        assert_eq!(balanced_bounds(&[40, 0, 0, 0], 3, 1), vec![0, 1, 2, 4]);
+        assert_eq!(balanced_bounds(&[0, 0, 0, 40], 3, 1), vec![0, 2, 3, 4]);
         // 6, 9, 6 rather than the first-to-reach split's 10, 5, 6.
-        assert_eq!(balanced_bounds(&[1, 2, 3, 4, 5, 6], 3), vec![0, 3, 5, 6]);
-        assert_eq!(balanced_bounds(&[5, 1, 1, 5], 2), vec![0, 2, 4]);
+        assert_eq!(balanced_bounds(&[1, 2, 3, 4, 5, 6], 3, 1), vec![0, 3, 5, 6]);
+        assert_eq!(balanced_bounds(&[5, 1, 1, 5], 2, 1), vec![0, 2, 4]);
+    }
+
+    #[test]
+    fn balanced_bounds_give_every_rank_its_halos_depth_in_slabs() {
+        // Halos two slabs deep: each rank owns two slabs at least, even where the
+        // count alone would give it fewer.
+        assert_eq!(
+            balanced_bounds(&[40, 0, 0, 0, 0, 0], 3, 2),
+            vec![0, 2, 4, 6]
+        );
+        assert_eq!(
+            balanced_bounds(&[0, 0, 0, 0, 0, 40], 3, 2),
+            vec![0, 2, 4, 6]
+        );
+        assert_eq!(balanced_bounds(&[1; 9], 3, 2), vec![0, 3, 6, 9]);
+        assert_eq!(
+            balanced_bounds(&[9, 1, 1, 1, 1, 1, 1, 9], 2, 3),
+            vec![0, 4, 8]
+        );
+        for bounds in [
+            balanced_bounds(&[5, 0, 7, 1, 0, 0, 3, 2, 8, 0], 3, 3),
+            balanced_bounds(&[0, 0, 0, 0, 0, 0, 0, 0, 0, 50], 3, 3),
+        ] {
+            assert!(bounds.windows(2).all(|w| w[1] - w[0] >= 3), "{bounds:?}");
+        }
     }
 
     #[test]

@@ -150,9 +150,11 @@ where
 
     /// Lets the boundary model set the boundary particles' densities (in the state) and
     /// the velocities they show the fluid (in `shown_velocity`), for the current grid.
-    fn set_boundary_values(&mut self, state: &mut State<D>) {
+    /// On a rank of a decomposed run the halo copies take their owners' values (their
+    /// own ghost nodes may reach past the halo).
+    fn set_boundary_values(&mut self, state: &mut State<D>) -> Result<()> {
         if !self.boundaries.sets_densities() {
-            return;
+            return Ok(());
         }
         let kernel = self.kernel;
         let at = move |r: Real| (kernel.value(r), kernel.gradient_factor(r));
@@ -164,6 +166,7 @@ where
             kernel: &at,
             rho0: self.eos.reference_density(),
             bodies: &state.bodies,
+            owned: self.owned(particles.len()),
         };
         self.boundary_density.clear();
         self.boundary_density.extend_from_slice(&particles.density);
@@ -174,10 +177,18 @@ where
             &mut self.boundary_density,
             &mut self.shown_velocity,
         );
+        if let Some(decomposition) = &self.decomposition {
+            decomposition.refresh_halo_boundary_values(
+                &particles.kind,
+                &mut self.boundary_density,
+                &mut self.shown_velocity,
+            )?;
+        }
         state
             .particles
             .density
             .copy_from_slice(&self.boundary_density);
+        Ok(())
     }
 
     /// Whether the diffusion rates are summed apart, to be dropped at fluid particles
@@ -300,7 +311,7 @@ where
 {
     fn evaluate(&mut self, state: &mut State<D>) -> Result<Rates> {
         self.update_grid(state)?;
-        self.set_boundary_values(state);
+        self.set_boundary_values(state)?;
         let n = state.len();
         let eos = self.eos;
         self.p_over_rho2.resize(n, 0.0);
@@ -357,14 +368,14 @@ where
             eta2,
         };
         let grid = &self.grid;
-        // On a rank, the rows of the right halo's slab reach only halo particles.
-        let end_slab = self
+        // On a rank, the rows of the halos' other slabs reach only halo particles.
+        let swept = self
             .decomposition
             .as_ref()
-            .map_or(usize::MAX, |d| d.end_slab());
+            .map_or(0..usize::MAX, |d| d.swept_slabs());
         let own = self.owned(n);
         let sweep = |s: usize, window: &mut RateWindow<'_, D>| {
-            if s < end_slab {
+            if swept.contains(&s) {
                 pairs.sweep_slab(s, window)
             }
         };

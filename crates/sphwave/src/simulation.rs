@@ -3,7 +3,7 @@
 use crate::boundary_models::{BoundaryModel, Crespo2007Dbc};
 use crate::checkpoints::{self, Checkpoint, CheckpointManifest, CheckpointPiece};
 use crate::communicators::Communicator;
-use crate::decompositions::SlabDecomposition;
+use crate::decompositions::{SlabDecomposition, halo_slabs};
 use crate::forces::{BodyMotion, WcsphForces};
 use crate::models::{EosFromParameters, FromParameters};
 use crate::observers::{NoObserver, Observer, StepReport};
@@ -557,10 +557,11 @@ where
     /// ([`crate::decompositions::plan`]); on a decomposed run, a collective call.
     ///
     /// # Errors
-    /// Fewer slabs than ranks ([`Error::Decomposition`]).
+    /// Fewer slabs than the ranks' halos need ([`Error::Decomposition`]).
     pub fn slab_plan(&self, ranks: usize) -> Result<Vec<crate::decompositions::SlabShare>> {
         let particles = self.gather_particles()?;
-        crate::decompositions::plan(&self.forces.grid, &particles.position, ranks)
+        let halo = halo_slabs(&self.forces.grid, self.forces.boundary_model().reach());
+        crate::decompositions::plan(&self.forces.grid, &particles.position, ranks, halo)
     }
 
     /// Whether this simulation is one rank of a run decomposed over several.
@@ -818,10 +819,13 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     /// particles are its own), and [`Simulation::gather_particles`] the whole run's.
     ///
     /// On more than one rank [`Self::build`] refuses what is not decomposed yet: a
-    /// periodic x axis, mDBC (or any boundary model that sets densities).
-    /// [`Simulation::checkpoint`] then gathers the whole
-    /// run (the checkpoint one process would write), and [`Simulation::restore`] splits
-    /// one, from any number of ranks, among this run's.
+    /// periodic x axis. The halos are as deep as the boundary model reads the fluid
+    /// ([`crate::decompositions::halo_slabs`]: one slab with DBC, three with mDBC's
+    /// ghost nodes at h = 1.70 dp and three wall layers), and every rank must own as
+    /// many slabs. [`Simulation::write_checkpoint`] then writes one piece per rank
+    /// ([`Simulation::checkpoint`] gathers the whole run, the checkpoint one process
+    /// would write), and [`Simulation::restore`] splits one, from any number of ranks,
+    /// among this run's.
     pub fn communicator(mut self, communicator: Arc<dyn Communicator>) -> Self {
         self.communicator = Some(communicator);
         self
@@ -966,9 +970,6 @@ where
             if periodic[0] {
                 return refuse("a periodic x axis");
             }
-            if forces.boundary_model().sets_densities() {
-                return refuse("a boundary model that sets densities (mDBC)");
-            }
             if !(self.rebalance_above >= 1.0) {
                 return Err(Error::Decomposition {
                     reason: format!(
@@ -977,11 +978,13 @@ where
                     ),
                 });
             }
+            let halo = halo_slabs(&forces.grid, forces.boundary_model().reach());
             forces.decomposition = Some(SlabDecomposition::new(
                 comm,
                 &forces.grid,
                 &mut state,
                 self.rebalance_above,
+                halo,
             )?);
         }
         forces.prescribe(&mut state, 0.0);

@@ -6,28 +6,53 @@ use crate::common;
 
 use common::bits;
 use sphwave::SimulationBuilder;
+use sphwave::boundary_models::{BoundaryVelocity, English2022Mdbc};
 use sphwave::communicators::{Communicator, InProcessRanks};
 use sphwave::fluid::Lind2012Shifting;
-use sphwave_core::{ParticleKind, Particles, Vector};
+use sphwave_boundaries::{BodyShape, BoundaryShape, GhostNodes};
+use sphwave_core::{BodyId, ParticleKind, Particles, Vector};
 use std::sync::Arc;
 
 /// About 4,000 particles of a dam break in a 0.8 m tank, 55 slabs across, its column
 /// thrown at the far wall at 2 m/s, so that a few hundred steps move it across slabs
 /// and ranks.
 fn builder() -> SimulationBuilder<2> {
-    builder_with(None)
+    builder_with(Variant::default())
 }
 
-/// [`builder`] with particle shifting as given.
-fn builder_with(shifting: Option<Lind2012Shifting>) -> SimulationBuilder<2> {
-    let (mut particles, mut parameters, lo, hi) = common::dam_break(0.005, 0.2, 0.4, 0.8);
-    parameters.shifting = shifting;
+/// The models a test's dam break runs with besides the builder's defaults.
+#[derive(Debug, Clone, Copy, Default)]
+struct Variant {
+    /// Particle shifting.
+    shifting: Option<Lind2012Shifting>,
+    /// mDBC walls (no-slip) instead of DBC.
+    mdbc: bool,
+}
+
+/// [`builder`] with the models of `variant`.
+fn builder_with(variant: Variant) -> SimulationBuilder<2> {
+    let (length, height) = (0.8, 0.4);
+    let (mut particles, mut parameters, lo, hi) = common::dam_break(0.005, 0.2, height, length);
+    parameters.shifting = variant.shifting;
     for i in 0..particles.len() {
         if particles.kind[i] == ParticleKind::Fluid {
             particles.velocity[i] = Vector::<2>::new(2.0, 0.0);
         }
     }
-    SimulationBuilder::new(particles, parameters, lo, hi)
+    let builder = SimulationBuilder::new(particles.clone(), parameters, lo, hi);
+    if !variant.mdbc {
+        return builder;
+    }
+    // The tank of `common::dam_break`: its walls are body 1.
+    let shapes = [BodyShape {
+        body: BodyId(1),
+        shape: BoundaryShape::Container {
+            min: Vector::<2>::zeros(),
+            max: Vector::<2>::new(length, 1.5 * height),
+        },
+    }];
+    let ghosts = GhostNodes::from_shapes(&particles, &shapes).unwrap();
+    builder.boundary_model(English2022Mdbc::new(ghosts, BoundaryVelocity::NoSlip))
 }
 
 /// What one run gives: every step's dt bits and the final particles in the
@@ -43,11 +68,11 @@ struct Outcome {
 const STEPS: usize = 600;
 
 fn run_single() -> Outcome {
-    run_single_with(None, STEPS)
+    run_single_with(Variant::default(), STEPS)
 }
 
-fn run_single_with(shifting: Option<Lind2012Shifting>, steps: usize) -> Outcome {
-    let mut sim = builder_with(shifting).build().unwrap();
+fn run_single_with(variant: Variant, steps: usize) -> Outcome {
+    let mut sim = builder_with(variant).build().unwrap();
     let dts = (0..steps)
         .map(|_| sim.step().unwrap().dt.to_bits())
         .collect();
@@ -60,10 +85,10 @@ fn run_single_with(shifting: Option<Lind2012Shifting>, steps: usize) -> Outcome 
 }
 
 fn run_ranks(size: usize) -> Outcome {
-    run_ranks_with(size, None, STEPS)
+    run_ranks_with(size, Variant::default(), STEPS)
 }
 
-fn run_ranks_with(size: usize, shifting: Option<Lind2012Shifting>, steps: usize) -> Outcome {
+fn run_ranks_with(size: usize, variant: Variant, steps: usize) -> Outcome {
     let ranks = InProcessRanks::new(size);
     let outcomes: Vec<Outcome> = std::thread::scope(|s| {
         let handles: Vec<_> = ranks
@@ -71,7 +96,7 @@ fn run_ranks_with(size: usize, shifting: Option<Lind2012Shifting>, steps: usize)
             .map(|comm| {
                 s.spawn(move || {
                     let comm: Arc<dyn Communicator> = Arc::new(comm);
-                    let mut sim = builder_with(shifting)
+                    let mut sim = builder_with(variant)
                         .communicator(comm)
                         .rebalance_above(1.0)
                         .build()
@@ -136,19 +161,55 @@ fn a_dam_break_on_two_and_three_ranks_gives_the_single_process_bits() {
 #[test]
 fn a_dam_break_with_particle_shifting_on_two_and_three_ranks_gives_the_single_process_bits() {
     const SHIFTED_STEPS: usize = 300;
-    let shifting = Some(Lind2012Shifting::for_dimension::<2>());
-    let one = run_single_with(shifting, SHIFTED_STEPS);
-    let plain = run_single_with(None, SHIFTED_STEPS);
+    let shifted = Variant {
+        shifting: Some(Lind2012Shifting::for_dimension::<2>()),
+        ..Variant::default()
+    };
+    let one = run_single_with(shifted, SHIFTED_STEPS);
+    let plain = run_single_with(Variant::default(), SHIFTED_STEPS);
     assert!(
         bits(&one.particles) != bits(&plain.particles),
         "shifting changed nothing"
     );
     for size in [2, 3] {
-        let many = run_ranks_with(size, shifting, SHIFTED_STEPS);
+        let many = run_ranks_with(size, shifted, SHIFTED_STEPS);
         assert_eq!(many.dts, one.dts, "time steps differ on {size} ranks");
         assert!(
             bits(&many.particles) == bits(&one.particles),
             "the shifted particles differ between 1 and {size} ranks"
+        );
+        assert!(many.owned.iter().any(|&(a, b)| a != b));
+    }
+}
+
+/// mDBC on ranks (no-slip walls, so the velocities the walls show the fluid cross the
+/// ranks too): each rank sets its own wall particles' densities and velocities from
+/// their ghost nodes, whose fluid its halos, three slabs deep here, hold; the halo
+/// copies take their owners' values; the run is the single process's, bit for bit,
+/// and differs from the DBC run.
+#[test]
+fn a_dam_break_with_mdbc_walls_on_two_and_three_ranks_gives_the_single_process_bits() {
+    const MDBC_STEPS: usize = 300;
+    let mdbc = Variant {
+        mdbc: true,
+        ..Variant::default()
+    };
+    let one = run_single_with(mdbc, MDBC_STEPS);
+    let dbc = run_single_with(Variant::default(), MDBC_STEPS);
+    assert!(
+        bits(&one.particles) != bits(&dbc.particles),
+        "mDBC changed nothing"
+    );
+    let sim = builder_with(mdbc).build().unwrap();
+    let reach = sim.forces().boundary_model().reach();
+    let halo = sphwave::decompositions::halo_slabs(sim.forces().grid(), reach);
+    assert_eq!(halo, 3, "the ghost nodes reach {reach} m");
+    for size in [2, 3] {
+        let many = run_ranks_with(size, mdbc, MDBC_STEPS);
+        assert_eq!(many.dts, one.dts, "time steps differ on {size} ranks");
+        assert!(
+            bits(&many.particles) == bits(&one.particles),
+            "the mDBC particles differ between 1 and {size} ranks"
         );
         assert!(many.owned.iter().any(|&(a, b)| a != b));
     }

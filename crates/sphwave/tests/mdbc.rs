@@ -126,6 +126,7 @@ fn settle(model: impl BoundaryModel<2> + 'static, ghosts: &GhostNodes<2>) -> Out
             kernel: &at,
             rho0,
             bodies: &[],
+            owned: 0..sorted.len(),
         };
         for i in 0..sorted.len() {
             let Some((offset, sums)) = probe.ghost_sums(&input, i) else {

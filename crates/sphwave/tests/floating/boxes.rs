@@ -491,14 +491,24 @@ fn a_floating_body_is_bit_identical_across_threads_and_checkpoints() {
 /// The heeled box on 2 and 3 ranks (threads of one process, [`InProcessRanks`]; the box
 /// spans more than one rank's slabs): each rank sums its own particles' part of the
 /// box's load, gathered in rank order, so every rank moves the box as one process does,
-/// and the run is the single process's, bit for bit.
+/// and the run is the single process's, bit for bit. With mDBC the ghost nodes of the
+/// box's sides and the tank's walls lie up to 7 dp from their particles along x, past
+/// a one-slab halo: the halos are three slabs deep, the ghost nodes turn with the box
+/// on every rank, and the halo copies take their boundary values from their owners.
 #[test]
 fn a_floating_box_on_two_and_three_ranks_gives_the_single_process_bits() {
-    let tank = FloatingTank {
-        dp: 0.02,
-        width: 0.62,
-        ..heeled_box(0.3, 0.1)
-    };
+    for mdbc in [false, true] {
+        let tank = FloatingTank {
+            dp: 0.02,
+            width: 0.62,
+            mdbc,
+            ..heeled_box(0.3, 0.1)
+        };
+        a_run_on_ranks_gives_the_single_process_bits(&tank);
+    }
+}
+
+fn a_run_on_ranks_gives_the_single_process_bits(tank: &FloatingTank) {
     const STEPS: usize = 300;
     let mut one = tank.build();
     for _ in 0..STEPS {
@@ -506,6 +516,7 @@ fn a_floating_box_on_two_and_three_ranks_gives_the_single_process_bits() {
     }
     let (particles, bodies) = (one.gather_particles().unwrap(), one.state().bodies.clone());
     assert!(bodies[0].pitch().abs() > 1e-3, "the box did not turn");
+    let mdbc = tank.mdbc;
     for size in [2, 3] {
         let runs: Vec<_> = std::thread::scope(|s| {
             let handles: Vec<_> = InProcessRanks::new(size)
@@ -535,10 +546,13 @@ fn a_floating_box_on_two_and_three_ranks_gives_the_single_process_bits() {
         let holding = runs.iter().filter(|r| r.2).count();
         assert!(holding >= 2, "the box lay on {holding} of {size} ranks");
         for (p, b, _) in &runs {
-            assert_eq!(b, &bodies, "the box differs between 1 and {size} ranks");
+            assert_eq!(
+                b, &bodies,
+                "the box differs between 1 and {size} ranks (mdbc {mdbc})"
+            );
             assert_eq!(
                 p, &particles,
-                "the particles differ between 1 and {size} ranks"
+                "the particles differ between 1 and {size} ranks (mdbc {mdbc})"
             );
         }
     }
