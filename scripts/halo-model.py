@@ -7,11 +7,14 @@ Per step, each rank (symplectic: two evaluations):
     f64 (x, v, rho), n_s = particles per slab;
   - at a rebuild (every R steps) moves its halos as whole records (17 f64 + 9 bytes in
     2D, 24 f64 + 9 bytes in 3D), migrating particles being a small part of that;
-  - takes 9 small collectives (per evaluation: the rebuild vote and the two time-step
-    maxima; per step: two exclusion sums and the runner's agreement).
-As implemented, every exchange is an MPI all-to-all, whose cost has a latency term in
-P - 1 (empty messages to the ranks that are not neighbours); a neighbour-only
-exchange (point-to-point to the two neighbours) would remove it. Both are shown.
+  - takes 11 small collectives (per evaluation: the rebuild vote, the agreement after
+    the halo refresh and the two time-step maxima; per step: two exclusion sums and
+    the runner's agreement), each an MPI_Allgather(v) of a few bytes, costed at
+    ceil(log2 P) latencies.
+Since 2026-12-24 the halo refreshes and the rebuild's halo go point-to-point to the
+two neighbours (`Communicator::exchange_with_neighbours`); only the rebuild's
+migration is an all-to-all, whose latency term is P - 1 (empty messages to the ranks
+that are not neighbours). Until then every exchange was an all-to-all. Both are shown.
 
 Compute per step per rank: N / (P x T x s), s the measured speed of one core
 (docs/performance.md: 5.0e6 particle-steps/s on 2 cores in 2D, 1.09e6 in 3D).
@@ -42,9 +45,13 @@ def per_step(c, ranks, threads, neighbour_only):
     record = (6 * d + 5) * 8 + 9
     n_s = c["per_slab"]
     halo = 2 * 2 * n_s * refresh + 2 * n_s * record / REBUILD_EVERY
-    messages = 2 if neighbour_only else ranks - 1
-    exchanges = 2 + 2.0 / REBUILD_EVERY  # refreshes, plus the rebuild's halo and migration
-    latency = exchanges * messages * LATENCY + 9 * math.ceil(math.log2(max(ranks, 2))) * LATENCY
+    halo_messages = 2 if neighbour_only else ranks - 1
+    # Two refreshes and, every REBUILD_EVERY steps, the rebuild's halo (neighbour
+    # messages) and its migration (an all-to-all either way).
+    halo_exchanges = 2 + 1.0 / REBUILD_EVERY
+    migration = (ranks - 1) / REBUILD_EVERY
+    collectives = 11 * math.ceil(math.log2(max(ranks, 2)))
+    latency = (halo_exchanges * halo_messages + migration + collectives) * LATENCY
     comm = halo / BANDWIDTH + latency
     compute = c["n"] / (ranks * threads * c["speed"])
     return halo, comm, compute
@@ -77,13 +84,14 @@ def main():
               f"{c['per_slab']:.0f} | {halo / 1e3:.0f} kB |")
     print()
     print("| case | threads a rank | compute a step, P = 8 | communication a step, P = 8 "
-          "| largest P at 10 %, as implemented | largest P at 10 %, neighbour-only |")
+          "| largest P at 10 %, neighbour-only halos (now) "
+          "| largest P at 10 %, all-to-all halos (until 2026-12-24) |")
     print("| --- | --- | --- | --- | --- | --- |")
     for c in cases:
         for threads in (1, 16):
-            _, comm, compute = per_step(c, 8, threads, False)
+            _, comm, compute = per_step(c, 8, threads, True)
             print(f"| {c['name']} | {threads} | {compute * 1e3:.2f} ms | {comm * 1e3:.3f} ms | "
-                  f"{largest_ranks(c, threads, False)} | {largest_ranks(c, threads, True)} |")
+                  f"{largest_ranks(c, threads, True)} | {largest_ranks(c, threads, False)} |")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,8 @@
 //!
 //! Everything that needs MPI is behind this crate's `mpi` feature (Debian:
 //! `apt-get install libopenmpi-dev openmpi-bin libclang-dev`); without it the crate
-//! holds only its error type, so that `cargo build --workspace` needs no MPI.
+//! holds only its error type, so that `cargo build --workspace` needs no MPI (and
+//! these docs' links to the MPI items resolve only with the feature on).
 //!
 //! ```no_run
 //! # #[cfg(feature = "mpi")] {
@@ -18,6 +19,7 @@
 //! // let mut sim = builder.communicator(world.clone()).build()?;
 //! # }
 //! ```
+#![cfg_attr(not(feature = "mpi"), allow(rustdoc::broken_intra_doc_links))]
 
 mod errors;
 #[cfg(feature = "mpi")]

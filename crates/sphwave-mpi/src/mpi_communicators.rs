@@ -1,12 +1,15 @@
-//! [`MpiCommunicator`]: the [`Communicator`] collectives as MPI's `MPI_Alltoall` and
-//! `MPI_Alltoallv`.
+//! [`MpiCommunicator`]: the [`Communicator`] collectives as MPI's: `exchange` as
+//! `MPI_Alltoall` and `MPI_Alltoallv`, `all_gather` as `MPI_Allgather` and
+//! `MPI_Allgatherv`, and the halo exchange with the two neighbours as point-to-point
+//! `MPI_Isend` and matched receives, so that neither of the last two costs a message to
+//! every rank.
 
 use crate::MpiError;
 use mpi::Threading;
 use mpi::datatype::{Partition, PartitionMut};
 use mpi::environment::Universe;
 use mpi::topology::SimpleCommunicator;
-use mpi::traits::{Communicator as _, CommunicatorCollectives as _};
+use mpi::traits::{Communicator as _, CommunicatorCollectives as _, Destination as _, Source as _};
 use sphwave::communicators::Communicator;
 use std::sync::{Mutex, PoisonError};
 
@@ -88,6 +91,79 @@ impl MpiCommunicator {
     }
 }
 
+/// The tags of the halo exchange's messages, by the way they travel: a rank receives
+/// from its left neighbour what that one sent rightwards, and from its right neighbour
+/// what it sent leftwards, so the two messages between a pair never match each other.
+const RIGHTWARDS: i32 = 0x5370;
+const LEFTWARDS: i32 = 0x5371;
+
+impl MpiCommunicator {
+    /// `MPI_Allgather` of the lengths, then `MPI_Allgatherv` of the buffers.
+    fn gather_all(comm: &SimpleCommunicator, bytes: &[u8]) -> Vec<Vec<u8>> {
+        let size = comm.size() as usize;
+        let mine = count(comm, bytes.len());
+        let mut counts = vec![0i32; size];
+        comm.all_gather_into(&mine, &mut counts[..]);
+        // Neither buffer may be empty (an empty Vec's pointer is Open MPI's
+        // MPI_IN_PLACE): a spare byte past the counts, never sent or received.
+        let mut sent = bytes.to_vec();
+        sent.push(0);
+        let total: usize = counts.iter().map(|&c| c as usize).sum();
+        let mut received = vec![0u8; total + 1];
+        {
+            let displs = offsets(&counts);
+            let mut into = PartitionMut::new(&mut received[..], &counts[..], &displs[..]);
+            comm.all_gather_varcount_into(&sent[..bytes.len()], &mut into);
+        }
+        let mut pieces = Vec::with_capacity(size);
+        let mut rest = &received[..total];
+        for &c in &counts {
+            let (piece, tail) = rest.split_at(c as usize);
+            pieces.push(piece.to_vec());
+            rest = tail;
+        }
+        pieces
+    }
+
+    /// Sends `left` to rank - 1 and `right` to rank + 1 without blocking, then receives
+    /// from both (probed for their length), then waits for the sends: no rank waits on
+    /// another's receive, so the exchange cannot deadlock. Each buffer carries a spare
+    /// last byte (an empty one would be MPI_IN_PLACE to Open MPI), dropped on arrival.
+    fn neighbours(
+        comm: &SimpleCommunicator,
+        (me, size): (usize, usize),
+        left: Vec<u8>,
+        right: Vec<u8>,
+    ) -> (Vec<u8>, Vec<u8>) {
+        let padded = |mut b: Vec<u8>| {
+            count(comm, b.len() + 1);
+            b.push(0);
+            b
+        };
+        let (left, right) = (padded(left), padded(right));
+        let (mut from_left, mut from_right) = (vec![0u8], vec![0u8]);
+        let rank = |r: usize| comm.process_at_rank(r as i32);
+        mpi::request::scope(|scope| {
+            let to_left =
+                (me > 0).then(|| rank(me - 1).immediate_send_with_tag(scope, &left[..], LEFTWARDS));
+            let to_right = (me + 1 < size)
+                .then(|| rank(me + 1).immediate_send_with_tag(scope, &right[..], RIGHTWARDS));
+            if me > 0 {
+                from_left = rank(me - 1).receive_vec_with_tag::<u8>(RIGHTWARDS).0;
+            }
+            if me + 1 < size {
+                from_right = rank(me + 1).receive_vec_with_tag::<u8>(LEFTWARDS).0;
+            }
+            for request in [to_left, to_right].into_iter().flatten() {
+                request.wait();
+            }
+        });
+        from_left.pop();
+        from_right.pop();
+        (from_left, from_right)
+    }
+}
+
 /// A buffer's length as an MPI count; a message of 2 GiB or more stops every rank with
 /// an explanation (MPI's counts are 32-bit; a halo that large is ~10^8 particles in
 /// one slab).
@@ -126,6 +202,16 @@ impl Communicator for MpiCommunicator {
         outgoing.resize(self.size, Vec::new());
         let handle = self.comm.lock().unwrap_or_else(PoisonError::into_inner);
         Self::all_to_all(&handle.0, &outgoing)
+    }
+
+    fn exchange_with_neighbours(&self, left: Vec<u8>, right: Vec<u8>) -> (Vec<u8>, Vec<u8>) {
+        let handle = self.comm.lock().unwrap_or_else(PoisonError::into_inner);
+        Self::neighbours(&handle.0, (self.rank, self.size), left, right)
+    }
+
+    fn all_gather(&self, bytes: Vec<u8>) -> Vec<Vec<u8>> {
+        let handle = self.comm.lock().unwrap_or_else(PoisonError::into_inner);
+        Self::gather_all(&handle.0, &bytes)
     }
 }
 

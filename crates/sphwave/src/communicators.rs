@@ -36,6 +36,54 @@ pub trait Communicator: Send + Sync + std::fmt::Debug {
     /// included) and returns what each rank sent to this one, indexed by the sender.
     fn exchange(&self, outgoing: Vec<Vec<u8>>) -> Vec<Vec<u8>>;
 
+    /// Sends `left` to rank r - 1 and `right` to rank r + 1 (where they exist; at the
+    /// ends the buffer is dropped) and returns what they sent to this rank, (from the
+    /// left, from the right), empty at the ends: the halo exchange, in which only
+    /// neighbours have data. The default sends through [`Communicator::exchange`];
+    /// over MPI it is point-to-point with the two neighbours, so that its cost does
+    /// not grow with the number of ranks.
+    ///
+    /// ```
+    /// use sphwave::communicators::{Communicator, InProcessRanks};
+    /// let ranks = InProcessRanks::new(3);
+    /// let got: Vec<(Vec<u8>, Vec<u8>)> = std::thread::scope(|s| {
+    ///     let handles: Vec<_> = ranks
+    ///         .iter()
+    ///         .map(|c| {
+    ///             let r = c.rank() as u8;
+    ///             s.spawn(move || c.exchange_with_neighbours(vec![r, 0], vec![r, 1]))
+    ///         })
+    ///         .collect();
+    ///     handles.into_iter().map(|h| h.join().unwrap()).collect()
+    /// });
+    /// // Rank 1 hears rank 0's rightward buffer and rank 2's leftward one.
+    /// assert_eq!(got[1], (vec![0, 1], vec![2, 0]));
+    /// assert_eq!(got[0], (vec![], vec![1, 0]));
+    /// assert_eq!(got[2], (vec![1, 1], vec![]));
+    /// ```
+    fn exchange_with_neighbours(&self, left: Vec<u8>, right: Vec<u8>) -> (Vec<u8>, Vec<u8>) {
+        let (me, size) = (self.rank(), self.size());
+        let mut outgoing = vec![Vec::new(); size];
+        if me > 0 {
+            outgoing[me - 1] = left;
+        }
+        if me + 1 < size {
+            outgoing[me + 1] = right;
+        }
+        let mut incoming = self.exchange(outgoing);
+        let from_left = if me > 0 {
+            std::mem::take(&mut incoming[me - 1])
+        } else {
+            Vec::new()
+        };
+        let from_right = if me + 1 < size {
+            std::mem::take(&mut incoming[me + 1])
+        } else {
+            Vec::new()
+        };
+        (from_left, from_right)
+    }
+
     /// Every rank's `bytes`, indexed by rank, on every rank.
     fn all_gather(&self, bytes: Vec<u8>) -> Vec<Vec<u8>> {
         self.exchange(vec![bytes; self.size()])

@@ -181,7 +181,8 @@ pub(crate) struct SlabDecomposition {
     /// The halo copies after them (the slabs right of its last).
     right_halo: usize,
     /// How many of the rank's own particles lie in its first and in its last
-    /// `halo_slabs` slabs: the neighbours' halos, sent at every evaluation.
+    /// `halo_slabs` slabs: the neighbours' halos, sent at every evaluation (0 towards
+    /// an end, where there is no neighbour).
     first_slabs: usize,
     last_slabs: usize,
     /// The largest rank's particle count over the mean above which a rebuild moves the
@@ -329,38 +330,28 @@ impl SlabDecomposition {
         state.permute(&order);
 
         // The halos: each rank's first `halo_slabs` slabs to its left neighbour, its
-        // last ones to its right (the particles are sorted, x slowest).
+        // last ones to its right (the particles are sorted, x slowest); the ends have
+        // no neighbour on one side.
         let slab = |i: usize| grid.slab_of(&state.particles.position[i]);
         let k = self.halo_slabs;
         let (first, end) = (self.bounds[me], self.bounds[me + 1]);
         let n = state.len();
         let first_slabs: Vec<usize> = (0..n)
-            .take_while(|&i| slab(i).is_some_and(|s| s < first + k))
+            .take_while(|&i| me > 0 && slab(i).is_some_and(|s| s < first + k))
             .collect();
-        let last_slabs: Vec<usize> = (0..n)
+        let mut last_slabs: Vec<usize> = (0..n)
             .rev()
-            .take_while(|&i| slab(i).is_some_and(|s| s + k >= end))
+            .take_while(|&i| me + 1 < ranks && slab(i).is_some_and(|s| s + k >= end))
             .collect();
-        let last_slabs: Vec<usize> = last_slabs.into_iter().rev().collect();
+        last_slabs.reverse();
         self.first_slabs = first_slabs.len();
         self.last_slabs = last_slabs.len();
-        let mut outgoing = vec![Vec::new(); ranks];
-        if me > 0 {
-            outgoing[me - 1] = encode(state, &first_slabs);
-        }
-        if me + 1 < ranks {
-            outgoing[me + 1] = encode(state, &last_slabs);
-        }
-        let incoming = self.comm.exchange(outgoing);
+        let (from_left, from_right) = self
+            .comm
+            .exchange_with_neighbours(encode(state, &first_slabs), encode(state, &last_slabs));
         let mut left = State::default();
         let mut right = State::default();
-        let mut decoded = Ok(());
-        if me > 0 {
-            decoded = decode(&incoming[me - 1], &mut left);
-        }
-        if me + 1 < ranks && decoded.is_ok() {
-            decoded = decode(&incoming[me + 1], &mut right);
-        }
+        let decoded = decode(&from_left, &mut left).and_then(|()| decode(&from_right, &mut right));
         self.together(decoded)?;
         self.left_halo = left.len();
         self.right_halo = right.len();
@@ -433,37 +424,36 @@ impl SlabDecomposition {
         })
     }
 
-    /// Each neighbour's message: what `write` puts out for the rank's own particles in
-    /// its first halo-deep slabs (to the left neighbour) and in its last ones (to the
-    /// right one), among `n` local particles.
-    fn halo_messages(&self, n: usize, mut write: impl FnMut(&mut Writer, usize)) -> Vec<Vec<u8>> {
-        let (me, ranks) = (self.comm.rank(), self.comm.size());
+    /// The two neighbours' messages, (left, right): what `write` puts out for the
+    /// rank's own particles in its first halo-deep slabs (to the left neighbour) and in
+    /// its last ones (to the right one), among `n` local particles.
+    fn halo_messages(
+        &self,
+        n: usize,
+        mut write: impl FnMut(&mut Writer, usize),
+    ) -> (Vec<u8>, Vec<u8>) {
         let own = self.owned(n);
         let mut message = |range: Range<usize>| {
             let mut w = Writer::default();
             range.for_each(|i| write(&mut w, i));
             w.0
         };
-        let mut outgoing = vec![Vec::new(); ranks];
-        if me > 0 {
-            outgoing[me - 1] = message(own.start..own.start + self.first_slabs);
-        }
-        if me + 1 < ranks {
-            outgoing[me + 1] = message(own.end - self.last_slabs..own.end);
-        }
-        outgoing
+        // Nothing at the ends (no neighbour there: first_slabs or last_slabs is 0).
+        let left = message(own.start..own.start + self.first_slabs);
+        let right = message(own.end - self.last_slabs..own.end);
+        (left, right)
     }
 
-    /// Exchanges the [`Self::halo_messages`] and lets `read` take each halo copy's
-    /// values, left halo then right, in order; every rank goes on, or none.
+    /// Exchanges the [`Self::halo_messages`] with the neighbours
+    /// ([`Communicator::exchange_with_neighbours`]) and lets `read` take each halo
+    /// copy's values, left halo then right, in order; every rank goes on, or none.
     fn read_halo_messages(
         &self,
         n: usize,
-        outgoing: Vec<Vec<u8>>,
+        (left, right): (Vec<u8>, Vec<u8>),
         mut read: impl FnMut(&mut Reader<'_>, usize) -> Result<()>,
     ) -> Result<()> {
-        let (me, ranks) = (self.comm.rank(), self.comm.size());
-        let incoming = self.comm.exchange(outgoing);
+        let (from_left, from_right) = self.comm.exchange_with_neighbours(left, right);
         let mut take = |message: &[u8], range: Range<usize>| -> Result<()> {
             let mut r = Reader::new(message);
             for i in range {
@@ -471,13 +461,8 @@ impl SlabDecomposition {
             }
             r.finish()
         };
-        let mut result = Ok(());
-        if me > 0 {
-            result = take(&incoming[me - 1], 0..self.left_halo);
-        }
-        if me + 1 < ranks && result.is_ok() {
-            result = take(&incoming[me + 1], n - self.right_halo..n);
-        }
+        let result = take(&from_left, 0..self.left_halo)
+            .and_then(|()| take(&from_right, n - self.right_halo..n));
         self.together(result)
     }
 
@@ -649,8 +634,14 @@ impl SlabDecomposition {
         } else {
             (0, 0)
         };
-        split.first_slabs = count(first..first + k);
-        split.last_slabs = count(end - k..end);
+        // What the neighbours' halos hold (none at the ends, which have no neighbour).
+        let ranks = self.comm.size();
+        split.first_slabs = if me > 0 { count(first..first + k) } else { 0 };
+        split.last_slabs = if me + 1 < ranks {
+            count(end - k..end)
+        } else {
+            0
+        };
         let positions = if by_build {
             (0..slabs.len())
                 .filter(|&i| keep[i])

@@ -3,8 +3,10 @@
 //! 2 m/s so that particles migrate and the slab bounds move) over MPI's world, the
 //! whole state is gathered, and rank 0 steps the same case alone and compares every
 //! time step and every particle's position, velocity, density and pressure bit for
-//! bit. Exit status 0 when they agree, 1 when they differ, 2 on a bad argument or a
-//! failed run.
+//! bit. Before that, every rank checks what MPI's halo exchange with the two
+//! neighbours and its all-gather deliver against what each sender sent (empty buffers
+//! and 100 kB ones among them). Exit status 0 when all agree, 1 when anything
+//! differs, 2 on a bad argument or a failed run.
 //!
 //! `mpirun -np 3 sphwave-mpi-check [--steps 600] [--rebalance-above 1.0]`
 
@@ -77,6 +79,57 @@ fn builder() -> Result<SimulationBuilder<2>, sphwave_core::Error> {
     Ok(SimulationBuilder::new(particles, parameters, lo, hi))
 }
 
+/// The buffer rank `from` sends in round `round` towards `to` (an index: the rank, or
+/// for the neighbour exchange the receiving side's rank): empty in one round of three,
+/// 100 kB in another, a few bytes otherwise, its bytes naming sender and receiver.
+fn message(round: usize, from: usize, to: usize) -> Vec<u8> {
+    let len = match (round + from + to) % 3 {
+        0 => 0,
+        1 => 100_000,
+        _ => 5,
+    };
+    (0..len).map(|k| (k + 7 * from + 13 * to) as u8).collect()
+}
+
+/// Checks `exchange_with_neighbours` and `all_gather` over three rounds: every rank
+/// receives exactly what its neighbours, and every rank, sent it.
+fn check_primitives(comm: &dyn Communicator) -> Result<(), String> {
+    let (me, size) = (comm.rank(), comm.size());
+    for round in 0..3 {
+        let (left, right) = comm.exchange_with_neighbours(
+            message(round, me, me.wrapping_sub(1)),
+            message(round, me, me + 1),
+        );
+        let from_left = if me > 0 {
+            message(round, me - 1, me)
+        } else {
+            Vec::new()
+        };
+        let from_right = if me + 1 < size {
+            message(round, me + 1, me)
+        } else {
+            Vec::new()
+        };
+        if left != from_left || right != from_right {
+            return Err(format!(
+                "round {round}: the neighbour exchange delivered {} and {} bytes, not {} and {}",
+                left.len(),
+                right.len(),
+                from_left.len(),
+                from_right.len()
+            ));
+        }
+        let all = comm.all_gather(message(round, me, size));
+        let expected: Vec<Vec<u8>> = (0..size).map(|r| message(round, r, size)).collect();
+        if all != expected {
+            return Err(format!(
+                "round {round}: the all-gather delivered other bytes"
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Every step's dt bits and the final particles, in the single-process order.
 fn run(
     comm: Option<Arc<dyn Communicator>>,
@@ -125,6 +178,10 @@ fn main() -> ExitCode {
     };
     let world: Arc<dyn Communicator> = Arc::new(world);
     let (rank, size) = (world.rank(), world.size());
+    if let Err(e) = check_primitives(world.as_ref()) {
+        eprintln!("sphwave-mpi-check: rank {rank}: {e}");
+        return ExitCode::from(1);
+    }
     let threads = rayon::current_num_threads();
     let many = match run(Some(world), &options) {
         Ok(r) => r,
