@@ -116,3 +116,53 @@ fn mpirun_moves_a_floating_box_with_shifting_or_mdbc_as_one_process_does() {
         }
     }
 }
+
+/// A column of water collapsing across the seam of a periodic x (a bed only): on 2 and
+/// 3 ranks the end ranks' halos wrap across the seam (on 2 ranks each rank is the
+/// other's neighbour on both sides, the two directions told apart by their tags), and
+/// the files are the one process's, byte for byte.
+#[test]
+fn mpirun_runs_a_periodic_collapse_across_the_seam_as_one_process_does() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = dir.path().join("seam.toml");
+    std::fs::write(
+        &case,
+        r#"name = "seam"
+[domain]
+min = [0.0, -0.1]
+max = [1.2, 0.6]
+periodic = ["x"]
+[physics]
+dp = 0.01
+coefsound = 20.0
+[[fluid]]
+min = [0.9, 0.0]
+max = [1.2, 0.3]
+[tank]
+min = [0.0, 0.0]
+max = [1.2, 0.5]
+[[gauge]]
+name = "seam"
+x = 0.0
+[[load]]
+name = "bed"
+body = "tank"
+area = 1.2
+[output]
+t_end = 0.25
+sample_interval = 0.01
+frame_interval = 0.125
+"#,
+    )
+    .unwrap();
+    let case = case.display().to_string();
+    let out = |name: &str| dir.path().join(name).display().to_string();
+    sphwave(1, &["run", &case, "--out", &out("one")]);
+    let expected = files(Path::new(&out("one")));
+    assert!(expected.keys().any(|k| k.ends_with("_gauges.csv")));
+    for ranks in [2, 3] {
+        let name = format!("ranks{ranks}");
+        sphwave(ranks, &["run", &case, "--out", &out(&name)]);
+        assert_same(&expected, &files(Path::new(&out(&name))), &name);
+    }
+}

@@ -10,7 +10,7 @@ use mpi::datatype::{Partition, PartitionMut};
 use mpi::environment::Universe;
 use mpi::topology::SimpleCommunicator;
 use mpi::traits::{Communicator as _, CommunicatorCollectives as _, Destination as _, Source as _};
-use sphwave::communicators::Communicator;
+use sphwave::communicators::{Communicator, neighbours};
 use std::sync::{Mutex, PoisonError};
 
 /// A [`Communicator`] over the ranks of an MPI communicator. Its collectives are
@@ -125,13 +125,15 @@ impl MpiCommunicator {
         pieces
     }
 
-    /// Sends `left` to rank - 1 and `right` to rank + 1 without blocking, then receives
-    /// from both (probed for their length), then waits for the sends: no rank waits on
-    /// another's receive, so the exchange cannot deadlock. Each buffer carries a spare
-    /// last byte (an empty one would be MPI_IN_PLACE to Open MPI), dropped on arrival.
-    fn neighbours(
+    /// Sends `left` to the left neighbour and `right` to the right one (`to`, from
+    /// [`neighbours`]) without blocking, then receives from both (probed for their
+    /// length), then waits for the sends: no rank waits on another's receive, so the
+    /// exchange cannot deadlock. The tags tell the two directions apart even where both
+    /// neighbours are one rank (two cyclic ranks). Each buffer carries a spare last
+    /// byte (an empty one would be MPI_IN_PLACE to Open MPI), dropped on arrival.
+    fn with_neighbours(
         comm: &SimpleCommunicator,
-        (me, size): (usize, usize),
+        to: (Option<usize>, Option<usize>),
         left: Vec<u8>,
         right: Vec<u8>,
     ) -> (Vec<u8>, Vec<u8>) {
@@ -143,18 +145,19 @@ impl MpiCommunicator {
         let (left, right) = (padded(left), padded(right));
         let (mut from_left, mut from_right) = (vec![0u8], vec![0u8]);
         let rank = |r: usize| comm.process_at_rank(r as i32);
+        let (to_left, to_right) = to;
         mpi::request::scope(|scope| {
-            let to_left =
-                (me > 0).then(|| rank(me - 1).immediate_send_with_tag(scope, &left[..], LEFTWARDS));
-            let to_right = (me + 1 < size)
-                .then(|| rank(me + 1).immediate_send_with_tag(scope, &right[..], RIGHTWARDS));
-            if me > 0 {
-                from_left = rank(me - 1).receive_vec_with_tag::<u8>(RIGHTWARDS).0;
+            let sent_left =
+                to_left.map(|l| rank(l).immediate_send_with_tag(scope, &left[..], LEFTWARDS));
+            let sent_right =
+                to_right.map(|r| rank(r).immediate_send_with_tag(scope, &right[..], RIGHTWARDS));
+            if let Some(l) = to_left {
+                from_left = rank(l).receive_vec_with_tag::<u8>(RIGHTWARDS).0;
             }
-            if me + 1 < size {
-                from_right = rank(me + 1).receive_vec_with_tag::<u8>(LEFTWARDS).0;
+            if let Some(r) = to_right {
+                from_right = rank(r).receive_vec_with_tag::<u8>(LEFTWARDS).0;
             }
-            for request in [to_left, to_right].into_iter().flatten() {
+            for request in [sent_left, sent_right].into_iter().flatten() {
                 request.wait();
             }
         });
@@ -204,9 +207,15 @@ impl Communicator for MpiCommunicator {
         Self::all_to_all(&handle.0, &outgoing)
     }
 
-    fn exchange_with_neighbours(&self, left: Vec<u8>, right: Vec<u8>) -> (Vec<u8>, Vec<u8>) {
+    fn exchange_with_neighbours(
+        &self,
+        left: Vec<u8>,
+        right: Vec<u8>,
+        cyclic: bool,
+    ) -> (Vec<u8>, Vec<u8>) {
+        let to = neighbours(self.rank, self.size, cyclic);
         let handle = self.comm.lock().unwrap_or_else(PoisonError::into_inner);
-        Self::neighbours(&handle.0, (self.rank, self.size), left, right)
+        Self::with_neighbours(&handle.0, to, left, right)
     }
 
     fn all_gather(&self, bytes: Vec<u8>) -> Vec<Vec<u8>> {

@@ -541,6 +541,23 @@ impl<const D: usize> CellGrid<D> {
         coords
     }
 
+    /// The width of a slab, the cells' side along x (m): the radius plus the skin, or
+    /// along a periodic x the period over the slab count (at least that).
+    ///
+    /// ```
+    /// use sphwave_neighbours::CellGrid;
+    /// use sphwave_core::Vector2;
+    /// let open = CellGrid::<2>::with_skin(Vector2::zeros(), Vector2::new(1.0, 1.0), 0.1, 0.01).unwrap();
+    /// assert!((open.slab_width() - 0.11).abs() < 1e-12);
+    /// // Nine whole cells of 0.11 m fit in 1 m; the slab sweep wants an even count
+    /// // along a periodic x, so the period holds eight.
+    /// let periodic = open.with_periodic_axes([true, false]).unwrap();
+    /// assert!((periodic.slab_width() - 1.0 / 8.0).abs() < 1e-12);
+    /// ```
+    pub fn slab_width(&self) -> Real {
+        1.0 / self.inv_cell[0]
+    }
+
     /// The number of slabs: the layers of cells with the same x index.
     ///
     /// Cells are numbered with x slowest, so a slab's particles are one contiguous range

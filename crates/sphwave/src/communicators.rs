@@ -36,51 +36,97 @@ pub trait Communicator: Send + Sync + std::fmt::Debug {
     /// included) and returns what each rank sent to this one, indexed by the sender.
     fn exchange(&self, outgoing: Vec<Vec<u8>>) -> Vec<Vec<u8>>;
 
-    /// Sends `left` to rank r - 1 and `right` to rank r + 1 (where they exist; at the
-    /// ends the buffer is dropped) and returns what they sent to this rank, (from the
-    /// left, from the right), empty at the ends: the halo exchange, in which only
-    /// neighbours have data. The default sends through [`Communicator::exchange`];
-    /// over MPI it is point-to-point with the two neighbours, so that its cost does
-    /// not grow with the number of ranks.
+    /// Sends `left` to the left neighbour and `right` to the right one and returns what
+    /// they sent to this rank, (from the left, from the right): the halo exchange, in
+    /// which only neighbours have data. The neighbours of rank r are r - 1 and r + 1;
+    /// at the ends there is none (the buffer is dropped, an empty one comes back),
+    /// unless `cyclic` (a periodic x axis), where rank 0's left neighbour is the last
+    /// rank and the last rank's right one is rank 0 (on two ranks each is the other's
+    /// left and right neighbour at once). The default sends through
+    /// [`Communicator::exchange`]; over MPI it is point-to-point with the two
+    /// neighbours, so that its cost does not grow with the number of ranks.
     ///
     /// ```
     /// use sphwave::communicators::{Communicator, InProcessRanks};
-    /// let ranks = InProcessRanks::new(3);
-    /// let got: Vec<(Vec<u8>, Vec<u8>)> = std::thread::scope(|s| {
-    ///     let handles: Vec<_> = ranks
-    ///         .iter()
-    ///         .map(|c| {
-    ///             let r = c.rank() as u8;
-    ///             s.spawn(move || c.exchange_with_neighbours(vec![r, 0], vec![r, 1]))
-    ///         })
-    ///         .collect();
-    ///     handles.into_iter().map(|h| h.join().unwrap()).collect()
-    /// });
+    /// let on = |size: usize, cyclic: bool| -> Vec<(Vec<u8>, Vec<u8>)> {
+    ///     let ranks = InProcessRanks::new(size);
+    ///     std::thread::scope(|s| {
+    ///         let handles: Vec<_> = ranks
+    ///             .iter()
+    ///             .map(|c| {
+    ///                 let r = c.rank() as u8;
+    ///                 s.spawn(move || c.exchange_with_neighbours(vec![r, 0], vec![r, 1], cyclic))
+    ///             })
+    ///             .collect();
+    ///         handles.into_iter().map(|h| h.join().unwrap()).collect()
+    ///     })
+    /// };
     /// // Rank 1 hears rank 0's rightward buffer and rank 2's leftward one.
+    /// let got = on(3, false);
     /// assert_eq!(got[1], (vec![0, 1], vec![2, 0]));
     /// assert_eq!(got[0], (vec![], vec![1, 0]));
     /// assert_eq!(got[2], (vec![1, 1], vec![]));
+    /// // Cyclic: the ends hear each other; on two ranks both buffers come from the other.
+    /// assert_eq!(on(3, true)[0], (vec![2, 1], vec![1, 0]));
+    /// assert_eq!(on(2, true)[0], (vec![1, 1], vec![1, 0]));
     /// ```
-    fn exchange_with_neighbours(&self, left: Vec<u8>, right: Vec<u8>) -> (Vec<u8>, Vec<u8>) {
+    fn exchange_with_neighbours(
+        &self,
+        left: Vec<u8>,
+        right: Vec<u8>,
+        cyclic: bool,
+    ) -> (Vec<u8>, Vec<u8>) {
         let (me, size) = (self.rank(), self.size());
+        let (to_left, to_right) = neighbours(me, size, cyclic);
+        // One buffer a rank: the part for a rank that is this one's left neighbour,
+        // then the part for its right neighbour, each after its length.
         let mut outgoing = vec![Vec::new(); size];
-        if me > 0 {
-            outgoing[me - 1] = left;
+        for (to, part) in [(to_left, left), (to_right, right)] {
+            if let Some(r) = to {
+                let (l, rest) = (part.len() as u64, &mut outgoing[r]);
+                rest.extend_from_slice(&l.to_le_bytes());
+                rest.extend_from_slice(&part);
+            }
         }
-        if me + 1 < size {
-            outgoing[me + 1] = right;
+        // From the left neighbour its rightward part, from the right one its leftward
+        // part; on two cyclic ranks both come from the other, leftward part first.
+        let incoming = self.exchange(outgoing);
+        let parts = |m: &[u8]| -> [Vec<u8>; 2] {
+            let mut out = [Vec::new(), Vec::new()];
+            let mut rest = m;
+            for slot in &mut out {
+                if rest.len() < 8 {
+                    break;
+                }
+                let (len, tail) = rest.split_at(8);
+                let len = u64::from_le_bytes(len.try_into().unwrap_or([0; 8])) as usize;
+                let (part, tail) = tail.split_at(len.min(tail.len()));
+                *slot = part.to_vec();
+                rest = tail;
+            }
+            out
+        };
+        let mut from_left = Vec::new();
+        let mut from_right = Vec::new();
+        match (to_left, to_right) {
+            (Some(l), Some(r)) if l == r => {
+                // The other rank sent its part for its left neighbour (us, on our
+                // right) first, then its part for its right neighbour (us, on our left).
+                let [leftward, rightward] = parts(&incoming[l]);
+                from_right = leftward;
+                from_left = rightward;
+            }
+            _ => {
+                if let Some(l) = to_left {
+                    let [only, _] = parts(&incoming[l]);
+                    from_left = only;
+                }
+                if let Some(r) = to_right {
+                    let [only, _] = parts(&incoming[r]);
+                    from_right = only;
+                }
+            }
         }
-        let mut incoming = self.exchange(outgoing);
-        let from_left = if me > 0 {
-            std::mem::take(&mut incoming[me - 1])
-        } else {
-            Vec::new()
-        };
-        let from_right = if me + 1 < size {
-            std::mem::take(&mut incoming[me + 1])
-        } else {
-            Vec::new()
-        };
         (from_left, from_right)
     }
 
@@ -105,6 +151,26 @@ pub trait Communicator: Send + Sync + std::fmt::Debug {
             .iter()
             .any(|m| m.first() == Some(&1))
     }
+}
+
+/// The left and right neighbours of rank `me` of `size` (`cyclic`: the ends are each
+/// other's neighbours).
+pub fn neighbours(me: usize, size: usize, cyclic: bool) -> (Option<usize>, Option<usize>) {
+    let left = if me > 0 {
+        Some(me - 1)
+    } else if cyclic && size > 1 {
+        Some(size - 1)
+    } else {
+        None
+    };
+    let right = if me + 1 < size {
+        Some(me + 1)
+    } else if cyclic && size > 1 {
+        Some(0)
+    } else {
+        None
+    };
+    (left, right)
 }
 
 /// One process, one rank: every collective is the identity.

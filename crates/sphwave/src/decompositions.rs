@@ -44,7 +44,7 @@
 //! single-process run rebuilds; the time step's rates are maxima, exact in any order
 //! ([`Communicator::max`]); an error on one rank stops every rank.
 
-use crate::communicators::Communicator;
+use crate::communicators::{Communicator, neighbours};
 use sphwave_core::{BodyId, Error, ParticleKind, Particles, Real, Result, Vector};
 use sphwave_integrators::{BodyLoad, State};
 use sphwave_neighbours::CellGrid;
@@ -83,22 +83,37 @@ pub struct SlabShare {
 /// // Slabs 0.11 m wide (2h = 0.1 m, skin 0.01 m).
 /// let grid = CellGrid::<2>::with_skin(Vector2::zeros(), Vector2::new(2.0, 1.0), 0.1, 0.01).unwrap();
 /// assert_eq!(halo_slabs(&grid, 0.0), 1);
-/// assert_eq!(halo_slabs(&grid, 0.11), 2);
+/// assert_eq!(halo_slabs(&grid, 0.1), 2);
 /// assert_eq!(halo_slabs(&grid, 0.12), 3);
 /// ```
 pub fn halo_slabs<const D: usize>(grid: &CellGrid<D>, reach: Real) -> usize {
-    let width = grid.radius() + grid.skin();
-    1 + (reach.max(0.0) / width).ceil() as usize
+    // Along a periodic x the slabs are wider than 2h + skin (`slab_width`), which only
+    // helps.
+    1 + (reach.max(0.0) / grid.slab_width()).ceil() as usize
 }
 
-/// Errors unless the grid has `halo` slabs for each of `ranks` ranks: a rank's halo
-/// comes from its neighbours' own slabs alone.
-fn check_slab_count<const D: usize>(grid: &CellGrid<D>, ranks: usize, halo: usize) -> Result<()> {
-    if grid.slab_count() < ranks * halo {
+/// The fewest slabs a rank may own with halos `halo` slabs deep: a rank's halo comes
+/// from its neighbours' own slabs alone, so each owns at least `halo`; on two ranks
+/// along a periodic x each neighbour is the other on both sides, and its two edges
+/// must not overlap, so each owns twice as many.
+fn fewest_slabs(ranks: usize, halo: usize, cyclic: bool) -> usize {
+    if cyclic && ranks == 2 { 2 * halo } else { halo }
+}
+
+/// Errors unless the grid has `fewest` slabs for each of `ranks` ranks
+/// ([`fewest_slabs`]).
+fn check_slab_count<const D: usize>(
+    grid: &CellGrid<D>,
+    ranks: usize,
+    fewest: usize,
+    halo: usize,
+) -> Result<()> {
+    if grid.slab_count() < ranks * fewest {
         return Err(Error::Decomposition {
             reason: format!(
-                "{ranks} ranks with halos {halo} slab(s) deep need {} slabs of the grid; it has {}",
-                ranks * halo,
+                "{ranks} ranks with halos {halo} slab(s) deep need {} slabs of the grid (at \
+                 least {fewest} a rank); it has {}",
+                ranks * fewest,
                 grid.slab_count()
             ),
         });
@@ -137,21 +152,32 @@ pub fn plan<const D: usize>(
             reason: String::from("a run needs at least one rank"),
         });
     }
-    check_slab_count(grid, ranks, halo)?;
+    let cyclic = grid.periodic_axes()[0];
+    let fewest = fewest_slabs(ranks, halo, cyclic);
+    check_slab_count(grid, ranks, fewest, halo)?;
     let mut counts = vec![0u64; grid.slab_count()];
     for s in slabs_of(grid, positions)? {
         counts[s] += 1;
     }
-    let bounds = balanced_bounds(&counts, ranks, halo);
-    // Cells are radius + skin wide.
-    let width = grid.radius() + grid.skin();
-    let at = |s: usize| grid.min()[0] + width * s as Real;
+    let bounds = balanced_bounds(&counts, ranks, fewest);
+    let slabs = grid.slab_count();
+    let at = |s: usize| grid.min()[0] + grid.slab_width() * s as Real;
     let sum = |r: Range<usize>| counts[r].iter().sum::<u64>() as usize;
     Ok((0..ranks)
         .map(|r| {
             let (first, end) = (bounds[r], bounds[r + 1]);
-            let left = first.saturating_sub(halo)..first;
-            let right = end..(end + halo).min(grid.slab_count());
+            // Along a periodic x the end ranks' halos wrap across the seam.
+            let (l, r) = neighbours(r, ranks, cyclic);
+            let left = match l {
+                Some(_) if first == 0 => slabs - halo..slabs,
+                Some(_) => first - halo..first,
+                None => 0..0,
+            };
+            let right = match r {
+                Some(_) if end == slabs => 0..halo,
+                Some(_) => end..end + halo,
+                None => 0..0,
+            };
             SlabShare {
                 slabs: first..end,
                 x: (at(first), at(end)),
@@ -167,18 +193,21 @@ pub fn plan<const D: usize>(
 pub const DEFAULT_REBALANCE_ABOVE: Real = 1.1;
 
 /// A rank's share of a run decomposed by slabs: which slabs each rank owns, and where
-/// its halo copies stand in its particle arrays (before and after its own particles).
+/// its halo copies stand in its particle arrays ([`SlabDecomposition::layout`]).
 #[derive(Clone)]
 pub(crate) struct SlabDecomposition {
     comm: Arc<dyn Communicator>,
     /// Rank r owns slabs `bounds[r] .. bounds[r + 1]`.
     bounds: Vec<usize>,
     /// How many slabs deep the halos are ([`halo_slabs`]); every rank owns at least as
-    /// many slabs.
+    /// many slabs (twice as many on two ranks along a periodic x).
     halo_slabs: usize,
-    /// The halo copies before the rank's own particles (the slabs left of its first).
+    /// Whether x is periodic: the first and the last rank are then neighbours, each
+    /// holding the other's edge slabs across the seam.
+    cyclic: bool,
+    /// The halo copies from the left neighbour (the slabs left of the rank's first).
     left_halo: usize,
-    /// The halo copies after them (the slabs right of its last).
+    /// The halo copies from the right neighbour (the slabs right of its last).
     right_halo: usize,
     /// How many of the rank's own particles lie in its first and in its last
     /// `halo_slabs` slabs: the neighbours' halos, sent at every evaluation (0 towards
@@ -197,9 +226,11 @@ impl SlabDecomposition {
     /// ranks' shares in rank order are the whole run in its order (what a frame of the
     /// start shows). The grid is not built yet, so the first evaluation moves every
     /// particle to the owner of its slab (bounds balanced here by slab counts). The
-    /// halos are `halo_slabs` slabs deep ([`halo_slabs`]).
+    /// halos are `halo_slabs` slabs deep ([`halo_slabs`]); along a periodic x they wrap
+    /// across the seam.
     ///
-    /// Errors: fewer than `halo_slabs` slabs a rank, a particle outside the grid.
+    /// Errors: fewer than the halos' slabs a rank ([`fewest_slabs`]), a particle outside
+    /// the grid.
     pub(crate) fn new<const D: usize>(
         comm: Arc<dyn Communicator>,
         grid: &CellGrid<D>,
@@ -208,18 +239,21 @@ impl SlabDecomposition {
         halo_slabs: usize,
     ) -> Result<Self> {
         let ranks = comm.size();
-        check_slab_count(grid, ranks, halo_slabs)?;
+        let cyclic = grid.periodic_axes()[0];
+        let fewest = fewest_slabs(ranks, halo_slabs, cyclic);
+        check_slab_count(grid, ranks, fewest, halo_slabs)?;
         let slabs = slabs_of(grid, &state.particles.position)?;
         let mut counts = vec![0u64; grid.slab_count()];
         for &s in &slabs {
             counts[s] += 1;
         }
-        let bounds = balanced_bounds(&counts, ranks, halo_slabs);
+        let bounds = balanced_bounds(&counts, ranks, fewest);
         state.retain(&chunk_of(state.len(), comm.rank(), ranks));
         Ok(Self {
             comm,
             bounds,
             halo_slabs,
+            cyclic,
             left_halo: 0,
             right_halo: 0,
             first_slabs: 0,
@@ -234,17 +268,66 @@ impl SlabDecomposition {
         self.comm.as_ref()
     }
 
-    /// The rank's own particles among `n` local ones (the halos before and after).
+    /// The rank's own particles among `n` local ones ([`Self::layout`]).
     pub(crate) fn owned(&self, n: usize) -> Range<usize> {
-        self.left_halo..n.saturating_sub(self.right_halo)
+        self.layout(n)[1].clone()
     }
 
-    /// The slabs whose rows the rank's pair sweep visits: the slab left of its first
-    /// (whose pairs reach into its first) and its own; the rows of the slabs beyond
-    /// reach only halo copies.
-    pub(crate) fn swept_slabs(&self) -> Range<usize> {
+    /// Where the copies from the left neighbour, the rank's own particles and the
+    /// copies from the right neighbour stand among `n` local particles: in the global
+    /// order restricted to the rank, which is by slab. Left, own, right, except along a
+    /// periodic x at the ends: on the first rank the left copies are the last slabs
+    /// (own, right, left), on the last rank the right copies are the first slabs
+    /// (right, left, own).
+    pub(crate) fn layout(&self, n: usize) -> [Range<usize>; 3] {
+        let (l, r) = (self.left_halo, self.right_halo);
+        let (me, ranks) = (self.comm.rank(), self.comm.size());
+        if self.cyclic && me == 0 {
+            let own_end = n.saturating_sub(l + r);
+            [
+                n.saturating_sub(l)..n,
+                0..own_end,
+                own_end..n.saturating_sub(l),
+            ]
+        } else if self.cyclic && me + 1 == ranks {
+            [r..r + l, r + l..n, 0..r]
+        } else {
+            [0..l, l..n.saturating_sub(r), n.saturating_sub(r)..n]
+        }
+    }
+
+    /// The slabs of the copies from the left and from the right neighbour (empty
+    /// ranges where there is none), for slab bounds `bounds` in a grid of `slabs`.
+    fn halo_slab_ranges(&self, bounds: &[usize], slabs: usize) -> [Range<usize>; 2] {
+        let (me, k) = (self.comm.rank(), self.halo_slabs);
+        let (left, right) = neighbours(me, self.comm.size(), self.cyclic);
+        let (first, end) = (bounds[me], bounds[me + 1]);
+        let left = match left {
+            Some(_) if first == 0 => slabs - k..slabs,
+            Some(_) => first - k..first,
+            None => 0..0,
+        };
+        let right = match right {
+            Some(_) if end == slabs => 0..k,
+            Some(_) => end..end + k,
+            None => 0..0,
+        };
+        [left, right]
+    }
+
+    /// The slabs whose rows the rank's pair sweep visits: its own, and the slab left of
+    /// its first (whose pairs reach into its first; the last slab on the first rank
+    /// along a periodic x), or `None` at a closed left end. The rows of the other halo
+    /// slabs reach only halo copies.
+    pub(crate) fn swept_slabs(&self, slabs: usize) -> (Range<usize>, Option<usize>) {
         let me = self.comm.rank();
-        self.bounds[me].saturating_sub(1)..self.bounds[me + 1]
+        let (first, end) = (self.bounds[me], self.bounds[me + 1]);
+        let left = match first {
+            0 if self.cyclic => Some(slabs - 1),
+            0 => None,
+            _ => Some(first - 1),
+        };
+        (first..end, left)
     }
 
     /// How many times the slab bounds have moved to rebalance the ranks.
@@ -316,7 +399,7 @@ impl SlabDecomposition {
                 std::cmp::Ordering::Equal => Ok(()),
             });
         self.together(decoded)?;
-        *state = concatenate(before, std::mem::take(state), after);
+        *state = concatenate([before, std::mem::take(state), after], 1);
 
         // By cell, stably: the global order restricted to this rank.
         let cells: Vec<usize> = state
@@ -330,32 +413,44 @@ impl SlabDecomposition {
         state.permute(&order);
 
         // The halos: each rank's first `halo_slabs` slabs to its left neighbour, its
-        // last ones to its right (the particles are sorted, x slowest); the ends have
-        // no neighbour on one side.
+        // last ones to its right (the particles are sorted, x slowest); a closed end
+        // has no neighbour.
         let slab = |i: usize| grid.slab_of(&state.particles.position[i]);
         let k = self.halo_slabs;
         let (first, end) = (self.bounds[me], self.bounds[me + 1]);
+        let (left, right) = neighbours(me, ranks, self.cyclic);
+        let (has_left, has_right) = (left.is_some(), right.is_some());
         let n = state.len();
         let first_slabs: Vec<usize> = (0..n)
-            .take_while(|&i| me > 0 && slab(i).is_some_and(|s| s < first + k))
+            .take_while(|&i| has_left && slab(i).is_some_and(|s| s < first + k))
             .collect();
         let mut last_slabs: Vec<usize> = (0..n)
             .rev()
-            .take_while(|&i| me + 1 < ranks && slab(i).is_some_and(|s| s + k >= end))
+            .take_while(|&i| has_right && slab(i).is_some_and(|s| s + k >= end))
             .collect();
         last_slabs.reverse();
         self.first_slabs = first_slabs.len();
         self.last_slabs = last_slabs.len();
-        let (from_left, from_right) = self
-            .comm
-            .exchange_with_neighbours(encode(state, &first_slabs), encode(state, &last_slabs));
+        let (from_left, from_right) = self.comm.exchange_with_neighbours(
+            encode(state, &first_slabs),
+            encode(state, &last_slabs),
+            self.cyclic,
+        );
         let mut left = State::default();
         let mut right = State::default();
         let decoded = decode(&from_left, &mut left).and_then(|()| decode(&from_right, &mut right));
         self.together(decoded)?;
         self.left_halo = left.len();
         self.right_halo = right.len();
-        *state = concatenate(left, std::mem::take(state), right);
+        // In the order of `layout`.
+        let own = std::mem::take(state);
+        *state = if self.cyclic && me == 0 {
+            concatenate([own, right, left], 0)
+        } else if self.cyclic && me + 1 == ranks {
+            concatenate([right, left, own], 2)
+        } else {
+            concatenate([left, own, right], 1)
+        };
         Ok(())
     }
 
@@ -438,7 +533,8 @@ impl SlabDecomposition {
             range.for_each(|i| write(&mut w, i));
             w.0
         };
-        // Nothing at the ends (no neighbour there: first_slabs or last_slabs is 0).
+        // Nothing towards a closed end (no neighbour there: first_slabs or last_slabs
+        // is 0).
         let left = message(own.start..own.start + self.first_slabs);
         let right = message(own.end - self.last_slabs..own.end);
         (left, right)
@@ -453,7 +549,7 @@ impl SlabDecomposition {
         (left, right): (Vec<u8>, Vec<u8>),
         mut read: impl FnMut(&mut Reader<'_>, usize) -> Result<()>,
     ) -> Result<()> {
-        let (from_left, from_right) = self.comm.exchange_with_neighbours(left, right);
+        let (from_left, from_right) = self.comm.exchange_with_neighbours(left, right, self.cyclic);
         let mut take = |message: &[u8], range: Range<usize>| -> Result<()> {
             let mut r = Reader::new(message);
             for i in range {
@@ -461,8 +557,8 @@ impl SlabDecomposition {
             }
             r.finish()
         };
-        let result = take(&from_left, 0..self.left_halo)
-            .and_then(|()| take(&from_right, n - self.right_halo..n));
+        let [left_copies, _, right_copies] = self.layout(n);
+        let result = take(&from_left, left_copies).and_then(|()| take(&from_right, right_copies));
         self.together(result)
     }
 
@@ -609,38 +705,39 @@ impl SlabDecomposition {
         for &s in &slabs {
             counts[s] += 1;
         }
+        let ranks = self.comm.size();
         let k = self.halo_slabs;
-        split.bounds = balanced_bounds(&counts, self.comm.size(), k);
+        split.bounds = balanced_bounds(&counts, ranks, fewest_slabs(ranks, k, self.cyclic));
         let me = self.comm.rank();
         let (first, end) = (split.bounds[me], split.bounds[me + 1]);
-        let reach = if by_build {
-            first.saturating_sub(k)..(end + k).min(grid.slab_count())
-        } else {
-            first..end
-        };
+        let [left, right] = split.halo_slab_ranges(&split.bounds, grid.slab_count());
+        // Kept in the checkpoint's order, the single process's: the order of `layout`.
         // Without build positions the first evaluation rebuilds: a contiguous share, as
         // at the start, keeps the ranks' shares in the run's order.
         let keep: Vec<bool> = if by_build {
-            slabs.iter().map(|s| reach.contains(s)).collect()
+            slabs
+                .iter()
+                .map(|s| (first..end).contains(s) || left.contains(s) || right.contains(s))
+                .collect()
         } else {
-            chunk_of(slabs.len(), me, self.comm.size())
+            chunk_of(slabs.len(), me, ranks)
         };
         let count = |range: Range<usize>| slabs.iter().filter(|&s| range.contains(s)).count();
         (split.left_halo, split.right_halo) = if by_build {
-            (
-                count(first.saturating_sub(k)..first),
-                count(end..(end + k).min(grid.slab_count())),
-            )
+            (count(left.clone()), count(right.clone()))
         } else {
             (0, 0)
         };
-        // What the neighbours' halos hold (none at the ends, which have no neighbour).
-        let ranks = self.comm.size();
-        split.first_slabs = if me > 0 { count(first..first + k) } else { 0 };
-        split.last_slabs = if me + 1 < ranks {
-            count(end - k..end)
-        } else {
+        // What the neighbours' halos hold (none towards a closed end).
+        split.first_slabs = if left.is_empty() {
             0
+        } else {
+            count(first..first + k)
+        };
+        split.last_slabs = if right.is_empty() {
+            0
+        } else {
+            count(end - k..end)
         };
         let positions = if by_build {
             (0..slabs.len())
@@ -697,7 +794,8 @@ impl SlabDecomposition {
             .max()
             .unwrap_or(0);
         if largest as Real > self.rebalance_above * total as Real / ranks as Real {
-            let bounds = balanced_bounds(&counts, ranks, self.halo_slabs);
+            let fewest = fewest_slabs(ranks, self.halo_slabs, self.cyclic);
+            let bounds = balanced_bounds(&counts, ranks, fewest);
             if bounds != self.bounds {
                 self.bounds = bounds;
                 self.rebalances += 1;
@@ -756,18 +854,18 @@ fn balanced_bounds(counts: &[u64], ranks: usize, fewest: usize) -> Vec<usize> {
     bounds
 }
 
-/// Three states' particles one after the other (their times and bodies are the
-/// middle one's).
-fn concatenate<const D: usize>(before: State<D>, middle: State<D>, after: State<D>) -> State<D> {
-    if before.is_empty() && after.is_empty() {
-        return middle;
+/// Three states' particles one after the other (their times and bodies are those of
+/// `parts[main]`, the rank's own).
+fn concatenate<const D: usize>(parts: [State<D>; 3], main: usize) -> State<D> {
+    if (0..3).all(|k| k == main || parts[k].is_empty()) {
+        return parts.into_iter().nth(main).unwrap_or_default();
     }
     let mut out = State::default();
-    out.time = middle.time;
-    out.step = middle.step;
-    out.bodies = middle.bodies.clone();
-    for part in [before, middle, after] {
-        append(&mut out, &part);
+    out.time = parts[main].time;
+    out.step = parts[main].step;
+    out.bodies = parts[main].bodies.clone();
+    for part in &parts {
+        append(&mut out, part);
     }
     out
 }

@@ -225,6 +225,9 @@ where
             if !decomposition.any_rebuild(valid) {
                 return decomposition.refresh_halos(state);
             }
+            // As in one process: the particles that crossed a periodic seam come back
+            // into the period before they are sorted (the halo copies are dropped).
+            self.grid.wrap(&mut state.particles.position);
             decomposition.redistribute(state, &self.grid)?;
             let rebuilt = self.rebuild(state);
             // Every rank goes on, or none (a rank's error is reported there).
@@ -369,13 +372,13 @@ where
         };
         let grid = &self.grid;
         // On a rank, the rows of the halos' other slabs reach only halo particles.
-        let swept = self
+        let (swept, left_of_first) = self
             .decomposition
             .as_ref()
-            .map_or(0..usize::MAX, |d| d.swept_slabs());
+            .map_or((0..usize::MAX, None), |d| d.swept_slabs(grid.slab_count()));
         let own = self.owned(n);
         let sweep = |s: usize, window: &mut RateWindow<'_, D>| {
-            if swept.contains(&s) {
+            if swept.contains(&s) || left_of_first == Some(s) {
                 pairs.sweep_slab(s, window)
             }
         };

@@ -818,11 +818,11 @@ impl<const D: usize, K, E, V, Df, I> SimulationBuilder<D, K, E, V, Df, I> {
     /// this rank's share (its halo copies included; [`Simulation::owned`] says which
     /// particles are its own), and [`Simulation::gather_particles`] the whole run's.
     ///
-    /// On more than one rank [`Self::build`] refuses what is not decomposed yet: a
-    /// periodic x axis. The halos are as deep as the boundary model reads the fluid
+    /// The halos are as deep as the boundary model reads the fluid
     /// ([`crate::decompositions::halo_slabs`]: one slab with DBC, three with mDBC's
     /// ghost nodes at h = 1.70 dp and three wall layers), and every rank must own as
-    /// many slabs. [`Simulation::write_checkpoint`] then writes one piece per rank
+    /// many slabs (twice as many on two ranks along a periodic x, where the halos wrap
+    /// across the seam). [`Simulation::write_checkpoint`] then writes one piece per rank
     /// ([`Simulation::checkpoint`] gathers the whole run, the checkpoint one process
     /// would write), and [`Simulation::restore`] splits one, from any number of ranks,
     /// among this run's.
@@ -962,14 +962,6 @@ where
         state.bodies = self.floating;
         let mut forces = forces;
         if let Some(comm) = self.communicator.filter(|c| c.size() > 1) {
-            let refuse = |what: &str| {
-                Err(Error::Decomposition {
-                    reason: format!("{what} is not supported on more than one rank yet"),
-                })
-            };
-            if periodic[0] {
-                return refuse("a periodic x axis");
-            }
             if !(self.rebalance_above >= 1.0) {
                 return Err(Error::Decomposition {
                     reason: format!(

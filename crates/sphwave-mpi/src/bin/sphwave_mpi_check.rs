@@ -11,7 +11,7 @@
 //! `mpirun -np 3 sphwave-mpi-check [--steps 600] [--rebalance-above 1.0]`
 
 use sphwave::SimulationBuilder;
-use sphwave::communicators::Communicator;
+use sphwave::communicators::{Communicator, neighbours};
 use sphwave::parameters::Parameters;
 use sphwave_boundaries::{Lattice, TankFaces};
 use sphwave_core::{BodyId, ParticleKind, Particles, Real, Vector};
@@ -91,33 +91,31 @@ fn message(round: usize, from: usize, to: usize) -> Vec<u8> {
     (0..len).map(|k| (k + 7 * from + 13 * to) as u8).collect()
 }
 
-/// Checks `exchange_with_neighbours` and `all_gather` over three rounds: every rank
-/// receives exactly what its neighbours, and every rank, sent it.
+/// Checks `exchange_with_neighbours` (open and cyclic) and `all_gather` over three
+/// rounds: every rank receives exactly what its neighbours, and every rank, sent it.
 fn check_primitives(comm: &dyn Communicator) -> Result<(), String> {
     let (me, size) = (comm.rank(), comm.size());
     for round in 0..3 {
-        let (left, right) = comm.exchange_with_neighbours(
-            message(round, me, me.wrapping_sub(1)),
-            message(round, me, me + 1),
-        );
-        let from_left = if me > 0 {
-            message(round, me - 1, me)
-        } else {
-            Vec::new()
-        };
-        let from_right = if me + 1 < size {
-            message(round, me + 1, me)
-        } else {
-            Vec::new()
-        };
-        if left != from_left || right != from_right {
-            return Err(format!(
-                "round {round}: the neighbour exchange delivered {} and {} bytes, not {} and {}",
-                left.len(),
-                right.len(),
-                from_left.len(),
-                from_right.len()
-            ));
+        for cyclic in [false, true] {
+            let (to_left, to_right) = neighbours(me, size, cyclic);
+            // Addressed by the receiving side: `2 r` from r's right, `2 r + 1` from its left.
+            let (left, right) = comm.exchange_with_neighbours(
+                message(round, me, to_left.map_or(0, |l| 2 * l)),
+                message(round, me, to_right.map_or(0, |r| 2 * r + 1)),
+                cyclic,
+            );
+            let from_left = to_left.map_or(Vec::new(), |l| message(round, l, 2 * me + 1));
+            let from_right = to_right.map_or(Vec::new(), |r| message(round, r, 2 * me));
+            if left != from_left || right != from_right {
+                return Err(format!(
+                    "round {round} (cyclic {cyclic}): the neighbour exchange delivered {} and \
+                     {} bytes, not {} and {}",
+                    left.len(),
+                    right.len(),
+                    from_left.len(),
+                    from_right.len()
+                ));
+            }
         }
         let all = comm.all_gather(message(round, me, size));
         let expected: Vec<Vec<u8>> = (0..size).map(|r| message(round, r, size)).collect();
