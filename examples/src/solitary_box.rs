@@ -601,6 +601,74 @@ impl BoxResult {
     }
 }
 
+impl BoxResult {
+    /// The runs recorded in an output folder of `solitary-box`, read back from its
+    /// `summary.csv` and each run's `box_Hd<H/d>_gauges.csv` and `_loads.csv`: the
+    /// ranges and the filter as the run took them, and the series to draw figures from
+    /// ([`write_figures`]), and the crests at 35 and 60 m. What this does not read back
+    /// (the raw and whole-run ranges, the passage's times, the level at the box centre,
+    /// particle counts, steps, wall time, the largest speed) is NaN, zero or empty.
+    ///
+    /// Errors: a missing or malformed file, named with its line.
+    pub fn read_all(dir: &Path) -> Result<Vec<Self>> {
+        let path = dir.join("summary.csv");
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| sphwave_outputs::Error::io(&path, e))?;
+        let mut results = Vec::new();
+        for run in RecordedRun::parse_all(&text, &path)? {
+            let tag = format!("box_Hd{:.3}", run.ratio);
+            let read = |suffix: &str| {
+                sphwave_outputs::series::read_csv_series(dir.join(format!("{tag}_{suffix}.csv")))
+            };
+            let (gauge_names, gauges) = read("gauges")?;
+            let (load_names, loads) = read("loads")?;
+            let summary = RunSummary {
+                counts: Default::default(),
+                steps: 0,
+                wall_time: 0.0,
+                speed: 0.0,
+                excluded: 0,
+                gauge_names,
+                gauges,
+                load_names,
+                loads,
+                pressure_names: Vec::new(),
+                pressures: Vec::new(),
+                run_up_names: Vec::new(),
+                run_ups: Vec::new(),
+                motions: Vec::new(),
+                max_speed: 0.0,
+                frames: Vec::new(),
+                complete: true,
+            };
+            // The crests as the run recorded them (the box centre's is not among the
+            // compared columns).
+            let peaks = vec![
+                ("x35".to_string(), run.values[2]),
+                ("x60".to_string(), run.values[3]),
+            ];
+            results.push(Self {
+                ratio: run.ratio,
+                delta_cx: run.values[0],
+                delta_cz: run.values[1],
+                delta_cx_raw: Real::NAN,
+                delta_cz_raw: Real::NAN,
+                delta_cx_run: Real::NAN,
+                delta_cz_run: Real::NAN,
+                filter_window: run.filter_window,
+                event_window: (Real::NAN, Real::NAN),
+                peaks,
+                overtopped: false,
+                max_speed: 0.0,
+                dp: run.dp,
+                configuration: run.configuration,
+                summary,
+            });
+        }
+        Ok(results)
+    }
+}
+
 /// Writes the summary CSV (one row per run) atomically.
 pub fn write_summary(path: &Path, results: &[BoxResult]) -> Result<()> {
     let mut s = String::from(

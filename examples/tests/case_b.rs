@@ -162,6 +162,41 @@ fn case_b_outputs_do_not_depend_on_the_thread_count() {
         let results = [BoxResult::new(&case, summary)];
         write_summary(&dir.path().join("summary.csv"), &results).unwrap();
         write_figures(dir.path(), &results).unwrap();
+        // The folder reads back (`results-table box-figures`): the ranges and the filter
+        // as written (6 and 4 decimals) and the series to the CSV's 9 digits.
+        let back = BoxResult::read_all(dir.path()).unwrap();
+        assert_eq!(back.len(), 1);
+        let (r, b) = (&results[0], &back[0]);
+        // (The short run ends before the wave's passage: its ranges are NaN.)
+        let same = |x: f64, y: f64| (x.is_nan() && y.is_nan()) || (x - y).abs() < 1e-6;
+        assert!(
+            same(b.delta_cx, r.delta_cx) && same(b.delta_cz, r.delta_cz),
+            "ranges {:?} read back as {:?}",
+            (r.delta_cx, r.delta_cz),
+            (b.delta_cx, b.delta_cz)
+        );
+        assert!(
+            (b.filter_window - r.filter_window).abs() <= 5e-5,
+            "written to 4 decimals"
+        );
+        for name in ["x35", "x60", "box_Cz"] {
+            let pick = |s: &sphwave_cli::RunSummary| {
+                if name.starts_with("box") {
+                    s.load(name)
+                } else {
+                    s.gauge(name)
+                }
+                .unwrap()
+            };
+            let (written, read) = (pick(&r.summary), pick(&b.summary));
+            assert_eq!(written.len(), read.len(), "{name}");
+            for (w, q) in written.iter().zip(&read) {
+                assert!(
+                    (w.0 - q.0).abs() < 1e-6 && (w.1 - q.1).abs() <= 1e-8 * w.1.abs().max(1e-3),
+                    "{name}: {w:?} read back as {q:?}"
+                );
+            }
+        }
         let mut f = files(dir.path());
         let summary = String::from_utf8(f["summary.csv"].clone()).unwrap();
         let cut: String = summary

@@ -14,6 +14,9 @@
 //! - `results-table flume SUMMARY.csv...`: case A's rows (`solitary-flume`'s
 //!   `summary.csv`), by resolution and height: L2 (paper eq. 19) beside the paper's,
 //!   the crest over H, the crest's time and the celerity against first-order theory.
+//! - `results-table box-figures OUT DIR...`: the paper's figures 4-7 in OUT for the runs
+//!   of several `solitary-box` output folders together (one wave height a folder), from
+//!   their summaries and gauge and load series.
 //! - `results-table still-box DIR...`: for each run of the box in still water (a
 //!   `*_loads.csv` with `box_Cz`), C_z over its buoyancy 0.4 x 5 / 3, less one: at the
 //!   first sample, its mean from 0.2 s on, the largest mean over consecutive 0.2 s
@@ -61,6 +64,10 @@ fn main() -> Result<()> {
             crests(h, &args[2..].iter().map(PathBuf::from).collect::<Vec<_>>())
         }
         Some("box") if args.len() >= 2 => box_rows(&args[1..]),
+        Some("box-figures") if args.len() >= 3 => box_figures(
+            Path::new(&args[1]),
+            &args[2..].iter().map(PathBuf::from).collect::<Vec<_>>(),
+        ),
         Some("beach") if args.len() >= 2 => beach_rows(&args[1..]),
         Some("floating") if args.len() >= 2 => floating_rows(&args[1..]),
         Some("flume") if args.len() >= 2 => flume_rows(&args[1..]),
@@ -104,9 +111,38 @@ fn main() -> Result<()> {
             )
         }
         _ => bail!(
-            "usage: results-table crests H DIR... | box SUMMARY.csv... | flume SUMMARY.csv... | beach SUMMARY.csv... | floating SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
+            "usage: results-table crests H DIR... | box SUMMARY.csv... | box-figures OUT DIR... | flume SUMMARY.csv... | beach SUMMARY.csv... | floating SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
         ),
     }
+}
+
+/// `box-figures OUT DIR...`: the paper's figures 4-7 (`fig4_x35.png` ... `fig7_ranges.png`)
+/// in the folder OUT for the runs of the `solitary-box` output folders DIR..., in order
+/// of H/d, from their own `summary.csv` and gauge and load series: one figure of all the
+/// wave heights from runs made one height a folder (docs/solitary-box.md, "All seven
+/// wave heights").
+fn box_figures(out: &Path, dirs: &[PathBuf]) -> Result<()> {
+    let mut results = Vec::new();
+    for dir in dirs {
+        results.extend(
+            sphwave_examples::solitary_box::BoxResult::read_all(dir)
+                .with_context(|| format!("reading the runs in {}", dir.display()))?,
+        );
+    }
+    results.sort_by(|a, b| a.ratio.total_cmp(&b.ratio));
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    sphwave_examples::solitary_box::write_figures(out, &results)?;
+    println!(
+        "{} runs (H/d {}) drawn in {}",
+        results.len(),
+        results
+            .iter()
+            .map(|r| r.ratio.to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
+        out.display()
+    );
+    Ok(())
 }
 
 /// The gauge table of `crests`.
