@@ -92,6 +92,32 @@ pub fn halo_slabs<const D: usize>(grid: &CellGrid<D>, reach: Real) -> usize {
     1 + (reach.max(0.0) / grid.slab_width()).ceil() as usize
 }
 
+/// The slabs of rank `rank`'s halo copies from its left and from its right neighbour
+/// (empty ranges where there is none), halos `halo` slabs deep, for slab bounds
+/// `bounds` in a grid of `slabs`: along a periodic x (`cyclic`) the end ranks' halos
+/// wrap across the seam.
+fn halo_slab_ranges(
+    bounds: &[usize],
+    rank: usize,
+    halo: usize,
+    cyclic: bool,
+    slabs: usize,
+) -> [Range<usize>; 2] {
+    let (to_left, to_right) = neighbours(rank, bounds.len() - 1, cyclic);
+    let (first, end) = (bounds[rank], bounds[rank + 1]);
+    let left = match to_left {
+        Some(_) if first == 0 => slabs - halo..slabs,
+        Some(_) => first - halo..first,
+        None => 0..0,
+    };
+    let right = match to_right {
+        Some(_) if end == slabs => 0..halo,
+        Some(_) => end..end + halo,
+        None => 0..0,
+    };
+    [left, right]
+}
+
 /// The fewest slabs a rank may own with halos `halo` slabs deep: a rank's halo comes
 /// from its neighbours' own slabs alone, so each owns at least `halo`; on two ranks
 /// along a periodic x each neighbour is the other on both sides, and its two edges
@@ -164,20 +190,9 @@ pub fn plan<const D: usize>(
     let at = |s: usize| grid.min()[0] + grid.slab_width() * s as Real;
     let sum = |r: Range<usize>| counts[r].iter().sum::<u64>() as usize;
     Ok((0..ranks)
-        .map(|r| {
-            let (first, end) = (bounds[r], bounds[r + 1]);
-            // Along a periodic x the end ranks' halos wrap across the seam.
-            let (l, r) = neighbours(r, ranks, cyclic);
-            let left = match l {
-                Some(_) if first == 0 => slabs - halo..slabs,
-                Some(_) => first - halo..first,
-                None => 0..0,
-            };
-            let right = match r {
-                Some(_) if end == slabs => 0..halo,
-                Some(_) => end..end + halo,
-                None => 0..0,
-            };
+        .map(|rank| {
+            let (first, end) = (bounds[rank], bounds[rank + 1]);
+            let [left, right] = halo_slab_ranges(&bounds, rank, halo, cyclic, slabs);
             SlabShare {
                 slabs: first..end,
                 x: (at(first), at(end)),
@@ -294,25 +309,6 @@ impl SlabDecomposition {
         } else {
             [0..l, l..n.saturating_sub(r), n.saturating_sub(r)..n]
         }
-    }
-
-    /// The slabs of the copies from the left and from the right neighbour (empty
-    /// ranges where there is none), for slab bounds `bounds` in a grid of `slabs`.
-    fn halo_slab_ranges(&self, bounds: &[usize], slabs: usize) -> [Range<usize>; 2] {
-        let (me, k) = (self.comm.rank(), self.halo_slabs);
-        let (left, right) = neighbours(me, self.comm.size(), self.cyclic);
-        let (first, end) = (bounds[me], bounds[me + 1]);
-        let left = match left {
-            Some(_) if first == 0 => slabs - k..slabs,
-            Some(_) => first - k..first,
-            None => 0..0,
-        };
-        let right = match right {
-            Some(_) if end == slabs => 0..k,
-            Some(_) => end..end + k,
-            None => 0..0,
-        };
-        [left, right]
     }
 
     /// The slabs whose rows the rank's pair sweep visits: its own, and the slab left of
@@ -710,7 +706,7 @@ impl SlabDecomposition {
         split.bounds = balanced_bounds(&counts, ranks, fewest_slabs(ranks, k, self.cyclic));
         let me = self.comm.rank();
         let (first, end) = (split.bounds[me], split.bounds[me + 1]);
-        let [left, right] = split.halo_slab_ranges(&split.bounds, grid.slab_count());
+        let [left, right] = halo_slab_ranges(&split.bounds, me, k, self.cyclic, grid.slab_count());
         // Kept in the checkpoint's order, the single process's: the order of `layout`.
         // Without build positions the first evaluation rebuilds: a contiguous share, as
         // at the start, keeps the ranks' shares in the run's order.
