@@ -11,10 +11,13 @@ const BLOCK: usize = 256;
 
 /// The neighbours of every particle within `radius + skin` of it at the last build, in
 /// the grid's fixed visiting order, stored compactly: the rows of each block of
-/// 256 particles one after another in one array of u32 indices, with the start of
-/// each row (4 bytes a particle and 4 a stored neighbour, plus at most an eighth
-/// spare). The blocks keep their storage between builds, so rebuilding allocates
-/// nothing once it has grown to size.
+/// 256 particles one after another in one array, with the start of each row. An entry
+/// is the neighbour's offset from the block's first particle in 2 bytes where every
+/// entry of the block fits (a half list's neighbours follow their row in the sorted
+/// order, within two slabs, so they do unless a slab holds some 30,000 particles), its
+/// index in 4 bytes otherwise: 4 bytes a particle and 2 (or 4) a stored neighbour, plus
+/// at most an eighth spare. [`NeighbourList::candidates`] gives a row as indices
+/// either way. The blocks keep their storage between builds.
 ///
 /// While no particle has moved more than `skin / 2` since the build (the rule that
 /// [`CellGrid::is_valid_for`] checks), two particles now closer than `radius` were closer
@@ -46,31 +49,60 @@ type Candidates<'a> = dyn Fn(usize, &mut dyn FnMut(usize, u8)) + Sync + 'a;
 /// The rows of [`BLOCK`] consecutive particles.
 #[derive(Debug, Clone, Default)]
 struct Block {
-    /// Row r's entries are `indices[starts[r] .. starts[r + 1]]`.
+    /// The first row's particle.
+    base: usize,
+    /// Row r's entries are `entries[starts[r] .. starts[r + 1]]` (of whichever of
+    /// `offsets` and `indices` holds them).
     starts: Vec<u32>,
+    /// The entries as offsets j - base, where all of them fit in 2 bytes ...
+    offsets: Vec<u16>,
+    /// ... or else as indices j (one of the two is empty).
     indices: Vec<u32>,
     /// The image code of each entry (empty without periodic axes).
     shifts: Vec<u8>,
 }
 
 impl Block {
-    /// Refills the block with the rows `rows`, whose candidates `within` visits.
-    fn fill(&mut self, rows: std::ops::Range<usize>, periodic: bool, within: &Candidates<'_>) {
+    /// Refills the block with the rows `rows`, whose candidates `within` visits,
+    /// gathering the entries in `scratch` first.
+    fn fill(
+        &mut self,
+        rows: std::ops::Range<usize>,
+        periodic: bool,
+        within: &Candidates<'_>,
+        scratch: &mut Vec<u32>,
+    ) {
+        self.base = rows.start;
         self.starts.clear();
-        self.indices.clear();
         self.shifts.clear();
+        scratch.clear();
         self.starts.reserve_exact(rows.len() + 1);
         self.starts.push(0);
         for k in rows {
             within(k, &mut |j, code| {
-                self.indices.push(j as u32);
+                scratch.push(j as u32);
                 if periodic {
                     self.shifts.push(code);
                 }
             });
-            self.starts.push(self.indices.len() as u32);
+            self.starts.push(scratch.len() as u32);
+        }
+        self.offsets.clear();
+        self.indices.clear();
+        let base = self.base as u32;
+        // Entries below the base come only across a periodic seam (a row of the last
+        // slab reaching the first): those blocks keep indices.
+        if scratch
+            .iter()
+            .all(|&j| j >= base && j - base <= u16::MAX as u32)
+        {
+            self.offsets
+                .extend(scratch.iter().map(|&j| (j - base) as u16));
+        } else {
+            self.indices.extend_from_slice(scratch);
         }
         // Growing by doubling may have left up to as much spare room as data.
+        trim(&mut self.offsets);
         trim(&mut self.indices);
         trim(&mut self.shifts);
     }
@@ -79,8 +111,14 @@ impl Block {
         self.starts[r] as usize..self.starts[r + 1] as usize
     }
 
+    fn len(&self) -> usize {
+        self.offsets.len() + self.indices.len()
+    }
+
     fn bytes(&self) -> usize {
-        4 * (self.starts.capacity() + self.indices.capacity()) + self.shifts.capacity()
+        4 * (self.starts.capacity() + self.indices.capacity())
+            + 2 * self.offsets.capacity()
+            + self.shifts.capacity()
     }
 }
 
@@ -182,8 +220,13 @@ impl NeighbourList {
         self.blocks
             .par_iter_mut()
             .enumerate()
-            .for_each(|(b, block)| {
-                block.fill(b * BLOCK..n.min((b + 1) * BLOCK), periodic, &within)
+            .for_each_init(Vec::new, |scratch, (b, block)| {
+                block.fill(
+                    b * BLOCK..n.min((b + 1) * BLOCK),
+                    periodic,
+                    &within,
+                    scratch,
+                )
             });
         self.len = n;
         self.periodic = periodic;
@@ -200,11 +243,40 @@ impl NeighbourList {
         self.len == 0
     }
 
-    /// The stored candidates of particle `k` (within radius + skin at the build).
+    /// The stored candidates of particle `k` (within radius + skin at the build), as
+    /// indices: the stored ones where the block keeps indices, else its offsets turned
+    /// into indices in `scratch` (a buffer the caller reuses from row to row, so that
+    /// a loop over rows allocates nothing once it has grown).
+    ///
+    /// ```
+    /// use sphwave_neighbours::{CellGrid, NeighbourList};
+    /// use sphwave_core::Vector2;
+    /// let points: Vec<Vector2> = (0..10).map(|k| Vector2::new(0.05 * k as f64, 0.5)).collect();
+    /// let mut grid = CellGrid::<2>::with_skin(Vector2::zeros(), Vector2::new(1.0, 1.0), 0.12, 0.0).unwrap();
+    /// grid.build(&points, None).unwrap();
+    /// let mut list = NeighbourList::new();
+    /// list.rebuild_half_with(&grid, |_, _| true);
+    /// let mut scratch = Vec::new();
+    /// // Particle 3's neighbours of higher index within 0.12 m: 4 and 5.
+    /// assert_eq!(list.candidates(3, &mut scratch), &[4, 5]);
+    /// ```
     #[inline]
-    pub fn candidates(&self, k: usize) -> &[u32] {
+    pub fn candidates<'a>(&'a self, k: usize, scratch: &'a mut Vec<u32>) -> &'a [u32] {
         let block = &self.blocks[k / BLOCK];
-        &block.indices[block.row(k % BLOCK)]
+        let row = block.row(k % BLOCK);
+        if block.offsets.is_empty() {
+            return &block.indices[row];
+        }
+        let base = block.base as u32;
+        scratch.clear();
+        scratch.extend(block.offsets[row].iter().map(|&o| base + u32::from(o)));
+        scratch
+    }
+
+    /// How many candidates particle `k` has.
+    #[inline]
+    pub fn candidate_count(&self, k: usize) -> usize {
+        self.blocks[k / BLOCK].row(k % BLOCK).len()
     }
 
     /// The image codes of particle `k`'s candidates, one per entry of
@@ -228,7 +300,7 @@ impl NeighbourList {
     /// The total number of stored entries: the number of pairs in a half list, twice
     /// it in a full one.
     pub fn pairs(&self) -> usize {
-        self.blocks.iter().map(|b| b.indices.len()).sum()
+        self.blocks.iter().map(Block::len).sum()
     }
 
     /// The interaction radius the lists serve (the grid's, without the skin): the
@@ -238,8 +310,9 @@ impl NeighbourList {
         self.radius
     }
 
-    /// The bytes the lists hold allocated: 4 a particle and 4 an entry (5 with image
-    /// codes), and the spare room of each block's arrays (at most an eighth).
+    /// The bytes the lists hold allocated: 4 a particle and 2 an entry (4 in a block
+    /// whose entries reach too far for 2 bytes; 1 more with image codes), and the spare
+    /// room of each block's arrays (at most an eighth).
     pub fn heap_bytes(&self) -> usize {
         self.blocks.iter().map(Block::bytes).sum::<usize>()
             + self.blocks.capacity() * std::mem::size_of::<Block>()
@@ -262,7 +335,8 @@ impl NeighbourList {
         let xk = positions[k];
         let r2max = self.radius * self.radius;
         let codes = self.candidate_shifts(k);
-        for (m, &j) in self.candidates(k).iter().enumerate() {
+        let mut scratch = Vec::new();
+        for (m, &j) in self.candidates(k, &mut scratch).iter().enumerate() {
             let j = j as usize;
             let r = match codes.get(m) {
                 Some(&code) if code != NO_SHIFT => (xk - positions[j]) - grid.shift(code),
@@ -272,6 +346,55 @@ impl NeighbourList {
             if r2 < r2max {
                 f(j, r, r2);
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sphwave_core::Vector2;
+
+    /// Two columns of 70,000 points 0.01 m apart, one in each of two slabs: a point's
+    /// neighbour across the slabs lies 70,000 places after it in the sorted order, past
+    /// 2-byte offsets, so those blocks keep indices, the others offsets; both give the
+    /// neighbours the grid itself finds, in its order.
+    #[test]
+    fn rows_beyond_two_byte_offsets_keep_indices_and_the_rest_offsets() {
+        let column = 70_000;
+        let points: Vec<Vector2> = (0..2 * column)
+            .map(|k| {
+                Vector2::new(
+                    0.05 + 0.1 * (k / column) as Real,
+                    0.01 * (k % column) as Real,
+                )
+            })
+            .collect();
+        let mut grid =
+            CellGrid::<2>::with_skin(Vector2::zeros(), Vector2::new(0.22, 700.0), 0.11, 0.0)
+                .unwrap();
+        grid.build(&points, None).unwrap();
+        assert_eq!(grid.slab_count(), 2);
+        let mut list = NeighbourList::new();
+        list.rebuild_half_with(&grid, |_, _| true);
+        let wide = list
+            .blocks
+            .iter()
+            .filter(|b| b.offsets.is_empty() && !b.indices.is_empty());
+        let narrow = list.blocks.iter().filter(|b| !b.offsets.is_empty());
+        assert!(wide.count() > 0 && narrow.count() > 0);
+        let mut scratch = Vec::new();
+        for k in (0..grid.len()).step_by(997) {
+            let mut expected = Vec::new();
+            grid.for_each_neighbour_at(k, grid.sorted_positions(), |j, _, _| {
+                if j > k {
+                    expected.push(j as u32)
+                }
+            });
+            let got = list.candidates(k, &mut scratch);
+            // The list holds candidates within radius + skin (no skin here: the same).
+            assert_eq!(got, &expected[..], "row {k}");
+            assert_eq!(list.candidate_count(k), expected.len());
         }
     }
 }

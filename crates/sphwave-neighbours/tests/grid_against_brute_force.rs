@@ -262,12 +262,14 @@ proptest! {
             reused.rebuild_half_with(&grid, |_, _| true);
             let mut fresh = sphwave_neighbours::NeighbourList::new();
             fresh.rebuild_half_with(&grid, |_, _| true);
-            // Compact: 4 bytes a particle and an entry, an eighth spare at most (and
-            // each block's few spare entries and bookkeeping).
-            let tight = 4 * (points.len() + reused.pairs()) * 9 / 8 + 64 * 16 + 4096;
+            // Compact: 4 bytes a particle and 2 an entry (a half list's entries lie
+            // within 2 bytes of their block here), an eighth spare at most (and each
+            // block's few spare entries and bookkeeping).
+            let tight = (4 * points.len() + 2 * reused.pairs()) * 9 / 8 + 64 * 16 + 4096;
             prop_assert!(reused.heap_bytes() <= tight, "{} bytes > {tight}", reused.heap_bytes());
+            let (mut a, mut b) = (Vec::new(), Vec::new());
             for k in 0..points.len() {
-                prop_assert_eq!(reused.candidates(k), fresh.candidates(k));
+                prop_assert_eq!(reused.candidates(k, &mut a), fresh.candidates(k, &mut b));
             }
         }
     }
@@ -292,14 +294,15 @@ fn filtered_lists_keep_only_the_chosen_pairs() {
     );
     all.rebuild(&grid);
     even.rebuild_with(&grid, |k, j| (k + j).is_multiple_of(2));
+    let (mut a, mut b) = (Vec::new(), Vec::new());
     for k in 0..points.len() {
         let want: Vec<u32> = all
-            .candidates(k)
+            .candidates(k, &mut a)
             .iter()
             .copied()
             .filter(|&j| (k + j as usize).is_multiple_of(2))
             .collect();
-        assert_eq!(even.candidates(k), &want[..]);
+        assert_eq!(even.candidates(k, &mut b), &want[..]);
     }
     assert!(even.pairs() < all.pairs());
 }
@@ -332,10 +335,11 @@ proptest! {
             }
         }
         prop_assert_eq!(next, points.len());
+        let (mut a, mut b) = (Vec::new(), Vec::new());
         for k in 0..points.len() {
-            let want: Vec<u32> = full.candidates(k).iter().copied().filter(|&j| j as usize > k).collect();
-            prop_assert_eq!(half.candidates(k), &want[..]);
-            for &j in half.candidates(k) {
+            let want: Vec<u32> = full.candidates(k, &mut a).iter().copied().filter(|&j| j as usize > k).collect();
+            prop_assert_eq!(half.candidates(k, &mut b), &want[..]);
+            for &j in half.candidates(k, &mut b) {
                 let (a, b) = (slab_of[k], slab_of[j as usize]);
                 prop_assert!(b == a || b == a + 1, "pair ({}, {}) spans slabs {} and {}", k, j, a, b);
             }

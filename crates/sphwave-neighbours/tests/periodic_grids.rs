@@ -88,8 +88,9 @@ fn half_pairs<const D: usize>(
     for k in 0..grid.len() {
         let codes = list.candidate_shifts(k);
         // Without periodic axes the list keeps no codes: every image is the particle.
-        assert!(codes.len() == list.candidates(k).len() || codes.is_empty());
-        for (m, &j) in list.candidates(k).iter().enumerate() {
+        assert!(codes.len() == list.candidate_count(k) || codes.is_empty());
+        let mut scratch = Vec::new();
+        for (m, &j) in list.candidates(k, &mut scratch).iter().enumerate() {
             let j = j as usize;
             let code = codes
                 .get(m)

@@ -141,6 +141,8 @@ where
         } = *self;
         let r2max = list.radius() * list.radius();
         let shifts = grid.shifts();
+        // A row's candidates as indices (the list may store them as 2-byte offsets).
+        let mut row = Vec::new();
         for i in grid.slab_particles(s) {
             let fluid_i = kind[i] == ParticleKind::Fluid;
             let (vi, rho_i, p2_i, m_i, vol_i) = (v[i], rho[i], p_over_rho2[i], mass[i], volume[i]);
@@ -156,7 +158,7 @@ where
             // function body: a callee the compiler chose not to inline would be compiled
             // for the baseline only, even when called from the AVX-512 build.
             let codes = list.candidate_shifts(i);
-            for (m, &j) in list.candidates(i).iter().enumerate() {
+            for (m, &j) in list.candidates(i, &mut row).iter().enumerate() {
                 let j = j as usize;
                 let r = if PERIODIC {
                     (xi - x[j]) - shifts[codes[m] as usize]

@@ -349,12 +349,13 @@ mod tests {
                 d.fill(0.0);
             },
             sweep: |s: usize, w: &mut RateWindow<'_, 2>| {
+                let mut row = Vec::new();
                 for i in grid.slab_particles(s) {
-                    for &j in list.candidates(i) {
+                    for &j in list.candidates(i, &mut row) {
                         w.add(j as usize, Vector2::new(1.0, 0.0), 1.0);
                         w.add(i, Vector2::new(1.0, 0.0), 1.0);
                     }
-                    w.raise(list.candidates(i).len() as Real);
+                    w.raise(list.candidate_count(i) as Real);
                 }
             },
             finish: |range: Range<usize>, w: &mut RateWindow<'_, 2>| {
@@ -374,14 +375,14 @@ mod tests {
         let maxima =
             pool.install(|| sweep_slabs(&grid, RateWindow::new(&mut acc, &mut drho), &parts));
         // Every row raised its length: the largest is the longest half row.
-        let longest = (0..n).map(|k| list.candidates(k).len()).max().unwrap();
+        let longest = (0..n).map(|k| list.candidate_count(k)).max().unwrap();
         assert_eq!(maxima[1], longest as Real);
         // Back to input order, with the full neighbour count for comparison.
         let mut full = NeighbourList::new();
         full.rebuild(&grid);
         let mut out = vec![Vector2::zeros(); n];
         for k in 0..n {
-            assert_eq!(acc[k].x, full.candidates(k).len() as Real, "particle {k}");
+            assert_eq!(acc[k].x, full.candidate_count(k) as Real, "particle {k}");
             out[grid.order()[k]] = acc[k];
         }
         (out, maxima)
