@@ -28,6 +28,7 @@ use crate::ExclusionCounts;
 use crate::{Error, Result};
 use sphwave_core::{Particles, Vector};
 use sphwave_integrators::State;
+use std::io::Write as _;
 use std::path::Path;
 use std::path::PathBuf;
 
@@ -56,26 +57,142 @@ pub struct Checkpoint<const D: usize> {
     pub extra: Vec<u8>,
 }
 
+/// A [`Checkpoint`] of borrowed parts: the same file, byte for byte, written from a
+/// running simulation's own arrays without a copy of them
+/// ([`crate::Simulation::write_checkpoint`]). Its fields serialize exactly as the
+/// checkpoint's (a slice as its vector does).
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct CheckpointView<'a, const D: usize> {
+    /// [`Checkpoint::state`].
+    pub state: &'a State<D>,
+    /// [`Checkpoint::grid_positions`].
+    pub grid_positions: &'a [Vector<D>],
+    /// [`Checkpoint::rebuilds`].
+    pub rebuilds: u64,
+    /// [`Checkpoint::excluded`].
+    pub excluded: &'a Particles<D>,
+    /// [`Checkpoint::exclusions`].
+    pub exclusions: ExclusionCounts,
+    /// [`Checkpoint::clamped_steps`].
+    pub clamped_steps: u64,
+    /// [`Checkpoint::extra`].
+    pub extra: &'a [u8],
+}
+
+/// A writer that only counts.
+struct Counter(u64);
+
+impl std::io::Write for Counter {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0 += buf.len() as u64;
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// A writer that hashes what passes through it (CRC-32).
+struct Hashing<'w> {
+    inner: &'w mut dyn std::io::Write,
+    crc: crc32fast::Hasher,
+}
+
+impl std::io::Write for Hashing<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        self.crc.update(&buf[..n]);
+        Ok(n)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+impl<const D: usize> CheckpointView<'_, D> {
+    /// The payload's length, by serializing it to a counter.
+    fn payload_len(&self) -> Result<u64> {
+        postcard::to_io(self, Counter(0))
+            .map(|c| c.0)
+            .map_err(|e| Error::Encode {
+                what: "a checkpoint",
+                message: e.to_string(),
+            })
+    }
+
+    /// Puts the file out to `out`: the header, the payload serialized straight into
+    /// it, and the CRC-32 of everything before it, computed on the way; returns the
+    /// CRC-32 of the whole file, its own last four bytes included (a manifest's).
+    fn put(&self, len: u64, out: &mut dyn std::io::Write) -> std::io::Result<u32> {
+        let mut w = Hashing {
+            inner: out,
+            crc: crc32fast::Hasher::new(),
+        };
+        w.write_all(CHECKPOINT_MAGIC)?;
+        w.write_all(&CHECKPOINT_VERSION.to_le_bytes())?;
+        w.write_all(&(D as u32).to_le_bytes())?;
+        w.write_all(&len.to_le_bytes())?;
+        let mut w = postcard::to_io(self, w).map_err(std::io::Error::other)?;
+        let crc = w.crc.clone().finalize();
+        w.write_all(&crc.to_le_bytes())?;
+        Ok(w.crc.finalize())
+    }
+
+    /// The file's bytes ([`Checkpoint::to_bytes`]).
+    ///
+    /// # Errors
+    /// [`Error::Encode`] if serde refuses the state (a bug in a serde implementation).
+    pub fn to_bytes(&self) -> Result<Vec<u8>> {
+        let len = self.payload_len()?;
+        let mut out = Vec::with_capacity(len as usize + 28);
+        self.put(len, &mut out).map_err(|e| Error::Encode {
+            what: "a checkpoint",
+            message: e.to_string(),
+        })?;
+        Ok(out)
+    }
+
+    /// Writes the file to `path` atomically, streamed: no copy of the payload is held
+    /// in memory (the serialization runs twice, once to count its bytes). Returns the
+    /// file's length and the CRC-32 of the whole file (a manifest's entry).
+    ///
+    /// # Errors
+    /// [`Error::Io`] naming `path` (the previous file there is left whole), or
+    /// [`Error::Encode`].
+    pub fn write(&self, path: impl AsRef<Path>) -> Result<(u64, u32)> {
+        let len = self.payload_len()?;
+        let mut crc = 0;
+        crate::files::write_atomic_streamed(path, len + 28, |out| {
+            crc = self.put(len, out)?;
+            Ok(())
+        })?;
+        Ok((len + 28, crc))
+    }
+}
+
 impl<const D: usize> Checkpoint<D> {
+    /// The checkpoint as borrowed parts, which serialize to the same file.
+    pub fn view(&self) -> CheckpointView<'_, D> {
+        CheckpointView {
+            state: &self.state,
+            grid_positions: &self.grid_positions,
+            rebuilds: self.rebuilds,
+            excluded: &self.excluded,
+            exclusions: self.exclusions,
+            clamped_steps: self.clamped_steps,
+            extra: &self.extra,
+        }
+    }
+
     /// The file's bytes.
     ///
     /// # Errors
     /// [`Error::Encode`] if serde refuses the state (it holds only numbers and
     /// vectors of known length, so this would be a bug in a serde implementation).
     pub fn to_bytes(&self) -> Result<Vec<u8>> {
-        let payload = postcard::to_stdvec(self).map_err(|e| Error::Encode {
-            what: "a checkpoint",
-            message: e.to_string(),
-        })?;
-        let mut out = Vec::with_capacity(payload.len() + 28);
-        out.extend_from_slice(CHECKPOINT_MAGIC);
-        out.extend_from_slice(&CHECKPOINT_VERSION.to_le_bytes());
-        out.extend_from_slice(&(D as u32).to_le_bytes());
-        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        out.extend_from_slice(&payload);
-        let crc = crc32fast::hash(&out);
-        out.extend_from_slice(&crc.to_le_bytes());
-        Ok(out)
+        self.view().to_bytes()
     }
 
     /// Reads a checkpoint from its bytes; `path` names it in errors.
@@ -165,9 +282,9 @@ impl<const D: usize> Checkpoint<D> {
         Ok(())
     }
 
-    /// Writes the checkpoint to `path` atomically.
+    /// Writes the checkpoint to `path` atomically (streamed: [`CheckpointView::write`]).
     pub fn write(&self, path: impl AsRef<Path>) -> Result<()> {
-        crate::files::write_atomic(path, &self.to_bytes()?)
+        self.view().write(path).map(|_| ())
     }
 
     /// Reads a checkpoint file, or the pieces that the manifest at `path` lists

@@ -56,6 +56,83 @@ pub fn write_atomic(path: impl AsRef<Path>, bytes: &[u8]) -> Result<()> {
 }
 
 /// Removes `path` (a file, or a symbolic link itself) if it is there.
+/// Writes the `len` bytes that `write` puts out to `path` atomically, as
+/// [`write_atomic`] does, without holding them in memory: through a buffered writer
+/// into the temporary file, which is then synced and renamed over `path`. A `write`
+/// that puts out another number of bytes than `len` is an error (nothing replaces
+/// `path`).
+///
+/// # Errors
+/// [`Error::Io`] naming `path`; the temporary file is removed.
+pub fn write_atomic_streamed(
+    path: impl AsRef<Path>,
+    len: u64,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<()> {
+    let path = path.as_ref();
+    let tmp = temporary_path(path);
+    let written = remove_if_present(&tmp)
+        .and_then(|_| {
+            std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&tmp)
+        })
+        .and_then(|f| {
+            let mut out = HalfwayPause {
+                inner: std::io::BufWriter::new(f),
+                path,
+                written: 0,
+                half: len / 2,
+            };
+            write(&mut out)?;
+            if out.written != len {
+                return Err(std::io::Error::other(format!(
+                    "{} bytes written where {len} were announced",
+                    out.written
+                )));
+            }
+            let f = out.inner.into_inner().map_err(|e| e.into_error())?;
+            f.sync_all()
+        })
+        .and_then(|_| std::fs::rename(&tmp, path));
+    written.map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::io(path, e)
+    })
+}
+
+/// A writer that counts its bytes and, at the first byte past half of them, gives the
+/// crash tests their pause ([`crash_tests::pause_if_asked`]) as [`write_atomic`] does.
+struct HalfwayPause<'a> {
+    inner: std::io::BufWriter<std::fs::File>,
+    path: &'a Path,
+    written: u64,
+    half: u64,
+}
+
+impl Write for HalfwayPause<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let before = self.written;
+        let take = if before < self.half {
+            buf.len().min((self.half - before) as usize)
+        } else {
+            buf.len()
+        };
+        let n = self.inner.write(&buf[..take])?;
+        self.written += n as u64;
+        if before < self.half && self.written >= self.half {
+            self.inner.flush()?;
+            crash_tests::pause_if_asked(self.path, self.inner.get_mut())?;
+        }
+        Ok(n)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
+}
+
 fn remove_if_present(path: &Path) -> std::io::Result<()> {
     match std::fs::remove_file(path) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),

@@ -1,7 +1,7 @@
 //! The simulation and its typed builder.
 
 use crate::boundary_models::{BoundaryModel, Crespo2007Dbc};
-use crate::checkpoints::{self, Checkpoint, CheckpointManifest, CheckpointPiece};
+use crate::checkpoints::{self, Checkpoint, CheckpointManifest, CheckpointPiece, CheckpointView};
 use crate::communicators::Communicator;
 use crate::decompositions::{SlabDecomposition, halo_slabs};
 use crate::forces::{BodyMotion, WcsphForces};
@@ -367,7 +367,17 @@ where
     /// still whole.
     pub fn write_checkpoint(&self, path: &Path, extra: Vec<u8>) -> crate::Result<()> {
         let Some(decomposition) = &self.forces.decomposition else {
-            self.checkpoint(extra)?.write(path)?;
+            // Straight from the run's own arrays: no copy of the state.
+            let view = CheckpointView {
+                state: &self.state,
+                grid_positions: self.forces.grid.sorted_positions(),
+                rebuilds: self.forces.rebuilds(),
+                excluded: &self.excluded,
+                exclusions: self.exclusions,
+                clamped_steps: self.clamped_steps,
+                extra: &extra,
+            };
+            view.write(path)?;
             return checkpoints::remove_other_pieces(path, &[]);
         };
         let comm = decomposition.communicator();
@@ -406,13 +416,12 @@ where
     ) -> crate::Result<CheckpointPiece> {
         let file = checkpoints::piece_name(path, self.state.step, comm.rank(), comm.size());
         let piece = self.checkpoint_piece(extra)?;
-        let bytes = piece.to_bytes()?;
-        crate::files::write_atomic(path.with_file_name(&file), &bytes)?;
+        let (bytes, crc32) = piece.view().write(path.with_file_name(&file))?;
         Ok(CheckpointPiece {
             file,
             particles: piece.state.len() as u64,
-            bytes: bytes.len() as u64,
-            crc32: crc32fast::hash(&bytes),
+            bytes,
+            crc32,
         })
     }
 

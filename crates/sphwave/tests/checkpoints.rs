@@ -171,3 +171,24 @@ fn damaged_checkpoints_are_refused() {
     let ck = Checkpoint::<2>::from_bytes(&bytes, "x.ckpt").unwrap();
     assert!(other_case.restore(ck).is_err());
 }
+
+/// The checkpoint a run streams to its file from its own arrays
+/// (`Simulation::write_checkpoint`, no copy of the state) is, byte for byte, the one
+/// built as a copy (`Simulation::checkpoint`), and reads back to it.
+#[test]
+fn a_streamed_checkpoint_is_the_copied_one_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.checkpoint");
+    let mut sim = build();
+    for _ in 0..30 {
+        sim.step().unwrap();
+    }
+    sim.write_checkpoint(&path, b"the runner's own".to_vec())
+        .unwrap();
+    let copied = sim.checkpoint(b"the runner's own".to_vec()).unwrap();
+    let written = std::fs::read(&path).unwrap();
+    assert!(written == copied.to_bytes().unwrap());
+    let back = Checkpoint::<2>::read(&path).unwrap();
+    assert_eq!(back.state.particles, copied.state.particles);
+    assert_eq!(back.extra, copied.extra);
+}
