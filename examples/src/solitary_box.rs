@@ -623,23 +623,12 @@ impl BoxResult {
             let (gauge_names, gauges) = read("gauges")?;
             let (load_names, loads) = read("loads")?;
             let summary = RunSummary {
-                counts: Default::default(),
-                steps: 0,
-                wall_time: 0.0,
-                speed: 0.0,
-                excluded: 0,
                 gauge_names,
                 gauges,
                 load_names,
                 loads,
-                pressure_names: Vec::new(),
-                pressures: Vec::new(),
-                run_up_names: Vec::new(),
-                run_ups: Vec::new(),
-                motions: Vec::new(),
-                max_speed: 0.0,
-                frames: Vec::new(),
                 complete: true,
+                ..RunSummary::default()
             };
             // The crests as the run recorded them (the box centre's is not among the
             // compared columns).

@@ -370,8 +370,8 @@ impl<const D: usize> FrameHook<D> for NoHook {
     }
 }
 
-/// What a run measured.
-#[derive(Debug, Clone, PartialEq)]
+/// What a run measured ([`Default`]: nothing, an unfinished run of no particles).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct RunSummary {
     /// Particle counts at the start.
     pub counts: ParticleCounts,

@@ -33,32 +33,12 @@ pub fn temporary_path(path: &Path) -> PathBuf {
 /// assert_eq!(std::fs::read_to_string(&path).unwrap(), "a,b\n1,2\n");
 /// ```
 pub fn write_atomic(path: impl AsRef<Path>, bytes: &[u8]) -> Result<()> {
-    let path = path.as_ref();
-    let tmp = temporary_path(path);
-    let written = remove_if_present(&tmp)
-        .and_then(|_| {
-            std::fs::OpenOptions::new()
-                .write(true)
-                .create_new(true)
-                .open(&tmp)
-        })
-        .and_then(|mut f| {
-            let (first, rest) = bytes.split_at(bytes.len() / 2);
-            f.write_all(first)?;
-            crash_tests::pause_if_asked(path, &mut f)?;
-            f.write_all(rest).and_then(|_| f.sync_all())
-        })
-        .and_then(|_| std::fs::rename(&tmp, path));
-    written.map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        Error::io(path, e)
-    })
+    write_atomic_streamed(path, bytes.len() as u64, |w| w.write_all(bytes))
 }
 
-/// Removes `path` (a file, or a symbolic link itself) if it is there.
-/// Writes the `len` bytes that `write` puts out to `path` atomically, as
-/// [`write_atomic`] does, without holding them in memory: through a buffered writer
-/// into the temporary file, which is then synced and renamed over `path`. A `write`
+/// Writes the `len` bytes that `write` puts out to `path` atomically without holding
+/// them in memory (what [`write_atomic`] does with bytes in hand): through a buffered
+/// writer into the temporary file, which is then synced and renamed over `path`. A `write`
 /// that puts out another number of bytes than `len` is an error (nothing replaces
 /// `path`).
 ///
@@ -102,8 +82,9 @@ pub fn write_atomic_streamed(
     })
 }
 
-/// A writer that counts its bytes and, at the first byte past half of them, gives the
-/// crash tests their pause ([`crash_tests::pause_if_asked`]) as [`write_atomic`] does.
+/// A writer that counts its bytes and, once half of them are in the file, gives the
+/// crash tests their pause ([`crash_tests::pause_if_asked`]): a run killed there
+/// leaves a half-written temporary file and the previous file whole.
 struct HalfwayPause<'a> {
     inner: std::io::BufWriter<std::fs::File>,
     path: &'a Path,

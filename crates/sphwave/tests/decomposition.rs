@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use common::bits;
+use common::{bits, step_to};
 use sphwave::SimulationBuilder;
 use sphwave::boundary_models::{BoundaryVelocity, English2022Mdbc};
 use sphwave::communicators::{Communicator, InProcessRanks};
@@ -215,48 +215,6 @@ fn a_dam_break_with_mdbc_walls_on_two_and_three_ranks_gives_the_single_process_b
     }
 }
 
-/// The simulation these tests build (the builder's default models).
-type Sim = sphwave::Simulation<
-    2,
-    sphwave::kernels::WendlandC2<2>,
-    sphwave::fluid::Tait,
-    sphwave::fluid::MonaghanArtificial,
-    sphwave::fluid::Fourtakas2019,
-    sphwave::integrators::Symplectic,
->;
-
-/// Steps `sim` until it has taken `steps` steps in all; the dt bits of those taken.
-fn step_to(sim: &mut Sim, steps: u64) -> Vec<u64> {
-    let mut dts = Vec::new();
-    while sim.state().step < steps {
-        dts.push(sim.step().unwrap().dt.to_bits());
-    }
-    dts
-}
-
-/// `body(sim)` on every one of `size` ranks (1: one process, no communicator); rank
-/// 0's result.
-fn on_ranks<T: Send>(size: usize, body: impl Fn(Sim) -> T + Sync) -> T {
-    if size == 1 {
-        return body(builder().build().unwrap());
-    }
-    let ranks = InProcessRanks::new(size);
-    std::thread::scope(|s| {
-        let body = &body;
-        let handles: Vec<_> = ranks
-            .into_iter()
-            .map(|comm| {
-                s.spawn(move || {
-                    let comm: Arc<dyn Communicator> = Arc::new(comm);
-                    body(builder().communicator(comm).build().unwrap())
-                })
-            })
-            .collect();
-        let mut results: Vec<T> = handles.into_iter().map(|h| h.join().unwrap()).collect();
-        results.swap_remove(0)
-    })
-}
-
 /// The files in `dir`, by name.
 fn names_in(dir: &std::path::Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
@@ -275,7 +233,7 @@ fn a_checkpoint_written_in_pieces_on_two_ranks_resumes_bit_for_bit_on_one_and_on
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("dam.checkpoint");
     let checkpoint_at_half = |size: usize| {
-        on_ranks(size, |mut sim| {
+        common::on_ranks(size, builder, |mut sim| {
             step_to(&mut sim, HALF);
             if size == 2 {
                 sim.write_checkpoint(&path, b"runner".to_vec()).unwrap();
@@ -312,7 +270,7 @@ fn a_checkpoint_written_in_pieces_on_two_ranks_resumes_bit_for_bit_on_one_and_on
         "the pieces assembled differ from the one process's checkpoint"
     );
     for size in [1, 3] {
-        let (dts, particles) = on_ranks(size, |mut sim| {
+        let (dts, particles) = common::on_ranks(size, builder, |mut sim| {
             sim.restore(Checkpoint::read(&path).unwrap()).unwrap();
             let dts = step_to(&mut sim, STEPS as u64);
             (dts, sim.gather_particles().unwrap())
@@ -328,14 +286,14 @@ fn a_checkpoint_written_in_pieces_on_two_ranks_resumes_bit_for_bit_on_one_and_on
         );
     }
     // A later checkpoint on 3 ranks replaces the 2 ranks' pieces; one process's, all.
-    on_ranks(3, |mut sim| {
+    common::on_ranks(3, builder, |mut sim| {
         sim.restore(Checkpoint::read(&path).unwrap()).unwrap();
         step_to(&mut sim, HALF + 1);
         sim.write_checkpoint(&path, Vec::new()).unwrap();
     });
     assert_eq!(names_in(dir.path()).len(), 4, "{:?}", names_in(dir.path()));
     assert!(names_in(dir.path()).iter().all(|n| !n.contains("of-2")));
-    on_ranks(1, |mut sim| {
+    common::on_ranks(1, builder, |mut sim| {
         sim.restore(Checkpoint::read(&path).unwrap()).unwrap();
         sim.write_checkpoint(&path, Vec::new()).unwrap();
     });

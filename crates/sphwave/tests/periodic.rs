@@ -236,16 +236,6 @@ fn periodic_runs_are_bit_identical_on_one_two_and_three_threads() {
     assert_eq!(one, bits(3));
 }
 
-/// The simulation of the rank tests (the builder's default models).
-type Sim = sphwave::Simulation<
-    2,
-    sphwave::kernels::WendlandC2<2>,
-    sphwave::fluid::Tait,
-    sphwave::fluid::MonaghanArtificial,
-    sphwave::fluid::Fourtakas2019,
-    sphwave::integrators::Symplectic,
->;
-
 /// A current of 1.5 m/s with a wave on it over a bed, 120 dp along a periodic x.
 fn periodic_current() -> SimulationBuilder<2> {
     let depth = 10.0 * DP;
@@ -259,36 +249,6 @@ fn periodic_current() -> SimulationBuilder<2> {
     SimulationBuilder::new(particles, parameters, lo, hi)
         .periodic_axes(horizontal::<2>())
         .rebalance_above(1.0)
-}
-
-/// Steps `sim` until it has taken `steps` steps in all; the dt bits of those taken.
-fn step_to(sim: &mut Sim, steps: u64) -> Vec<u64> {
-    let mut dts = Vec::new();
-    while sim.state().step < steps {
-        dts.push(sim.step().unwrap().dt.to_bits());
-    }
-    dts
-}
-
-/// `body` on a [`periodic_current`] on each of `size` ranks (threads of one process);
-/// rank 0's result.
-fn on_ranks<T: Send>(size: usize, body: impl Fn(Sim) -> T + Sync) -> T {
-    use sphwave::communicators::{Communicator, InProcessRanks};
-    use std::sync::Arc;
-    std::thread::scope(|s| {
-        let body = &body;
-        let handles: Vec<_> = InProcessRanks::new(size)
-            .into_iter()
-            .map(|comm| {
-                s.spawn(move || {
-                    let comm: Arc<dyn Communicator> = Arc::new(comm);
-                    body(periodic_current().communicator(comm).build().unwrap())
-                })
-            })
-            .collect();
-        let mut results: Vec<T> = handles.into_iter().map(|h| h.join().unwrap()).collect();
-        results.swap_remove(0)
-    })
 }
 
 /// The periodic current on 2 and 3 ranks: the ends' halos wrap across the seam (the
@@ -310,7 +270,7 @@ fn a_periodic_current_on_two_and_three_ranks_gives_the_single_process_bits() {
             )
         })
         .collect();
-    let dts = step_to(&mut one, STEPS);
+    let dts = common::step_to(&mut one, STEPS);
     let expected = common::bits(&one.gather_particles().unwrap());
     // The current carried the water past the seam.
     let p = &one.state().particles;
@@ -321,8 +281,8 @@ fn a_periodic_current_on_two_and_three_ranks_gives_the_single_process_bits() {
         .count();
     assert!(crossed >= 10, "{crossed} particles crossed the seam");
     for size in [2, 3] {
-        let (many_dts, bits) = on_ranks(size, |mut sim| {
-            let dts = step_to(&mut sim, STEPS);
+        let (many_dts, bits) = common::on_ranks(size, periodic_current, |mut sim| {
+            let dts = common::step_to(&mut sim, STEPS);
             (dts, common::bits(&sim.gather_particles().unwrap()))
         });
         assert_eq!(many_dts, dts, "time steps differ on {size} ranks");
@@ -331,14 +291,14 @@ fn a_periodic_current_on_two_and_three_ranks_gives_the_single_process_bits() {
             "the particles differ between 1 and {size} ranks"
         );
     }
-    let half = on_ranks(2, |mut sim| {
-        step_to(&mut sim, STEPS / 2);
+    let half = common::on_ranks(2, periodic_current, |mut sim| {
+        common::step_to(&mut sim, STEPS / 2);
         sim.checkpoint(Vec::new()).unwrap().to_bytes().unwrap()
     });
-    let (resumed_dts, bits) = on_ranks(3, |mut sim| {
+    let (resumed_dts, bits) = common::on_ranks(3, periodic_current, |mut sim| {
         sim.restore(Checkpoint::<2>::from_bytes(&half, "half").unwrap())
             .unwrap();
-        let dts = step_to(&mut sim, STEPS);
+        let dts = common::step_to(&mut sim, STEPS);
         (dts, common::bits(&sim.gather_particles().unwrap()))
     });
     assert_eq!(

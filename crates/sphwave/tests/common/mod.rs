@@ -174,3 +174,49 @@ pub fn bits(p: &Particles<2>) -> Vec<u64> {
     }
     out
 }
+
+/// The simulation of the builder's default models in 2D (the rank tests').
+pub type Sim = sphwave::Simulation<
+    2,
+    sphwave::kernels::WendlandC2<2>,
+    sphwave::fluid::Tait,
+    sphwave::fluid::MonaghanArtificial,
+    sphwave::fluid::Fourtakas2019,
+    sphwave::integrators::Symplectic,
+>;
+
+/// Steps `sim` until it has taken `steps` steps in all; the dt bits of those taken.
+pub fn step_to(sim: &mut Sim, steps: u64) -> Vec<u64> {
+    let mut dts = Vec::new();
+    while sim.state().step < steps {
+        dts.push(sim.step().unwrap().dt.to_bits());
+    }
+    dts
+}
+
+/// `body(sim)` on every one of `size` ranks (threads of one process; 1: one process,
+/// no communicator), each simulation from `builder`; rank 0's result.
+pub fn on_ranks<T: Send>(
+    size: usize,
+    builder: impl Fn() -> sphwave::SimulationBuilder<2> + Sync,
+    body: impl Fn(Sim) -> T + Sync,
+) -> T {
+    use sphwave::communicators::{Communicator, InProcessRanks};
+    if size == 1 {
+        return body(builder().build().unwrap());
+    }
+    std::thread::scope(|s| {
+        let (builder, body) = (&builder, &body);
+        let handles: Vec<_> = InProcessRanks::new(size)
+            .into_iter()
+            .map(|comm| {
+                s.spawn(move || {
+                    let comm: std::sync::Arc<dyn Communicator> = std::sync::Arc::new(comm);
+                    body(builder().communicator(comm).build().unwrap())
+                })
+            })
+            .collect();
+        let mut results: Vec<T> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+        results.swap_remove(0)
+    })
+}
