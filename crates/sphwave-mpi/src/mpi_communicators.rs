@@ -80,14 +80,7 @@ impl MpiCommunicator {
             let mut into = PartitionMut::new(&mut received[..], &incoming[..], &displs[..]);
             comm.all_to_all_varcount_into(&sent, &mut into);
         }
-        let mut pieces = Vec::with_capacity(incoming.len());
-        let mut rest = &received[..total];
-        for &c in &incoming {
-            let (piece, tail) = rest.split_at(c as usize);
-            pieces.push(piece.to_vec());
-            rest = tail;
-        }
-        pieces
+        split_pieces(&received[..total], &incoming)
     }
 }
 
@@ -115,14 +108,7 @@ impl MpiCommunicator {
             let mut into = PartitionMut::new(&mut received[..], &counts[..], &displs[..]);
             comm.all_gather_varcount_into(&sent[..bytes.len()], &mut into);
         }
-        let mut pieces = Vec::with_capacity(size);
-        let mut rest = &received[..total];
-        for &c in &counts {
-            let (piece, tail) = rest.split_at(c as usize);
-            pieces.push(piece.to_vec());
-            rest = tail;
-        }
-        pieces
+        split_pieces(&received[..total], &counts)
     }
 
     /// Sends `left` to the left neighbour and `right` to the right one (`to`, from
@@ -178,6 +164,18 @@ fn count(comm: &SimpleCommunicator, len: usize) -> i32 {
         );
         comm.abort(2)
     })
+}
+
+/// The buffers of lengths `counts` that `received` holds one after another.
+fn split_pieces(received: &[u8], counts: &[i32]) -> Vec<Vec<u8>> {
+    let mut pieces = Vec::with_capacity(counts.len());
+    let mut rest = received;
+    for &c in counts {
+        let (piece, tail) = rest.split_at(c as usize);
+        pieces.push(piece.to_vec());
+        rest = tail;
+    }
+    pieces
 }
 
 /// Each buffer's offset in the concatenation of buffers of lengths `counts`.
