@@ -1,6 +1,7 @@
 //! The sphwave criterion harness.
 //!
-//! `cargo bench -p sphwave-benches` runs it; `-- neighbours` selects the grid group.
+//! `cargo bench -p sphwave-benches` runs it; `-- neighbours` selects the grid group,
+//! `-- pair-loop` the lane loop against the one-pair reference.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use sphwave_benches::square_lattice;
@@ -103,11 +104,63 @@ fn bench_steps<const D: usize>(
     });
 }
 
+/// One symplectic step of the 2D dam break at 2 x 10^4 particles and of its 3D
+/// extrusion with each pair loop ([`sphwave::PairLoop`]): the lane loop in the widest
+/// instruction set the processor has, the lane loop in baseline instructions and the
+/// one-pair reference, on the same particles (the loops give the same bits, so each
+/// step leaves the state the others would).
+fn pair_loops(c: &mut Criterion) {
+    use sphwave::PairLoop;
+    use sphwave_examples::dam_break::DamBreakCase;
+    let mut group = c.benchmark_group("pair-loop");
+    group.sample_size(10);
+    let case = DamBreakCase {
+        dp: 0.01,
+        ..DamBreakCase::default()
+    };
+    let loops = [
+        ("lanes-avx512", PairLoop::LanesAvx512),
+        ("lanes-avx2", PairLoop::LanesAvx2),
+        ("lanes-baseline", PairLoop::LanesBaseline),
+        ("one-pair", PairLoop::OnePair),
+    ];
+    let mut sim = case.build().unwrap();
+    for _ in 0..20 {
+        sim.step().unwrap();
+    }
+    for (label, pair_loop) in loops {
+        sim.set_pair_loop(pair_loop);
+        let n = sim.state().len();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(BenchmarkId::new(format!("dam-break-2d/{label}"), n), |b| {
+            b.iter(|| black_box(sim.step().unwrap()))
+        });
+    }
+    let mut sim = DamBreakCase {
+        dp: 0.02,
+        ..DamBreakCase::default()
+    }
+    .build_in::<3>(0.4)
+    .unwrap();
+    for _ in 0..20 {
+        sim.step().unwrap();
+    }
+    for (label, pair_loop) in loops {
+        sim.set_pair_loop(pair_loop);
+        let n = sim.state().len();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(BenchmarkId::new(format!("dam-break-3d/{label}"), n), |b| {
+            b.iter(|| black_box(sim.step().unwrap()))
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     // Criterion's own HTML plots would need system fonts (the workspace's plotters is
     // built for embedded fonts); the medians are what docs/performance.md quotes.
     config = Criterion::default().without_plots();
-    targets = neighbours, steps
+    targets = neighbours, steps, pair_loops
 }
 criterion_main!(benches);

@@ -31,6 +31,24 @@ pub trait DensityDiffusion: Copy + Send + Sync + std::fmt::Debug {
         let mirror = pair.mirrored(0.0, volume_i);
         (self.density_rate(pair, dz), self.density_rate(&mirror, -dz))
     }
+
+    /// [`DensityDiffusion::density_rates`] without calls or data-dependent branches, for
+    /// a pair loop that evaluates several pairs at once in vector lanes, and whether the
+    /// value holds for this pair. Where it does not (a model whose exact value takes a
+    /// call on some pairs), the loop takes [`DensityDiffusion::density_rates`] for the
+    /// pair instead; where it does, the two must give the same bits. The default is
+    /// `density_rates` itself, always holding: right for any model whose rates are plain
+    /// arithmetic.
+    #[inline(always)]
+    fn density_rates_in_lanes<const D: usize>(
+        &self,
+        pair: &PairState<D>,
+        dz: Real,
+        volume_i: Real,
+    ) -> (Real, Real, bool) {
+        let (i, j) = self.density_rates(pair, dz, volume_i);
+        (i, j, true)
+    }
 }
 
 /// No density diffusion: plain continuity (paper eq. 3 alone).
@@ -180,7 +198,7 @@ impl Fourtakas2019 {
 
     /// The series' even and odd parts over x: (1 + x)^(1/gamma) - 1 = x (E(x^2) + x O(x^2)),
     /// returned as (E(x^2), x O(x^2)), each summed by Horner's rule.
-    #[inline]
+    #[inline(always)]
     fn series_parts(&self, x: Real) -> (Real, Real) {
         let s = &self.series;
         let x2 = x * x;
@@ -202,19 +220,42 @@ impl Fourtakas2019 {
     /// [`Fourtakas2019::hydrostatic_difference`] gives them: the series splits into its
     /// even and odd parts, E(x^2) + x O(x^2) and E(x^2) - x O(x^2), so the two share one
     /// evaluation.
-    #[inline]
+    #[inline(always)]
     pub fn hydrostatic_differences(&self, dz: Real) -> (Real, Real) {
         let x = self.gz_over_b * dz;
         if x.abs() < SERIES_LIMIT {
-            let (even, odd) = self.series_parts(x);
-            let rx = self.rho0 * x;
-            (rx * (even + odd), -rx * (even - odd))
+            self.series_differences(x)
         } else {
             (
                 self.hydrostatic_difference(dz),
                 self.hydrostatic_difference(-dz),
             )
         }
+    }
+
+    /// The two hydrostatic differences at x = rho0 g dz / B by the series alone (exact
+    /// for |x| < `SERIES_LIMIT`).
+    #[inline(always)]
+    fn series_differences(&self, x: Real) -> (Real, Real) {
+        let (even, odd) = self.series_parts(x);
+        let rx = self.rho0 * x;
+        (rx * (even + odd), -rx * (even - odd))
+    }
+
+    /// Both rates of a pair (eq. 9-11) given its two hydrostatic differences, `up` at
+    /// z_i - z_j and `down` at z_j - z_i.
+    #[inline(always)]
+    fn rates_with<const D: usize>(
+        &self,
+        pair: &PairState<D>,
+        (up, down): (Real, Real),
+        volume_i: Real,
+    ) -> (Real, Real) {
+        let common = -self.coefficient * pair.grad_factor * pair.r2 * pair.inv_r2_eta2;
+        let drho = pair.rho_j - pair.rho_i;
+        let i = common * (drho - up) * pair.volume_j;
+        let j = common * (-drho - down) * volume_i;
+        (i, j)
     }
 }
 
@@ -225,7 +266,7 @@ impl DensityDiffusion for Fourtakas2019 {
         -self.coefficient * drho * pair.grad_factor * pair.r2 * pair.inv_r2_eta2 * pair.volume_j
     }
 
-    #[inline]
+    #[inline(always)]
     fn density_rates<const D: usize>(
         &self,
         pair: &PairState<D>,
@@ -235,11 +276,20 @@ impl DensityDiffusion for Fourtakas2019 {
         // From j the density difference is rho_i - rho_j and the height z_j - z_i = -dz;
         // the hydrostatic difference is not odd in dz (the Tait law is not linear), so
         // it is evaluated at both.
-        let common = -self.coefficient * pair.grad_factor * pair.r2 * pair.inv_r2_eta2;
-        let drho = pair.rho_j - pair.rho_i;
-        let (up, down) = self.hydrostatic_differences(dz);
-        let i = common * (drho - up) * pair.volume_j;
-        let j = common * (-drho - down) * volume_i;
-        (i, j)
+        self.rates_with(pair, self.hydrostatic_differences(dz), volume_i)
+    }
+
+    /// The series for every pair, holding where |x| < `SERIES_LIMIT` (every pair of
+    /// the cases down to d0/dp = 8); `powf` is left to the one-pair form.
+    #[inline(always)]
+    fn density_rates_in_lanes<const D: usize>(
+        &self,
+        pair: &PairState<D>,
+        dz: Real,
+        volume_i: Real,
+    ) -> (Real, Real, bool) {
+        let x = self.gz_over_b * dz;
+        let (i, j) = self.rates_with(pair, self.series_differences(x), volume_i);
+        (i, j, x.abs() < SERIES_LIMIT)
     }
 }

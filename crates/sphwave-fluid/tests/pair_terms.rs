@@ -179,3 +179,31 @@ fn hydrostatic_difference_series_matches_the_power() {
         );
     }
 }
+
+proptest! {
+    /// The lane form of each diffusion gives `density_rates`'s bits wherever it says it
+    /// holds, and holds for every pair whose hydrostatic term is within the series'
+    /// range (x = rho0 g dz / B below 0.03, |dz| < 0.18 m here).
+    #[test]
+    fn the_lane_form_of_the_diffusion_gives_the_one_pair_bits(
+        d in v2(), vi in v2(), vj in v2(), rho_i in 980.0f64..1020.0,
+        rho_j in 980.0f64..1020.0, mj in 0.1f64..1.0, vol_i in 1e-4f64..1e-3,
+        dz in -3.0f64..3.0,
+    ) {
+        let eos = Tait::new(1000.0, 20.0).unwrap();
+        let p = pair(Vector2::zeros(), d * H, vi, vj, rho_i, rho_j, mj);
+        let fourtakas = Fourtakas2019::new(0.1, H, 9.81, &eos).unwrap();
+        let (i, j, holds) = fourtakas.density_rates_in_lanes(&p, dz, vol_i);
+        let x: Real = 1000.0 * 9.81 * dz / eos.b();
+        prop_assert_eq!(holds, x.abs() < 3e-2);
+        if holds {
+            let (ri, rj) = fourtakas.density_rates(&p, dz, vol_i);
+            prop_assert_eq!((i.to_bits(), j.to_bits()), (ri.to_bits(), rj.to_bits()));
+        }
+        let molteni = MolteniColagrossi2009::new(0.1, H, 20.0).unwrap();
+        let (i, j, holds) = molteni.density_rates_in_lanes(&p, dz, vol_i);
+        let (ri, rj) = molteni.density_rates(&p, dz, vol_i);
+        prop_assert!(holds);
+        prop_assert_eq!((i.to_bits(), j.to_bits()), (ri.to_bits(), rj.to_bits()));
+    }
+}

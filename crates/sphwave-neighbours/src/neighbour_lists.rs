@@ -260,7 +260,7 @@ impl NeighbourList {
     /// // Particle 3's neighbours of higher index within 0.12 m: 4 and 5.
     /// assert_eq!(list.candidates(3, &mut scratch), &[4, 5]);
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn candidates<'a>(&'a self, k: usize, scratch: &'a mut Vec<u32>) -> &'a [u32] {
         let block = &self.blocks[k / BLOCK];
         let row = block.row(k % BLOCK);
@@ -282,7 +282,7 @@ impl NeighbourList {
     /// The image codes of particle `k`'s candidates, one per entry of
     /// [`NeighbourList::candidates`]; empty if the grid had no periodic axis (every
     /// candidate is then seen where it is).
-    #[inline]
+    #[inline(always)]
     pub fn candidate_shifts(&self, k: usize) -> &[u8] {
         if !self.periodic {
             return &[];

@@ -3,7 +3,7 @@
 
 use crate::boundary_models::{BoundaryInput, BoundaryModel};
 use crate::decompositions::SlabDecomposition;
-use crate::pair_sweeps::PairSweep;
+use crate::pair_sweeps::{PairLoop, PairSweep};
 use crate::slab_sweeps::{RateWindow, SlabSweep, sweep_slabs};
 use rayon::prelude::*;
 use sphwave_boundaries::{Motion, dbc_density_floor};
@@ -64,6 +64,8 @@ pub struct WcsphForces<const D: usize, K, E, V, Df> {
     diffusion_rate: Vec<Real>,
     walled: Vec<bool>,
     rebuilds: u64,
+    /// Which pair loop runs.
+    pub(crate) pair_loop: PairLoop,
     /// This rank's share of a run decomposed over several ranks (`None`: one process).
     pub(crate) decomposition: Option<SlabDecomposition>,
 }
@@ -109,8 +111,14 @@ where
             diffusion_rate: Vec::new(),
             walled: Vec::new(),
             rebuilds: 0,
+            pair_loop: PairLoop::default(),
             decomposition: None,
         }
+    }
+
+    /// Which pair loop runs.
+    pub fn pair_loop(&self) -> PairLoop {
+        self.pair_loop
     }
 
     /// How many times the neighbour grid has been rebuilt.
@@ -377,9 +385,10 @@ where
             .as_ref()
             .map_or((0..usize::MAX, None), |d| d.swept_slabs(grid.slab_count()));
         let own = self.owned(n);
+        let pair_loop = self.pair_loop;
         let sweep = |s: usize, window: &mut RateWindow<'_, D>| {
             if swept.contains(&s) || left_of_first == Some(s) {
-                pairs.sweep_slab(s, window)
+                pairs.sweep_slab(pair_loop, s, window)
             }
         };
         // Each range's rates start at zero; once complete, the fluid's largest

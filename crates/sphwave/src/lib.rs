@@ -27,6 +27,7 @@ pub mod files;
 mod forces;
 pub mod models;
 pub mod observers;
+mod pair_lanes;
 mod pair_sweeps;
 pub mod parameters;
 pub mod particle_shifts;
@@ -36,6 +37,7 @@ mod slab_sweeps;
 
 pub use errors::{Error, Result};
 pub use forces::WcsphForces;
+pub use pair_sweeps::PairLoop;
 pub use simulation::{ExclusionCounts, Simulation, SimulationBuilder};
 
 pub use sphwave_boundaries as boundaries;

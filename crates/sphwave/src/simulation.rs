@@ -631,6 +631,12 @@ where
         &self.forces
     }
 
+    /// Chooses the pair loop (the lane loop by default). Every loop gives the same bits,
+    /// so the choice may change at any step; it is for measuring one against another.
+    pub fn set_pair_loop(&mut self, pair_loop: crate::PairLoop) {
+        self.forces.pair_loop = pair_loop;
+    }
+
     /// The domain: a fluid particle outside it is excluded (along a periodic axis, the
     /// period: a particle that crosses it comes back at the other end).
     pub fn domain(&self) -> (Vector<D>, Vector<D>) {

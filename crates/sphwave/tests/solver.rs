@@ -15,6 +15,7 @@ mod floating;
 mod hydrostatic_tank;
 mod mdbc;
 mod moving_boundary;
+mod pair_loops;
 mod pair_sweep;
 mod periodic;
 mod shifting;
