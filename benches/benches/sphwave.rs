@@ -110,50 +110,43 @@ fn bench_steps<const D: usize>(
 /// one-pair reference, on the same particles (the loops give the same bits, so each
 /// step leaves the state the others would).
 fn pair_loops(c: &mut Criterion) {
-    use sphwave::PairLoop;
     use sphwave_examples::dam_break::DamBreakCase;
     let mut group = c.benchmark_group("pair-loop");
     group.sample_size(10);
-    let case = DamBreakCase {
-        dp: 0.01,
+    let case = |dp| DamBreakCase {
+        dp,
         ..DamBreakCase::default()
     };
+    bench_pair_loops(&mut group, "dam-break-2d", case(0.01).build().unwrap());
+    let sim = case(0.02).build_in::<3>(0.4).unwrap();
+    bench_pair_loops(&mut group, "dam-break-3d", sim);
+    group.finish();
+}
+
+/// Steps `sim` 20 times, then times its steps with each pair loop in turn.
+fn bench_pair_loops<const D: usize>(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    label: &str,
+    mut sim: sphwave_examples::dam_break::DamBreak<D>,
+) {
+    use sphwave::PairLoop;
+    for _ in 0..20 {
+        sim.step().unwrap();
+    }
     let loops = [
         ("lanes-avx512", PairLoop::LanesAvx512),
         ("lanes-avx2", PairLoop::LanesAvx2),
         ("lanes-baseline", PairLoop::LanesBaseline),
         ("one-pair", PairLoop::OnePair),
     ];
-    let mut sim = case.build().unwrap();
-    for _ in 0..20 {
-        sim.step().unwrap();
-    }
-    for (label, pair_loop) in loops {
+    for (name, pair_loop) in loops {
         sim.set_pair_loop(pair_loop);
         let n = sim.state().len();
         group.throughput(Throughput::Elements(n as u64));
-        group.bench_function(BenchmarkId::new(format!("dam-break-2d/{label}"), n), |b| {
+        group.bench_function(BenchmarkId::new(format!("{label}/{name}"), n), |b| {
             b.iter(|| black_box(sim.step().unwrap()))
         });
     }
-    let mut sim = DamBreakCase {
-        dp: 0.02,
-        ..DamBreakCase::default()
-    }
-    .build_in::<3>(0.4)
-    .unwrap();
-    for _ in 0..20 {
-        sim.step().unwrap();
-    }
-    for (label, pair_loop) in loops {
-        sim.set_pair_loop(pair_loop);
-        let n = sim.state().len();
-        group.throughput(Throughput::Elements(n as u64));
-        group.bench_function(BenchmarkId::new(format!("dam-break-3d/{label}"), n), |b| {
-            b.iter(|| black_box(sim.step().unwrap()))
-        });
-    }
-    group.finish();
 }
 
 criterion_group! {

@@ -28,5 +28,8 @@ pub use cases::{
     Case, GaugeSpec, OutputSpec, ParticleCounts, Physics, PistonSpec, PressureSpec, RunUpSpec,
 };
 pub use errors::CliError;
-pub use runs::{CheckReport, Compiled, CompiledDimension, Progress, RunSummary, check, run};
+pub use runs::{
+    CaseFacts, CheckReport, Compiled, CompiledDimension, Progress, RunSummary, check, run,
+    run_owned,
+};
 pub use scenarios::Scenario;

@@ -120,9 +120,12 @@ where
     }
 }
 
-/// Builds a case's simulation with the chosen models.
+/// Builds a case's simulation with the chosen models, from `particles` where the case's
+/// own were handed over ([`run_owned`]; the case then holds none), else from a copy of
+/// the case's.
 fn build<const D: usize, K, V, Df>(
     case: &Case<D>,
+    particles: Option<Particles<D>>,
     ranks: &Ranks,
 ) -> sphwave::core::Result<sphwave::Simulation<D, K, Tait, V, Df, AnyIntegrator>>
 where
@@ -131,7 +134,13 @@ where
     Df: DensityDiffusion + FromParameters<Tait>,
 {
     let (lo, hi) = case.domain;
-    let mut builder = SimulationBuilder::new(case.particles.clone(), case.parameters, lo, hi)
+    let particles = particles.unwrap_or_else(|| case.particles.clone());
+    let ghosts = if case.physics.boundary == BoundaryChoice::Mdbc {
+        Some(GhostNodes::from_shapes(&particles, &case.shapes)?)
+    } else {
+        None
+    };
+    let mut builder = SimulationBuilder::new(particles, case.parameters, lo, hi)
         .kernel::<K>()
         .viscosity::<V>()
         .diffusion::<Df>()
@@ -143,8 +152,7 @@ where
     for f in &case.floating {
         builder = builder.floating(f.body.clone());
     }
-    if case.physics.boundary == BoundaryChoice::Mdbc {
-        let ghosts = GhostNodes::from_shapes(&case.particles, &case.shapes)?;
+    if let Some(ghosts) = ghosts {
         if ghosts.count() == 0 {
             return Err(sphwave::core::Error::InvalidParameter {
                 name: "boundary",
@@ -231,7 +239,7 @@ impl<const D: usize> ModelJob<D> for PlanJob<'_, D> {
         V: Viscosity + FromParameters<Tait>,
         Df: DensityDiffusion + FromParameters<Tait>,
     {
-        let mut sim = build::<D, K, V, Df>(self.0, &Ranks(None))?;
+        let mut sim = build::<D, K, V, Df>(self.0, None, &Ranks(None))?;
         // The first evaluation builds the grid the plan reads.
         sim.first_time_step()?;
         Ok(sim.slab_plan(self.1)?)
@@ -249,7 +257,7 @@ impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
         Df: DensityDiffusion + FromParameters<Tait>,
     {
         let case = self.0;
-        let mut sim = build::<D, K, V, Df>(case, &Ranks(None))?;
+        let mut sim = build::<D, K, V, Df>(case, None, &Ranks(None))?;
         let first_dt = sim.first_time_step()?;
         let counts = case.counts();
         let steps = (case.output.t_end / first_dt).ceil();
@@ -384,6 +392,10 @@ pub struct RunSummary {
     /// Mean speed over this call (particle-steps per second): the steps taken since it
     /// started or resumed, over its wall time.
     pub speed: Real,
+    /// Wall-clock time (s) of this call spent inside `Simulation::step`: what a bare
+    /// loop over the same steps would take; the rest of `wall_time` is the runner's
+    /// (the build, recording, frames, checkpoints, progress).
+    pub step_time: Real,
     /// Fluid particles excluded (left the domain, non-finite, density out of limits).
     pub excluded: usize,
     /// The gauges' names.
@@ -418,7 +430,7 @@ impl RunSummary {
     /// Counts, steps and times, no series: the summary on a rank other than 0 of a
     /// decomposed run (rank 0 holds the series), and the base of rank 0's.
     fn of_rank<const D: usize, K, V, Df>(
-        case: &Case<D>,
+        counts: ParticleCounts,
         sim: &RunSimulation<D, K, V, Df>,
         first_step: u64,
         complete: bool,
@@ -430,7 +442,6 @@ impl RunSummary {
         V: Viscosity,
         Df: DensityDiffusion,
     {
-        let counts = case.counts();
         let wall_time = start.elapsed().as_secs_f64();
         let steps = sim.state().step;
         RunSummary {
@@ -438,6 +449,7 @@ impl RunSummary {
             steps,
             wall_time,
             speed: (steps - first_step) as Real * counts.total() as Real / wall_time.max(1e-9),
+            step_time: 0.0,
             excluded: exclusions.total(),
             gauge_names: Vec::new(),
             gauges: Vec::new(),
@@ -451,6 +463,17 @@ impl RunSummary {
             max_speed: 0.0,
             frames: Vec::new(),
             complete,
+        }
+    }
+
+    /// The share of the wall time spent inside `Simulation::step` (0 to 1): one less
+    /// the runner's overhead against a bare loop over the same steps, counting the build
+    /// and the first outputs as overhead too.
+    pub fn stepping_share(&self) -> Real {
+        if self.wall_time > 0.0 {
+            self.step_time / self.wall_time
+        } else {
+            0.0
         }
     }
 
@@ -545,10 +568,31 @@ pub fn checkpoint_path<const D: usize>(out: &Path, case: &Case<D>) -> std::path:
 
 struct RunJob<'a, const D: usize> {
     case: &'a Case<D>,
+    /// The case's particles where they were handed over (the case then holds none).
+    particles: Option<Particles<D>>,
+    /// The case's particle counts and [`fingerprint`], taken before any hand-over.
+    facts: CaseFacts,
     out: &'a Path,
     options: &'a RunOptions,
     progress: &'a mut dyn Progress,
     hook: &'a mut dyn FrameHook<D>,
+}
+
+/// What a run keeps of the case's particles once the simulation holds them: their
+/// counts and the case's [`fingerprint`].
+#[derive(Debug, Clone, Copy)]
+pub struct CaseFacts {
+    counts: ParticleCounts,
+    fingerprint: u32,
+}
+
+impl CaseFacts {
+    fn of<const D: usize>(case: &Case<D>) -> Self {
+        Self {
+            counts: case.counts(),
+            fingerprint: fingerprint(case),
+        }
+    }
 }
 
 /// The frame schedule: every `interval` from 0, and the extra times, merged, sorted.
@@ -647,6 +691,8 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
     {
         let RunJob {
             case,
+            particles,
+            facts,
             out,
             options,
             progress,
@@ -668,10 +714,13 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
         } else {
             Ok(None)
         })?;
-        let mut sim = ranks.together(build::<D, K, V, Df>(case, &ranks).map_err(CliError::from))?;
+        let mut sim = ranks
+            .together(build::<D, K, V, Df>(case, particles, &ranks).map_err(CliError::from))?;
         let kernel = *sim.forces().kernel();
         let outputs = folder
-            .map(|(folder, frames)| RunOutputs::create(case, &folder, &frames, stem, kernel, hook))
+            .map(|(folder, frames)| {
+                RunOutputs::create(case, facts, &folder, &frames, stem, kernel, hook)
+            })
             .transpose();
         let mut outputs = ranks.together(outputs)?;
         let checkpoint = checkpoint_path(out, case);
@@ -679,24 +728,33 @@ impl<const D: usize> ModelJob<D> for RunJob<'_, D> {
             &mut sim,
             outputs.as_mut(),
             case,
-            options.resume,
-            &checkpoint,
+            facts.fingerprint,
+            options.resume.then_some(checkpoint.as_path()),
             &ranks,
             progress,
         )?;
         let first_step = sim.state().step;
         let stepping = Stepping {
             case,
+            counts: facts.counts,
             options,
             ranks: &ranks,
             checkpoint: &checkpoint,
             start,
         };
-        let complete = step_to_end(&mut sim, outputs.as_mut(), &stepping, progress)?;
+        let (complete, step_time) = step_to_end(&mut sim, outputs.as_mut(), &stepping, progress)?;
         let (_, exclusions) = sim.gather_exclusions()?;
-        Ok(match outputs {
-            Some(outputs) => outputs.summary(case, &sim, first_step, complete, start, exclusions),
-            None => RunSummary::of_rank(case, &sim, first_step, complete, start, exclusions),
+        let summary = match outputs {
+            Some(outputs) => {
+                outputs.summary(case, facts, &sim, first_step, complete, start, exclusions)
+            }
+            None => {
+                RunSummary::of_rank(facts.counts, &sim, first_step, complete, start, exclusions)
+            }
+        };
+        Ok(RunSummary {
+            step_time,
+            ..summary
         })
     }
 }
@@ -712,15 +770,15 @@ fn open_folders(out: &Path) -> Result<(OutputFolder, OutputFolder), CliError> {
     Ok((folder, frames_folder))
 }
 
-/// Records the initial state (rank 0, from the whole run's), or (with `resume`)
+/// Records the initial state (rank 0, from the whole run's), or (with `resume_from`)
 /// restores the simulation on every rank and, on rank 0, the recorders and the frames
-/// from the checkpoint at `checkpoint`.
+/// from the checkpoint at that path, which must be of the case of `fingerprint`.
 fn start_outputs<const D: usize, K, V, Df>(
     sim: &mut RunSimulation<D, K, V, Df>,
     outputs: Option<&mut RunOutputs<'_, D, K>>,
     case: &Case<D>,
-    resume: bool,
-    checkpoint: &Path,
+    fingerprint: u32,
+    resume_from: Option<&Path>,
     ranks: &Ranks,
     progress: &mut dyn Progress,
 ) -> Result<(), CliError>
@@ -729,7 +787,7 @@ where
     V: Viscosity,
     Df: DensityDiffusion,
 {
-    if !resume {
+    let Some(checkpoint) = resume_from else {
         let state = if ranks.is_decomposed() {
             std::borrow::Cow::Owned(sim.gather_state()?)
         } else {
@@ -737,9 +795,9 @@ where
         };
         let started = outputs.map_or(Ok(()), |o| o.start(&state));
         return ranks.together(started);
-    }
+    };
     // Every rank reads the checkpoint (a shared folder) and restores its share.
-    let runner = self::resume(sim, checkpoint, fingerprint(case), ranks)?;
+    let runner = self::resume(sim, checkpoint, fingerprint, ranks)?;
     let restored = outputs.map_or(Ok(()), |o| o.restore(runner, case));
     ranks.together(restored)?;
     progress.log(&format!(
@@ -770,6 +828,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
     /// `frames_folder`), with files named from `stem`.
     fn create(
         case: &Case<D>,
+        facts: CaseFacts,
         folder: &OutputFolder,
         frames_folder: &OutputFolder,
         stem: &str,
@@ -788,7 +847,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
             ),
             frames_dir,
             checkpoint: folder.file(format!("{stem}.checkpoint"))?,
-            fingerprint: fingerprint(case),
+            fingerprint: facts.fingerprint,
         })
     }
 
@@ -834,9 +893,11 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
     }
 
     /// The run's summary, its series in memory.
+    #[allow(clippy::too_many_arguments)]
     fn summary<V, Df>(
         self,
         case: &Case<D>,
+        facts: CaseFacts,
         sim: &RunSimulation<D, K, V, Df>,
         first_step: u64,
         complete: bool,
@@ -872,7 +933,7 @@ impl<'h, const D: usize, K: Kernel<D>> RunOutputs<'h, D, K> {
                 .collect(),
             max_speed: self.frames.max_speed(),
             frames: self.frames.frames().to_vec(),
-            ..RunSummary::of_rank(case, sim, first_step, complete, start, exclusions)
+            ..RunSummary::of_rank(facts.counts, sim, first_step, complete, start, exclusions)
         }
     }
 }
@@ -905,6 +966,7 @@ where
 /// path (every rank's) and the wall-clock start of this call.
 struct Stepping<'a, const D: usize> {
     case: &'a Case<D>,
+    counts: ParticleCounts,
     options: &'a RunOptions,
     ranks: &'a Ranks,
     checkpoint: &'a Path,
@@ -912,7 +974,8 @@ struct Stepping<'a, const D: usize> {
 }
 
 /// Steps `sim` to the case's end time, recording every step: true at the end (with a
-/// last checkpoint), false where a chunk of `options.stop_after_steps` ends first. A
+/// last checkpoint), false where a chunk of `options.stop_after_steps` ends first, with
+/// the wall-clock seconds spent inside `Simulation::step`. A
 /// step that fails (after a frame of the failed state, in one process), a run
 /// diagnosed as failing (non-finite values, the time step at its floor, too many
 /// exclusions: after a last frame and checkpoint) and an interruption (after a
@@ -926,7 +989,7 @@ fn step_to_end<const D: usize, K, V, Df>(
     mut outputs: Option<&mut RunOutputs<'_, D, K>>,
     stepping: &Stepping<'_, D>,
     progress: &mut dyn Progress,
-) -> Result<bool, CliError>
+) -> Result<(bool, Real), CliError>
 where
     K: Kernel<D>,
     V: Viscosity,
@@ -934,18 +997,22 @@ where
 {
     let &Stepping {
         case,
+        counts,
         options,
         ranks,
         checkpoint,
         start,
     } = stepping;
-    let counts = case.counts();
     let t_end = case.output.t_end;
     let first_step = sim.state().step;
     let mut policy = CheckpointPolicy::new(options, first_step);
+    let mut step_time = 0.0;
     while sim.time() < t_end {
         let before = sim.exclusions();
-        let report = match sim.step() {
+        let stepping = Instant::now();
+        let stepped = sim.step();
+        step_time += stepping.elapsed().as_secs_f64();
+        let report = match stepped {
             Ok(r) => r,
             Err(e) => {
                 // The failed state, for a look in ParaView; no checkpoint of it.
@@ -1021,12 +1088,12 @@ where
             });
         }
         if decision.chunk_done && sim.time() < t_end {
-            return Ok(false);
+            return Ok((false, step_time));
         }
     }
     // The final state, for a later look or a longer run.
     save(sim, outputs.as_deref(), checkpoint, ranks)?;
-    Ok(true)
+    Ok((true, step_time))
 }
 
 /// The diagnosis of a step with exclusions or a clamped time step
@@ -1135,7 +1202,36 @@ pub fn run<const D: usize>(
 where
     Compiled: CompiledDimension<D>,
 {
-    Compiled::run(case, out, options, progress, hook)
+    Compiled::run(case, None, out, options, progress, hook)
+}
+
+/// [`run`], handing the case's particles over to the simulation instead of copying
+/// them, so that the run holds one set of particles rather than two (about 100 bytes a
+/// particle less at its peak: docs/performance.md, "Memory"); what it writes is the
+/// same, byte for byte. The main job and `sphwave run` run this way.
+///
+/// # Errors
+/// As [`run`].
+pub fn run_owned<const D: usize>(
+    mut case: Case<D>,
+    out: &Path,
+    options: &RunOptions,
+    progress: &mut dyn Progress,
+    hook: &mut dyn FrameHook<D>,
+) -> Result<RunSummary, CliError>
+where
+    Compiled: CompiledDimension<D>,
+{
+    let facts = CaseFacts::of(&case);
+    let particles = std::mem::take(&mut case.particles);
+    Compiled::run(
+        &case,
+        Some((particles, facts)),
+        out,
+        options,
+        progress,
+        hook,
+    )
 }
 
 /// The dimensions the runner is compiled for: 2 and 3, the two impls of
@@ -1153,12 +1249,14 @@ pub struct Compiled;
 /// The runner's entry points in `D` dimensions, compiled in this crate (see
 /// [`Compiled`]); implemented for `D` = 2 and 3 only.
 pub trait CompiledDimension<const D: usize> {
-    /// [`run`] in `D` dimensions.
+    /// [`run`] in `D` dimensions, or [`run_owned`] where `handed` holds the case's
+    /// particles (taken out of it) and their facts.
     ///
     /// # Errors
     /// As [`run`].
     fn run(
         case: &Case<D>,
+        handed: Option<(Particles<D>, CaseFacts)>,
         out: &Path,
         options: &RunOptions,
         progress: &mut dyn Progress,
@@ -1185,13 +1283,20 @@ macro_rules! compiled_dimension {
         impl CompiledDimension<$d> for Compiled {
             fn run(
                 case: &Case<$d>,
+                handed: Option<(Particles<$d>, CaseFacts)>,
                 out: &Path,
                 options: &RunOptions,
                 progress: &mut dyn Progress,
                 hook: &mut dyn FrameHook<$d>,
             ) -> Result<RunSummary, CliError> {
+                let (particles, facts) = match handed {
+                    Some((p, facts)) => (Some(p), facts),
+                    None => (None, CaseFacts::of(case)),
+                };
                 let job = RunJob {
                     case,
+                    particles,
+                    facts,
                     out,
                     options,
                     progress,

@@ -85,6 +85,8 @@ fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>) {
 
 /// 2N steps straight, against N steps, a stop, and a resume from the checkpoint: every
 /// output file (series, frames, collection, final checkpoint) is the same, byte for byte.
+/// The straight run copies the case's particles (`run`), the chunked one hands them
+/// over (`run_owned`), so the two entry points are held to the same bytes too.
 #[test]
 fn a_resumed_run_writes_the_same_bytes_as_an_uninterrupted_one() {
     resumes_exactly(small());
@@ -115,7 +117,16 @@ fn resumes_exactly(case: Case) {
         stop_after_steps: Some(s.steps / 2),
         ..RunOptions::default()
     };
-    let first = run_in(&case, chunked.path(), &half).unwrap();
+    let owned = |options: &RunOptions| {
+        sphwave_cli::run_owned(
+            case.clone(),
+            chunked.path(),
+            options,
+            &mut Quiet,
+            &mut NoHook,
+        )
+    };
+    let first = owned(&half).unwrap();
     assert!(!first.complete);
     // Frames after the stop would be rewritten by the resumed run; a stale one is
     // planted to show the resumed collection does not list it.
@@ -123,7 +134,7 @@ fn resumes_exactly(case: Case) {
         resume: true,
         ..RunOptions::default()
     };
-    let second = run_in(&case, chunked.path(), &resume).unwrap();
+    let second = owned(&resume).unwrap();
     assert!(second.complete);
     assert_eq!(second.steps, s.steps);
     assert_same(&files(straight.path()), &files(chunked.path()));

@@ -74,7 +74,7 @@ fn main() -> Result<()> {
         let mut bar = ProgressBar::new(case.t_end, motion.name());
         let summary = started
             .pool
-            .install(|| sphwave_cli::run(&built, &out, &options, &mut bar, &mut NoHook));
+            .install(|| sphwave_cli::run_owned(built, &out, &options, &mut bar, &mut NoHook));
         bar.finish();
         let summary = summary.with_context(|| format!("running the {} box", motion.name()))?;
         if !summary.complete {

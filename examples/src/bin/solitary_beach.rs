@@ -115,7 +115,7 @@ fn main() -> Result<()> {
     let mut bar = ProgressBar::new(case.end_time()?, &case.name());
     let summary = started
         .pool
-        .install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
+        .install(|| sphwave_cli::run_owned(built, &args.out, &options, &mut bar, &mut hook));
     bar.finish();
     let summary = summary.context("running the beach case")?;
     if !summary.complete {

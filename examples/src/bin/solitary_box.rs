@@ -164,7 +164,7 @@ fn main() -> Result<()> {
             let summary = started.pool.install(|| {
                 let mut quiet = sphwave_cli::runs::Quiet;
                 let mut none = sphwave_cli::runs::NoHook;
-                sphwave_cli::run(&built, &args.out, &options, &mut quiet, &mut none)
+                sphwave_cli::run_owned(built, &args.out, &options, &mut quiet, &mut none)
             });
             summary.with_context(|| format!("running H/d = {ratio}"))?;
             continue;
@@ -228,7 +228,7 @@ fn main() -> Result<()> {
         let mut bar = ProgressBar::new(case.t_end, &format!("H/d = {ratio}"));
         let summary = started
             .pool
-            .install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut hook));
+            .install(|| sphwave_cli::run_owned(built, &args.out, &options, &mut bar, &mut hook));
         bar.finish();
         let summary = summary.with_context(|| format!("running H/d = {ratio}"))?;
         if !summary.complete {
@@ -240,10 +240,11 @@ fn main() -> Result<()> {
         }
         let result = BoxResult::new(&case, summary);
         println!(
-            "  {} steps in {:.0} s ({:.2e} particle-steps/s): Delta C_x = {:.4}, Delta C_z = {:.4}, peaks {}, overtopping {}, max speed {:.2} m/s, {} pictures",
+            "  {} steps in {:.0} s ({:.2e} particle-steps/s, {:.1} % in the solver's steps): Delta C_x = {:.4}, Delta C_z = {:.4}, peaks {}, overtopping {}, max speed {:.2} m/s, {} pictures",
             result.summary.steps,
             result.summary.wall_time,
             result.summary.speed,
+            100.0 * result.summary.stepping_share(),
             result.delta_cx,
             result.delta_cz,
             result

@@ -10,7 +10,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use sphwave_cli::runs::{NoHook, ProgressBar, Quiet, RunOptions, reference_speed};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
-use sphwave_cli::{Compiled, CompiledDimension, Scenario, check, run};
+use sphwave_cli::{Compiled, CompiledDimension, Scenario, check, run_owned};
 use std::path::{Path, PathBuf};
 
 /// Weakly compressible delta-SPH for free-surface flows: scenario files.
@@ -105,8 +105,8 @@ fn main() -> Result<()> {
                 threads,
             };
             match dimension {
-                3 => run_case(&scenario.build_in::<3>(&name, &text)?, args),
-                _ => run_case(&scenario.build_in::<2>(&name, &text)?, args),
+                3 => run_case(scenario.build_in::<3>(&name, &text)?, args),
+                _ => run_case(scenario.build_in::<2>(&name, &text)?, args),
             }
         }
     }
@@ -185,8 +185,9 @@ where
     Ok(())
 }
 
-/// `sphwave run`: runs the case to its end or to a checkpoint.
-fn run_case<const D: usize>(case: &sphwave_cli::Case<D>, args: RunArgs) -> Result<()>
+/// `sphwave run`: runs the case to its end or to a checkpoint (the case's particles
+/// handed over to the simulation).
+fn run_case<const D: usize>(case: sphwave_cli::Case<D>, args: RunArgs) -> Result<()>
 where
     Compiled: CompiledDimension<D>,
 {
@@ -231,36 +232,37 @@ where
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()?;
+    let name = case.name.clone();
     let summary = if root {
         let mut bar = ProgressBar::new(case.output.t_end, &case.name);
-        let summary = pool.install(|| run(case, &out, &options, &mut bar, &mut NoHook));
+        let summary = pool.install(|| run_owned(case, &out, &options, &mut bar, &mut NoHook));
         bar.finish();
         summary
     } else {
-        pool.install(|| run(case, &out, &options, &mut Quiet, &mut NoHook))
+        pool.install(|| run_owned(case, &out, &options, &mut Quiet, &mut NoHook))
     };
     let (rank, ranks) = launch.rank_of();
-    let summary =
-        summary.with_context(|| format!("running {} (rank {rank} of {ranks})", case.name))?;
+    let summary = summary.with_context(|| format!("running {} (rank {rank} of {ranks})", name))?;
     if !root {
         return Ok(());
     }
     if !summary.complete {
         println!(
             "{}: stopped after step {} with a checkpoint; go on with --resume {}",
-            case.name,
+            name,
             summary.steps,
             out.display()
         );
         return Ok(());
     }
     println!(
-        "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s), {} excluded; outputs in {}",
-        case.name,
+        "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s, {:.1} % of the time in the solver's steps), {} excluded; outputs in {}",
+        name,
         summary.counts.total(),
         summary.steps,
         summary.wall_time,
         summary.speed,
+        100.0 * summary.stepping_share(),
         summary.excluded,
         out.display()
     );
@@ -287,7 +289,7 @@ where
                 value(last, vertical),
                 last.0,
                 value(first, vertical),
-                case.name
+                name
             );
         }
     }
