@@ -33,3 +33,19 @@ pub use runs::{
     run_owned,
 };
 pub use scenarios::Scenario;
+
+/// `println!` that never panics: a run's report line to standard output, dropped if
+/// the output is closed (a reader such as `| head` gone, a terminal hung up), so that a
+/// long run keeps going and writing its files instead of panicking on `println!`'s
+/// broken pipe.
+///
+/// ```
+/// sphwave_cli::say!("{} steps", 3);
+/// ```
+#[macro_export]
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use ::std::io::Write as _;
+        let _ = writeln!(::std::io::stdout(), $($arg)*);
+    }};
+}

@@ -210,3 +210,29 @@ fn check_reports_the_split_over_ranks() {
     assert!(!refused.status.success());
     assert!(String::from_utf8_lossy(&refused.stderr).contains("slabs"));
 }
+
+/// A run whose standard output is closed (its reader gone, as with `| head -1`)
+/// finishes and writes its files: the report lines are dropped, not a panic.
+#[test]
+fn a_run_with_its_standard_output_closed_still_finishes() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = write_case(dir.path(), SMALL);
+    let out = dir.path().join("out");
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let status = Command::new(env!("CARGO_BIN_EXE_sphwave"))
+        .args(["run", &case, "--out", &out.display().to_string()])
+        .env("RUST_BACKTRACE", "0")
+        .stdout(writer)
+        .stderr(std::process::Stdio::piped())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&status.stderr);
+    assert!(status.status.success(), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    let series = std::fs::read_dir(&out)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .any(|e| e.file_name().to_string_lossy().ends_with("_gauges.csv"));
+    assert!(series, "no gauge series in {}", out.display());
+}

@@ -127,7 +127,7 @@ fn run<const D: usize, K: Kernel<D>>(
     let d = sim.derived();
     let (root, ranks) = (launch.is_root(), launch.rank_of().1);
     if root {
-        println!(
+        sphwave_cli::say!(
             "dam-break {D}D: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {} ranks x {} threads",
             n - fluid,
             args.dp,
@@ -150,9 +150,12 @@ fn run<const D: usize, K: Kernel<D>>(
         particle_steps += (n - report.total_excluded) as u64;
         excluded = report.total_excluded;
         if report.time >= next_report && root {
-            println!(
+            sphwave_cli::say!(
                 "  t = {:.3} s, step {}, dt = {:.3e} s, excluded {}",
-                report.time, report.step, report.dt, report.total_excluded
+                report.time,
+                report.step,
+                report.dt,
+                report.total_excluded
             );
             next_report += 0.1;
         }
@@ -163,7 +166,7 @@ fn run<const D: usize, K: Kernel<D>>(
     }
     let steps = sim.state().step;
     let rate = particle_steps as f64 / wall;
-    println!(
+    sphwave_cli::say!(
         "steps: {steps}, wall time: {wall:.2} s, particle-steps/s: {rate:.3e} ({:.2} x DualSPHysics's 1.49e6), grid rebuilds: {}, excluded: {}",
         rate / 1.49e6,
         sim.forces().rebuilds(),
@@ -195,14 +198,14 @@ fn run<const D: usize, K: Kernel<D>>(
         .with_context(|| format!("writing {}", path.display()))?;
     }
     match peak_memory() {
-        Some(bytes) => println!(
+        Some(bytes) => sphwave_cli::say!(
             "neighbours per particle (within 2h + skin): {:.1}, peak memory: {:.1} MB, {:.0} bytes per particle (at the end {:.1} MB)",
             pairs as f64 / n as f64,
             bytes as f64 / 1e6,
             bytes as f64 / n as f64,
             resident_memory().unwrap_or(0) as f64 / 1e6
         ),
-        None => println!(
+        None => sphwave_cli::say!(
             "neighbours per particle (within 2h + skin): {:.1}",
             pairs as f64 / n as f64
         ),

@@ -57,7 +57,7 @@ fn main() -> Result<()> {
         };
         let built = case.case()?;
         let body = &built.floating[0].body;
-        println!(
+        sphwave_cli::say!(
             "floating box ({}): dp = {} m (d0/dp = {:.0}), {} particles, density {:.1} kg/m^3 (mass {:.1} kg/m, I_yy {:.2} kg m^2/m), to t = {:.2} s",
             motion.name(),
             case.dp,
@@ -78,14 +78,14 @@ fn main() -> Result<()> {
         bar.finish();
         let summary = summary.with_context(|| format!("running the {} box", motion.name()))?;
         if !summary.complete {
-            println!(
+            sphwave_cli::say!(
                 "  stopped after {} steps with a checkpoint; go on with --resume",
                 summary.steps
             );
             continue;
         }
         let r = MotionResult::new(motion, case.dp, summary);
-        println!(
+        sphwave_cli::say!(
             "  {} steps in {:.0} s: heave {:+.3} / {:+.3} m, surge {:+.3} / {:+.3} m (at the end {:+.3} m), pitch {:+.2} / {:+.2} deg",
             r.summary.steps,
             r.summary.wall_time,
@@ -101,7 +101,7 @@ fn main() -> Result<()> {
         write_motion_summary(&args.out.join("summary.csv"), &results)?;
         write_motion_figures(&args.out, &results)?;
     }
-    println!(
+    sphwave_cli::say!(
         "outputs in {}: summary.csv, floating_heave.png, floating_surge.png, floating_pitch.png, <motion>/*_box_motion.csv",
         args.out.display()
     );

@@ -73,13 +73,13 @@ fn main() -> Result<()> {
             .with_context(|| format!("creating {}", args.out.display()))?;
         let path = args.out.join(format!("{}.toml", case.name()));
         sphwave::files::write_atomic(&path, text.as_bytes())?;
-        println!("{}", path.display());
+        sphwave_cli::say!("{}", path.display());
         return Ok(());
     }
     let built = case.case()?;
     let estimate = sphwave_cli::check(&built)?;
     let limit = breaking_limit(case.cot_slope);
-    println!(
+    sphwave_cli::say!(
         "beach: H/d = {}, d = {} m, 1:{} beach, toe at {:.2} m, dp = {:.4} m (d/dp = {}), {} particles, to t = {:.2} s",
         case.ratio,
         case.depth,
@@ -90,7 +90,7 @@ fn main() -> Result<()> {
         built.counts().total(),
         case.end_time()?
     );
-    println!(
+    sphwave_cli::say!(
         "  Synolakis (1987): R/d = {:.4}{}; about {:.2e} particle-steps, {:.1} min at {:.0e} particle-steps/s (2 cores)",
         synolakis_run_up(case.ratio, case.cot_slope),
         if case.ratio < limit {
@@ -119,19 +119,21 @@ fn main() -> Result<()> {
     bar.finish();
     let summary = summary.context("running the beach case")?;
     if !summary.complete {
-        println!(
+        sphwave_cli::say!(
             "  stopped after {} steps with a checkpoint; go on with --resume",
             summary.steps
         );
         return Ok(());
     }
     let result = BeachResult::new(case, summary);
-    println!(
+    sphwave_cli::say!(
         "  {} steps in {:.0} s ({:.2e} particle-steps/s)",
-        result.summary.steps, result.summary.wall_time, result.summary.speed
+        result.summary.steps,
+        result.summary.wall_time,
+        result.summary.speed
     );
     match (result.max_run_up, result.against_synolakis()) {
-        (Some((t, r)), Some(e)) => println!(
+        (Some((t, r)), Some(e)) => sphwave_cli::say!(
             "  largest run-up R = {r:.4} m at t = {t:.2} s: R/d = {:.4} (Synolakis {:.4}, {:+.1} %); offshore crest {:.4} m (H = {:.4} m)",
             r / case.depth,
             result.synolakis / case.depth,
@@ -139,12 +141,12 @@ fn main() -> Result<()> {
             result.offshore_crest.unwrap_or(f64::NAN),
             case.height()
         ),
-        _ => println!("  the run-up probe found no water on the beach"),
+        _ => sphwave_cli::say!("  the run-up probe found no water on the beach"),
     }
     result
         .write(&args.out, &snapshots)
         .context("writing the results")?;
-    println!(
+    sphwave_cli::say!(
         "outputs in {}: summary.csv, {name}_run_up.png, {name}_gauges.png, {name}_geometry.png, {name}_run_up_max.png, *_run_ups.csv, *_gauges.csv, *_pressures.csv, frames/*.pvd",
         args.out.display(),
         name = case.name()

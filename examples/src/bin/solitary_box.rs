@@ -169,7 +169,7 @@ fn main() -> Result<()> {
             summary.with_context(|| format!("running H/d = {ratio}"))?;
             continue;
         }
-        println!(
+        sphwave_cli::say!(
             "case B: H/d = {ratio}, dp = {} m (d0/dp = {:.0}), {} particles, flume {} to {} m, paddle starts at {} s, to t = {:.2} s",
             case.dp,
             case.depth / case.dp,
@@ -179,7 +179,7 @@ fn main() -> Result<()> {
             case.settle,
             case.t_end
         );
-        println!(
+        sphwave_cli::say!(
             "  model: Wendland C2 with h = {:.3} dp (coefh {}), c0 = {} sqrt(g d0), alpha {}, diffusion {:?} delta 0.1, formulation {}, boundaries {} ({} layers), {}",
             case.coefh * 2.0_f64.sqrt(),
             case.coefh,
@@ -195,7 +195,7 @@ fn main() -> Result<()> {
                 "no shifting"
             }
         );
-        println!(
+        sphwave_cli::say!(
             "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores){}",
             estimate.particle_steps,
             estimate.particle_steps / REFERENCE_SPEED / 60.0,
@@ -232,14 +232,14 @@ fn main() -> Result<()> {
         bar.finish();
         let summary = summary.with_context(|| format!("running H/d = {ratio}"))?;
         if !summary.complete {
-            println!(
+            sphwave_cli::say!(
                 "  stopped after {} steps with a checkpoint; go on with --resume",
                 summary.steps
             );
             continue;
         }
         let result = BoxResult::new(&case, summary);
-        println!(
+        sphwave_cli::say!(
             "  {} steps in {:.0} s ({:.2e} particle-steps/s, {:.1} % in the solver's steps): Delta C_x = {:.4}, Delta C_z = {:.4}, peaks {}, overtopping {}, max speed {:.2} m/s, {} pictures",
             result.summary.steps,
             result.summary.wall_time,
@@ -258,7 +258,7 @@ fn main() -> Result<()> {
             drawn
         );
         if let Some((_, up)) = result.peaks.first() {
-            println!(
+            sphwave_cli::say!(
                 "  crest at 35 m {:.0} % of H; load ranges over the wave's passage ({:.1} to {:.1} s) after a {:.2} s moving average (raw: Delta C_x {:.4}, Delta C_z {:.4}); resolution and convergence: docs/solitary-box.md",
                 100.0 * up / case.wave_height(),
                 result.event_window.0,
@@ -276,7 +276,7 @@ fn main() -> Result<()> {
     if !root {
         return Ok(());
     }
-    println!(
+    sphwave_cli::say!(
         "outputs in {}: summary.csv, *_gauges.csv, *_loads.csv, fig*.png, pictures, frames/*.pvd",
         args.out.display()
     );
@@ -288,7 +288,7 @@ fn main() -> Result<()> {
 fn print_distance_from_finest(result: &BoxResult) {
     let this = RecordedRun::from_result(result);
     match this.finest_on_record() {
-        Some(finer) => println!(
+        Some(finer) => sphwave_cli::say!(
             "  against the finest run of this model on record (d0/dp = {:.0}, docs/solitary-box.md \"Convergence\"): {}",
             1.0 / finer.dp,
             this.distance_from(&finer)
@@ -297,7 +297,7 @@ fn print_distance_from_finest(result: &BoxResult) {
                 .collect::<Vec<_>>()
                 .join(", ")
         ),
-        None => println!(
+        None => sphwave_cli::say!(
             "  no finer run of this model and H/d on record: its distance from converged is unmeasured (docs/solitary-box.md \"Convergence\")"
         ),
     }

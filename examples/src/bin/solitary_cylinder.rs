@@ -80,7 +80,7 @@ fn main() -> Result<()> {
     let name = file.display().to_string();
     let built = sphwave_cli::Scenario::parse(&text, &name)?.build_in::<3>(&name, &text)?;
     let estimate = sphwave_cli::check(&built)?;
-    println!(
+    sphwave_cli::say!(
         "solitary wave H/d = {} against a cylinder of diameter {} m at ({}, {}) m: d = {} m, dp = {} m (d/dp = {:.0}), {} particles, to t = {} s",
         case.ratio,
         case.diameter,
@@ -92,7 +92,7 @@ fn main() -> Result<()> {
         built.counts().total(),
         case.t_end
     );
-    println!(
+    sphwave_cli::say!(
         "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores)",
         estimate.particle_steps,
         estimate.particle_steps / reference_speed::<3>() / 60.0,
@@ -106,7 +106,7 @@ fn main() -> Result<()> {
     bar.finish();
     let summary = summary.context("running the cylinder case")?;
     if !summary.complete {
-        println!(
+        sphwave_cli::say!(
             "  stopped after {} steps with a checkpoint; go on with --resume",
             summary.steps
         );
@@ -126,7 +126,7 @@ fn main() -> Result<()> {
     let result = CylinderResult::from_series(&fx, &front, &upstream)
         .context("empty series: the run wrote no samples")?;
     let h = case.ratio * case.depth;
-    println!(
+    sphwave_cli::say!(
         "  {} steps in {:.0} s ({:.2e} particle-steps/s): peak F_x {:.3} N at {:.2} s, run-up R = {:.4} m (R/H = {:.2}) at {:.2} s, upstream crest {:.4} m ({:.2} H)",
         summary.steps,
         summary.wall_time,

@@ -97,7 +97,7 @@ fn main() -> Result<()> {
                 shifting: args.shifting,
                 ..FlumeCase::default()
             };
-            println!(
+            sphwave_cli::say!(
                 "case A: H/d = {ratio}, d/dp = {} (dp = {:.5} m), flume {} m, {} s ...",
                 case.layers_in_depth(),
                 case.dp(),
@@ -106,7 +106,7 @@ fn main() -> Result<()> {
             );
             let tag = format!("Hd{:.2}", ratio);
             if args.run.resume && args.out.join(format!("case_a_{tag}.png")).exists() {
-                println!("  done before (case_a_{tag}.csv); skipped");
+                sphwave_cli::say!("  done before (case_a_{tag}.csv); skipped");
                 continue;
             }
             let options = args.run.options(&args.out, &case.case()?, &started.interrupt);
@@ -116,21 +116,21 @@ fn main() -> Result<()> {
             let result = match run.with_context(|| format!("running H/d = {ratio}"))? {
                 FlumeRun::Done(r) => *r,
                 FlumeRun::Stopped => {
-                    println!("  stopped with a checkpoint; go on with --resume");
+                    sphwave_cli::say!("  stopped with a checkpoint; go on with --resume");
                     continue;
                 }
             };
             result.write(&args.out).context("writing the results")?;
             result.record(&args.out).context("writing summary.csv")?;
             let grimshaw = sphwave::wavemakers::theory::Grimshaw1971::new(case.height(), case.depth, 9.81);
-            println!(
+            sphwave_cli::say!(
                 "  celerity {:.4} m/s (first-order theory {:.4} m/s, {:+.2} %; Grimshaw 1971 {:.4} m/s)",
                 result.celerity,
                 case.law()?.celerity(),
                 100.0 * (result.celerity / case.law()?.celerity() - 1.0),
                 grimshaw.c
             );
-            println!(
+            sphwave_cli::say!(
                 "  {} particles, {} steps, {:.1} s: L2 = {:.4}, crest {:.4} m (H = {:.4} m, {:+.1} %), crest (half-height centre) at {:.3} s (theory {:.3} s, {:+.2} %)",
                 result.particles,
                 result.steps,

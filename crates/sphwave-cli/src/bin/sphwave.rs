@@ -118,8 +118,8 @@ where
     Compiled: CompiledDimension<D>,
 {
     let r = check(case)?;
-    println!("{}: valid ({D}D)", case.name);
-    println!(
+    sphwave_cli::say!("{}: valid ({D}D)", case.name);
+    sphwave_cli::say!(
         "  particles: {} ({} fluid, {} fixed boundary, {} moving boundary)",
         r.counts.total(),
         r.counts.fluid,
@@ -141,24 +141,26 @@ where
             .filter(|&a| case.periodic[a])
             .map(|a| format!("{} m", hi[a] - lo[a]))
             .collect();
-        println!(
+        sphwave_cli::say!(
             "  periodic along {} (period {})",
             axes.join(", "),
             periods.join(", ")
         );
     }
     if case.crowded > 0 {
-        println!(
+        sphwave_cli::say!(
             "  {} fluid particle(s) removed for crowding a boundary particle (nearer than dp/2)",
             case.crowded
         );
     }
-    println!(
+    sphwave_cli::say!(
         "  dp = {} m, h = {:.5} m, c0 = {:.3} m/s",
-        case.parameters.dp, r.h, r.c0
+        case.parameters.dp,
+        r.h,
+        r.c0
     );
-    println!("  first dt = {:.3e} s", r.first_dt);
-    println!(
+    sphwave_cli::say!("  first dt = {:.3e} s", r.first_dt);
+    sphwave_cli::say!(
         "  cost: about {:.3e} steps to t = {} s, {:.3e} particle-steps (about {:.1} min at {:.0e} particle-steps/s)",
         r.steps,
         case.output.t_end,
@@ -166,19 +168,24 @@ where
         r.particle_steps / reference_speed::<D>() / 60.0,
         reference_speed::<D>()
     );
-    println!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
+    sphwave_cli::say!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
     if let Some(ranks) = ranks {
         let shares = sphwave_cli::runs::plan(case, ranks)?;
         let total: usize = shares.iter().map(|s| s.particles).sum();
         let largest = shares.iter().map(|s| s.particles).max().unwrap_or(0);
-        println!(
+        sphwave_cli::say!(
             "  on {ranks} ranks (slabs of the grid along x; the largest rank {:.1} % above the mean):",
             100.0 * (largest as f64 * ranks as f64 / total.max(1) as f64 - 1.0)
         );
         for (r, s) in shares.iter().enumerate() {
-            println!(
+            sphwave_cli::say!(
                 "    rank {r}: slabs {}..{} (x {:.3} to {:.3} m), {} particles, {} halo copies",
-                s.slabs.start, s.slabs.end, s.x.0, s.x.1, s.particles, s.halo
+                s.slabs.start,
+                s.slabs.end,
+                s.x.0,
+                s.x.1,
+                s.particles,
+                s.halo
             );
         }
     }
@@ -247,7 +254,7 @@ where
         return Ok(());
     }
     if !summary.complete {
-        println!(
+        sphwave_cli::say!(
             "{}: stopped after step {} with a checkpoint; go on with --resume {}",
             name,
             summary.steps,
@@ -255,7 +262,7 @@ where
         );
         return Ok(());
     }
-    println!(
+    sphwave_cli::say!(
         "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s, {:.1} % of the time in the solver's steps), {} excluded; outputs in {}",
         name,
         summary.counts.total(),
@@ -274,9 +281,9 @@ where
             .reduce(|a, b| if b.1 > a.1 { b } else { a });
         match highest {
             Some((t, z)) => {
-                println!("  run-up `{name}`: highest z = {z:.4} m at t = {t:.3} s")
+                sphwave_cli::say!("  run-up `{name}`: highest z = {z:.4} m at t = {t:.3} s")
             }
-            None => println!("  run-up `{name}`: no water reached it"),
+            None => sphwave_cli::say!("  run-up `{name}`: no water reached it"),
         }
     }
     for (name, rows) in &summary.motions {
@@ -284,7 +291,7 @@ where
             let value =
                 |row: &sphwave_outputs::series::SeriesRow, k: usize| row.1[k].unwrap_or(f64::NAN);
             let vertical = if D == 2 { 1 } else { 2 };
-            println!(
+            sphwave_cli::say!(
                 "  floating `{name}`: centre at z = {:.4} m at t = {:.3} s (from {:.4} m); motion in {}_{name}_motion.csv",
                 value(last, vertical),
                 last.0,
