@@ -365,10 +365,10 @@ where
             let mut walled = false;
             let mut c: Real = 0.0;
             let xi = x[i];
-            // The loop over the list is written out here, not taken from
-            // `NeighbourList::for_each_neighbour_at`, so that the whole pair loop is one
-            // function body: a callee the compiler chose not to inline would be compiled
-            // for the baseline only, even when called from the AVX-512 build.
+            // The loop over the list is written out here, as in the lane loop, not taken
+            // from `NeighbourList::for_each_neighbour_at`, so that the pair loop is one
+            // function body (a callee the compiler chose not to inline into a
+            // `target_feature` build would be compiled for the baseline only).
             let codes = list.candidate_shifts(i);
             for (m, &j) in list.candidates(i, &mut row).iter().enumerate() {
                 let j = j as usize;
