@@ -32,4 +32,4 @@ mod neighbour_lists;
 
 pub use candidate_ranges::{CandidateRanges, NO_SHIFT};
 pub use cell_grid::CellGrid;
-pub use neighbour_lists::NeighbourList;
+pub use neighbour_lists::{NeighbourList, StoredRow};

@@ -43,6 +43,20 @@ pub struct NeighbourList {
     half: bool,
 }
 
+/// One row of a [`NeighbourList`] as its block stores it ([`NeighbourList::stored_row`]).
+#[derive(Debug, Clone, Copy)]
+pub enum StoredRow<'a> {
+    /// The candidates' indices j.
+    Indices(&'a [u32]),
+    /// The candidates as offsets j - `base`.
+    Offsets {
+        /// The block's first particle.
+        base: usize,
+        /// j - base of each candidate.
+        offsets: &'a [u16],
+    },
+}
+
 /// Calls its second argument with `(j, image code)` for every kept candidate of row k.
 type Candidates<'a> = dyn Fn(usize, &mut dyn FnMut(usize, u8)) + Sync + 'a;
 
@@ -271,6 +285,37 @@ impl NeighbourList {
         scratch.clear();
         scratch.extend(block.offsets[row].iter().map(|&o| base + u32::from(o)));
         scratch
+    }
+
+    /// The stored candidates of particle `k` as they are stored, for a loop that reads
+    /// them without the copy [`NeighbourList::candidates`] makes of a block's offsets.
+    ///
+    /// ```
+    /// use sphwave_neighbours::{CellGrid, NeighbourList, StoredRow};
+    /// use sphwave_core::Vector2;
+    /// let points: Vec<Vector2> = (0..10).map(|k| Vector2::new(0.05 * k as f64, 0.5)).collect();
+    /// let mut grid = CellGrid::<2>::with_skin(Vector2::zeros(), Vector2::new(1.0, 1.0), 0.12, 0.0).unwrap();
+    /// grid.build(&points, None).unwrap();
+    /// let mut list = NeighbourList::new();
+    /// list.rebuild_half_with(&grid, |_, _| true);
+    /// let row: Vec<usize> = match list.stored_row(3) {
+    ///     StoredRow::Indices(indices) => indices.iter().map(|&j| j as usize).collect(),
+    ///     StoredRow::Offsets { base, offsets } => offsets.iter().map(|&o| base + o as usize).collect(),
+    /// };
+    /// assert_eq!(row, [4, 5]);
+    /// ```
+    #[inline(always)]
+    pub fn stored_row(&self, k: usize) -> StoredRow<'_> {
+        let block = &self.blocks[k / BLOCK];
+        let row = block.row(k % BLOCK);
+        if block.offsets.is_empty() {
+            StoredRow::Indices(&block.indices[row])
+        } else {
+            StoredRow::Offsets {
+                base: block.base,
+                offsets: &block.offsets[row],
+            }
+        }
     }
 
     /// How many candidates particle `k` has.

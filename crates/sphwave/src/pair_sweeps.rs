@@ -11,7 +11,7 @@ use sphwave_fluid::{
     pressure_acceleration_per_mass, pressure_acceleration_per_mass_product,
 };
 use sphwave_kernels::Kernel;
-use sphwave_neighbours::{CellGrid, NeighbourList};
+use sphwave_neighbours::{CellGrid, NeighbourList, StoredRow};
 
 /// What the pair loop reads: the particle arrays in sorted order, the per-stage
 /// factors, the half neighbour lists and the models.
@@ -137,41 +137,71 @@ where
     /// [`Self::sweep_slab_one_pair`], and the same order of every sum, so the same bits.
     #[inline(always)]
     fn sweep_slab_lanes<const PERIODIC: bool>(&self, s: usize, window: &mut RateWindow<'_, D>) {
-        let (x, v, list) = (self.x, self.v, self.list);
-        let r2max = list.radius() * list.radius();
-        let shifts = self.grid.shifts();
-        let mut row = Vec::new();
         let mut lanes = PairLanes::<D>::default();
         let mut terms = PairTerms::<D>::default();
         for i in self.grid.slab_particles(s) {
             let me = RowParticle::of(self, i);
             let mut sums = RowSums::<D>::default();
-            let codes = list.candidate_shifts(i);
-            for (m, &j) in list.candidates(i, &mut row).iter().enumerate() {
-                let j = j as usize;
-                let r = if PERIODIC {
-                    (me.x - x[j]) - shifts[codes[m] as usize]
-                } else {
-                    me.x - x[j]
-                };
-                let r2 = r.norm_squared();
-                // The list holds the candidates within the radius plus the skin.
-                if r2 >= r2max {
-                    continue;
-                }
-                self.gather(&mut lanes, j, r, r2, me.v - v[j]);
-                if lanes.is_full() {
-                    self.evaluate_lanes(&lanes, &me, &mut terms);
-                    self.add_lanes(&lanes, &terms, &me, &mut sums, window);
-                    lanes.len = 0;
-                }
-            }
-            if lanes.len > 0 {
-                self.evaluate_lanes(&lanes, &me, &mut terms);
-                self.add_lanes(&lanes, &terms, &me, &mut sums, window);
-                lanes.len = 0;
+            // The row as stored: one body of the loop for each storage, with no copy.
+            match self.list.stored_row(i) {
+                StoredRow::Indices(indices) => self.row_lanes::<PERIODIC>(
+                    i,
+                    indices.iter().map(|&j| j as usize),
+                    (&me, &mut sums, &mut lanes, &mut terms),
+                    window,
+                ),
+                StoredRow::Offsets { base, offsets } => self.row_lanes::<PERIODIC>(
+                    i,
+                    offsets.iter().map(|&o| base + usize::from(o)),
+                    (&me, &mut sums, &mut lanes, &mut terms),
+                    window,
+                ),
             }
             sums.add_to(i, self.diffusion_apart, window);
+        }
+    }
+
+    /// The pairs of row i, whose candidates are `row`, through the lanes into `sums`
+    /// and `window`.
+    #[inline(always)]
+    fn row_lanes<const PERIODIC: bool>(
+        &self,
+        i: usize,
+        row: impl Iterator<Item = usize>,
+        (me, sums, lanes, terms): (
+            &RowParticle<D>,
+            &mut RowSums<D>,
+            &mut PairLanes<D>,
+            &mut PairTerms<D>,
+        ),
+        window: &mut RateWindow<'_, D>,
+    ) {
+        let (x, v) = (self.x, self.v);
+        let r2max = self.list.radius() * self.list.radius();
+        let shifts = self.grid.shifts();
+        let codes = self.list.candidate_shifts(i);
+        for (m, j) in row.enumerate() {
+            let r = if PERIODIC {
+                (me.x - x[j]) - shifts[codes[m] as usize]
+            } else {
+                me.x - x[j]
+            };
+            let r2 = r.norm_squared();
+            // The list holds the candidates within the radius plus the skin.
+            if r2 >= r2max {
+                continue;
+            }
+            self.gather(lanes, j, r, r2, me.v - v[j]);
+            if lanes.is_full() {
+                self.evaluate_lanes(lanes, me, terms);
+                self.add_lanes(lanes, terms, me, sums, window);
+                lanes.len = 0;
+            }
+        }
+        if lanes.len > 0 {
+            self.evaluate_lanes(lanes, me, terms);
+            self.add_lanes(lanes, terms, me, sums, window);
+            lanes.len = 0;
         }
     }
 

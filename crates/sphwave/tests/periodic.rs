@@ -311,3 +311,25 @@ fn a_periodic_current_on_two_and_three_ranks_gives_the_single_process_bits() {
         "the particles after resuming on 3 ranks differ"
     );
 }
+
+/// The lane loop reads the rows across the seam (stored as 4-byte indices with image
+/// codes) and gives the one-pair loop's bits there too.
+#[test]
+fn the_lane_loop_gives_the_one_pair_bits_across_the_seam() {
+    let run = |pair_loop| {
+        let mut sim = periodic_current().build().unwrap();
+        sim.set_pair_loop(pair_loop);
+        for _ in 0..60 {
+            sim.step().unwrap();
+        }
+        common::bits(&sim.state().particles)
+    };
+    let reference = run(sphwave::PairLoop::OnePair);
+    for pair_loop in [
+        sphwave::PairLoop::LanesAvx512,
+        sphwave::PairLoop::LanesAvx2,
+        sphwave::PairLoop::LanesBaseline,
+    ] {
+        assert!(reference == run(pair_loop), "{pair_loop:?}");
+    }
+}
