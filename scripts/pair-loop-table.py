@@ -6,7 +6,11 @@ Usage: scripts/pair-loop-table.py FILE...
 A file of side-by-side example runs (lines `== CASE BINARY round N`, each followed by
 the example's `steps: S, wall time: T s, particle-steps/s: R ...` line) gives one row per
 case and binary: the wall times and rates of its rounds, their medians, and the ratio
-of each binary's median rate to the first binary's. A file of criterion output (lines
+of each binary's median rate to the first binary's. Where each run is also followed by
+a `cpu U user S sys E wall` line (`/usr/bin/time -f "cpu %U user %S sys %e wall"`),
+two more columns give the runs' user CPU times and the ratio of the first binary's
+median to each binary's: on a machine that other work shares, a process's CPU time
+counts only while it runs. A file of criterion output (lines
 `Benchmarking GROUP/CASE/LOOP/N` followed by `time: [lo median hi]`) gives one row per
 benchmark with its median and range, and the ratio of the one-pair loop's median to
 each loop's.
@@ -18,7 +22,9 @@ import sys
 
 def runs(lines):
     rows = {}
+    cpu = {}
     key = None
+    last = None
     for line in lines:
         m = re.match(r"== (.+) (\S+) round (\d+)", line)
         if m:
@@ -27,16 +33,33 @@ def runs(lines):
         m = re.search(r"wall time: ([0-9.]+) s, particle-steps/s: ([0-9.e+]+)", line)
         if m and key:
             rows.setdefault(key, []).append((float(m.group(1)), float(m.group(2))))
-            key = None
-    print("| case | binary | wall times (s) | particle-steps/s (10^6) | median rate (10^6) | ratio |")
-    print("| --- | --- | --- | --- | --- | --- |")
+            last, key = key, None
+            continue
+        m = re.match(r"cpu ([0-9.]+) user", line)
+        if m and last:
+            cpu.setdefault(last, []).append(float(m.group(1)))
+            last = None
+    timed = bool(cpu)
+    extra = " user CPU (s) | CPU ratio |" if timed else ""
+    print("| case | binary | wall times (s) | particle-steps/s (10^6) | median rate (10^6) | ratio |" + extra)
+    print("| --- | --- | --- | --- | --- | --- |" + (" --- | --- |" if timed else ""))
     first = {}
+    first_cpu = {}
     for (case, binary), values in rows.items():
         rate = statistics.median(r for _, r in values)
         first.setdefault(case, rate)
         times = ", ".join(f"{t:.2f}" for t, _ in values)
         rates = ", ".join(f"{r / 1e6:.2f}" for _, r in values)
-        print(f"| {case} | {binary} | {times} | {rates} | {rate / 1e6:.2f} | {rate / first[case]:.2f} |")
+        line = f"| {case} | {binary} | {times} | {rates} | {rate / 1e6:.2f} | {rate / first[case]:.2f} |"
+        if timed:
+            spent = cpu.get((case, binary), [])
+            if spent:
+                median = statistics.median(spent)
+                first_cpu.setdefault(case, median)
+                line += f" {', '.join(f'{c:.1f}' for c in spent)} | {first_cpu[case] / median:.2f} |"
+            else:
+                line += " | |"
+        print(line)
 
 
 def criterion(lines):

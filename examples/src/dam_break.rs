@@ -9,7 +9,7 @@
 use sphwave::boundaries::{BodyShape, BoundaryShape, GhostNodes, TankFaces};
 use sphwave::core::{BodyId, Real, from_xyz};
 use sphwave::fluid::{EquationOfState, Fourtakas2019, Lind2012Shifting, MonaghanArtificial, Tait};
-use sphwave::integrators::Symplectic;
+use sphwave::integrators::{Integrator, Symplectic};
 use sphwave::kernels::WendlandC2;
 use sphwave::{
     Simulation, SimulationBuilder, boundary_models::BoundaryVelocity,
@@ -22,8 +22,11 @@ use sphwave_outputs::Result;
 
 /// The dam-break simulation type: Wendland C2, Tait, artificial viscosity, Fourtakas
 /// diffusion, symplectic.
-pub type DamBreak<const D: usize = 2> =
-    Simulation<D, WendlandC2<D>, Tait, MonaghanArtificial, Fourtakas2019, Symplectic>;
+pub type DamBreak<const D: usize = 2> = DamBreakWith<D, Symplectic>;
+
+/// The dam-break simulation type with the integrator `I`.
+pub type DamBreakWith<const D: usize, I> =
+    Simulation<D, WendlandC2<D>, Tait, MonaghanArtificial, Fourtakas2019, I>;
 
 /// The case's geometry and resolution.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,6 +102,17 @@ impl DamBreakCase {
         span: Real,
         communicator: Option<std::sync::Arc<dyn sphwave::communicators::Communicator>>,
     ) -> Result<DamBreak<D>> {
+        self.build_with::<D, _>(span, communicator, Symplectic)
+    }
+
+    /// [`DamBreakCase::build_on`] with another integrator (DualSPHysics's case runs
+    /// with either: `Symplectic`, or `Verlet` with an Euler step every 40).
+    pub fn build_with<const D: usize, I: Integrator<D>>(
+        &self,
+        span: Real,
+        communicator: Option<std::sync::Arc<dyn sphwave::communicators::Communicator>>,
+        integrator: I,
+    ) -> Result<DamBreakWith<D, I>> {
         let mut parameters = self.parameters();
         parameters.shifting = self.shifting.then(Lind2012Shifting::for_dimension::<D>);
         let lattice = start_lattice::<D>(&parameters, KernelChoice::WendlandC2)?;
@@ -144,7 +158,8 @@ impl DamBreakCase {
                 span + margin,
                 self.tank_height + 1.0,
             ),
-        );
+        )
+        .integrator(integrator);
         if let Some(comm) = communicator {
             builder = builder.communicator(comm);
         }

@@ -133,6 +133,30 @@ pub enum IntegratorChoice {
     Verlet,
 }
 
+impl std::str::FromStr for IntegratorChoice {
+    type Err = String;
+
+    /// The names of the scenario files: `"symplectic"`, `"verlet"`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "symplectic" => Ok(Self::Symplectic),
+            "verlet" => Ok(Self::Verlet),
+            other => Err(format!(
+                "unknown integrator `{other}` (expected \"symplectic\" or \"verlet\")"
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for IntegratorChoice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Symplectic => "symplectic",
+            Self::Verlet => "verlet",
+        })
+    }
+}
+
 /// The models of a run, chosen at run time and dispatched to monomorphised code.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Physics {

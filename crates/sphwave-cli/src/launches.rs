@@ -52,13 +52,15 @@ pub fn launcher_ranks() -> Option<usize> {
 }
 
 /// Connects this process to the other ranks its launcher started, or returns a
-/// one-process launch when there are none.
+/// one-process launch when there are none; first sets the allocator for a long run
+/// ([`crate::allocators::map_large_arrays`]).
 ///
 /// # Errors
 /// [`CliError::Launch`] when started as one of several ranks by a build without the
 /// `mpi` feature (each copy would run the whole case and write the same files), or
 /// when MPI refuses to initialize.
 pub fn launch() -> Result<Launch, CliError> {
+    crate::allocators::map_large_arrays();
     let ranks = launcher_ranks().unwrap_or(1);
     if ranks <= 1 {
         return Ok(Launch::default());

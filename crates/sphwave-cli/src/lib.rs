@@ -11,6 +11,7 @@
 //! runner depends on `sphwave-cli` with `default-features = false` and compiles none
 //! of them.
 
+pub mod allocators;
 pub mod cases;
 mod checkpoint_policies;
 mod diagnoses;
@@ -29,8 +30,8 @@ pub use cases::{
 };
 pub use errors::CliError;
 pub use runs::{
-    CaseFacts, CheckReport, Compiled, CompiledDimension, Progress, RunSummary, check, run,
-    run_owned,
+    CaseFacts, CheckReport, Compiled, CompiledDimension, Progress, RunSummary, check, check_owned,
+    run, run_owned,
 };
 pub use scenarios::Scenario;
 

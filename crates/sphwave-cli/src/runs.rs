@@ -184,9 +184,9 @@ pub struct CheckReport {
     pub steps: Real,
     /// The estimated cost in particle-steps.
     pub particle_steps: Real,
-    /// The estimated peak memory (bytes): about 650 bytes a particle in 2D and 1,300 in
-    /// 3D, measured with the `dam-break` example (docs/performance.md: 709 and 1,294 at
-    /// its peaks).
+    /// The estimated peak memory (bytes): the program's own 4.2 MB and about 270 bytes a
+    /// particle in 2D, 450 in 3D (docs/performance.md, "Memory": 245 and 420 measured
+    /// on the dam break).
     pub memory: Real,
 }
 
@@ -246,7 +246,11 @@ impl<const D: usize> ModelJob<D> for PlanJob<'_, D> {
     }
 }
 
-struct CheckJob<'a, const D: usize>(&'a Case<D>);
+struct CheckJob<'a, const D: usize> {
+    case: &'a Case<D>,
+    /// The case's particles, taken out of it ([`check_owned`]), with their counts.
+    handed: Option<(Particles<D>, ParticleCounts)>,
+}
 
 impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
     type Output = Result<CheckReport, CliError>;
@@ -256,10 +260,13 @@ impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
         V: Viscosity + FromParameters<Tait>,
         Df: DensityDiffusion + FromParameters<Tait>,
     {
-        let case = self.0;
-        let mut sim = build::<D, K, V, Df>(case, None, &Ranks(None))?;
+        let case = self.case;
+        let (particles, counts) = match self.handed {
+            Some((p, counts)) => (Some(p), counts),
+            None => (None, case.counts()),
+        };
+        let mut sim = build::<D, K, V, Df>(case, particles, &Ranks(None))?;
         let first_dt = sim.first_time_step()?;
-        let counts = case.counts();
         let steps = (case.output.t_end / first_dt).ceil();
         Ok(CheckReport {
             counts,
@@ -268,7 +275,7 @@ impl<const D: usize> ModelJob<D> for CheckJob<'_, D> {
             first_dt,
             steps,
             particle_steps: steps * counts.total() as Real,
-            memory: if D == 3 { 1300.0 } else { 650.0 } * counts.total() as Real,
+            memory: PROGRAM_BYTES + bytes_per_particle::<D>() * counts.total() as Real,
         })
     }
 }
@@ -278,7 +285,35 @@ pub fn check<const D: usize>(case: &Case<D>) -> Result<CheckReport, CliError>
 where
     Compiled: CompiledDimension<D>,
 {
-    Compiled::check(case)
+    Compiled::check(case, None)
+}
+
+/// [`check`] of a case that the caller no longer needs: its particles go into the
+/// check's simulation instead of a copy of them, so that the check's peak memory is
+/// its simulation's alone (a main job that checks a case, then builds it again for the
+/// run, never holds the case's particles beside a simulation).
+///
+/// # Errors
+/// As [`check`].
+pub fn check_owned<const D: usize>(mut case: Case<D>) -> Result<CheckReport, CliError>
+where
+    Compiled: CompiledDimension<D>,
+{
+    let counts = case.counts();
+    let particles = std::mem::take(&mut case.particles);
+    Compiled::check(&case, Some((particles, counts)))
+}
+
+/// The program's own resident memory before its particles (binary, libraries, thread
+/// stacks): the smallest dam break's peak, 4.2 MB (docs/performance.md, "Memory").
+const PROGRAM_BYTES: Real = 4.2e6;
+
+/// The peak resident memory a particle of a run holds: 245 bytes in 2D and 420 in 3D
+/// above the program's own, measured on the dam break at 10^5 to 10^6 particles
+/// (docs/performance.md, "Memory", commit ccb43b6), with a margin for the outputs'
+/// buffers.
+fn bytes_per_particle<const D: usize>() -> Real {
+    if D == 3 { 450.0 } else { 270.0 }
 }
 
 /// Receives the progress of a run.
@@ -1262,11 +1297,15 @@ pub trait CompiledDimension<const D: usize> {
         progress: &mut dyn Progress,
         hook: &mut dyn FrameHook<D>,
     ) -> Result<RunSummary, CliError>;
-    /// [`check`] in `D` dimensions.
+    /// [`check`] in `D` dimensions, or [`check_owned`] where `handed` holds the case's
+    /// particles (taken out of it) and their counts.
     ///
     /// # Errors
     /// As [`check`].
-    fn check(case: &Case<D>) -> Result<CheckReport, CliError>;
+    fn check(
+        case: &Case<D>,
+        handed: Option<(Particles<D>, ParticleCounts)>,
+    ) -> Result<CheckReport, CliError>;
     /// [`plan`] in `D` dimensions.
     ///
     /// # Errors
@@ -1305,8 +1344,11 @@ macro_rules! compiled_dimension {
                 dispatch(case, job)
             }
 
-            fn check(case: &Case<$d>) -> Result<CheckReport, CliError> {
-                dispatch(case, CheckJob(case))
+            fn check(
+                case: &Case<$d>,
+                handed: Option<(Particles<$d>, ParticleCounts)>,
+            ) -> Result<CheckReport, CliError> {
+                dispatch(case, CheckJob { case, handed })
             }
 
             fn plan(

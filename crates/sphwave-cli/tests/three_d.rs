@@ -208,7 +208,10 @@ fn check_reports_a_3d_case_in_3d() {
     );
     let c0 = 10.0 * (case.parameters.gravity * DEPTH).sqrt();
     assert!((report.c0 / c0 - 1.0).abs() < 1e-12, "c0 = {}", report.c0);
-    assert!(report.memory >= 1000.0 * case.particles.len() as Real);
+    // The estimate: the program's 4.2 MB and 450 bytes a particle, above the 420 that
+    // the 3D dam break holds (docs/performance.md, "Memory").
+    let n = case.particles.len() as Real;
+    assert!(report.memory >= 420.0 * n + 4e6 && report.memory <= 500.0 * n + 5e6);
 }
 
 /// A 3D run stopped half way on one thread and resumed from its checkpoint on two

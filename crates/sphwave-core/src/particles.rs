@@ -112,6 +112,19 @@ impl<const D: usize> Particles<D> {
         id
     }
 
+    /// Frees the arrays' spare room (what they grew into while the particles were
+    /// appended): a run's arrays hold their particles for the whole run.
+    pub fn shrink_to_fit(&mut self) {
+        self.position.shrink_to_fit();
+        self.velocity.shrink_to_fit();
+        self.density.shrink_to_fit();
+        self.pressure.shrink_to_fit();
+        self.mass.shrink_to_fit();
+        self.kind.shrink_to_fit();
+        self.body.shrink_to_fit();
+        self.id.shrink_to_fit();
+    }
+
     /// Appends every particle of `other`, giving them fresh ids after the existing ones.
     pub fn append(&mut self, other: &Particles<D>) {
         let base = self.len() as u32;

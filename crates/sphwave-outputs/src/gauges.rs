@@ -4,6 +4,7 @@ use crate::kernel_samplers::KernelSampler;
 use crate::probes::{Probe, ProbeRecorder};
 use sphwave_core::{Particles, Real, Vector};
 use sphwave_kernels::Kernel;
+use std::ops::RangeInclusive;
 
 /// A free-surface gauge on the vertical line through a point: it reports the highest
 /// z on that line where the water's surface is, also right next to a wall or over a
@@ -90,6 +91,11 @@ impl<const D: usize> FreeSurfaceGauge<D> {
 impl<const D: usize> Probe<D> for FreeSurfaceGauge<D> {
     fn measure_in<K: Kernel<D>>(&self, sampler: &KernelSampler<D>, kernel: &K) -> Option<Real> {
         FreeSurfaceGauge::measure_in(self, sampler, kernel)
+    }
+
+    /// The gauge's vertical line: one x.
+    fn x_span(&self) -> Option<RangeInclusive<Real>> {
+        Some(self.position[0]..=self.position[0])
     }
 }
 

@@ -3,6 +3,7 @@
 
 use sphwave_core::{ParticleKind, Particles, Real, Vector};
 use sphwave_kernels::Kernel;
+use std::ops::RangeInclusive;
 
 /// One particle as the sampler sees it.
 #[derive(Debug, Clone, Copy)]
@@ -149,7 +150,59 @@ pub enum Reconstruction {
 impl<const D: usize> KernelSampler<D> {
     /// The sampler of `particles`, for kernels of support radius at most `support`.
     pub fn new(particles: &Particles<D>, support: Real) -> Self {
+        Self::keeping(particles, support, |_| true)
+    }
+
+    /// The sampler of only the particles that points with their first coordinate in
+    /// one of `spans` can see (within `support` of a span in x): at every such point
+    /// its sums are [`KernelSampler::new`]'s, bit for bit, from a copy of a few columns
+    /// of the particles instead of all of them (a gauge's strip of a flume). At other
+    /// points its sums miss particles, so query it at those points only; the probe
+    /// recorders build it from their probes' spans ([`crate::probes::Probe::x_span`]).
+    ///
+    /// ```
+    /// use sphwave_outputs::kernel_samplers::KernelSampler;
+    /// use sphwave::core::{BodyId, ParticleKind, Particles, Vector2};
+    /// use sphwave::kernels::{Kernel, WendlandC2};
+    ///
+    /// // Still water 1 m long and 0.2 m deep, spacing 0.01 m.
+    /// let dp = 0.01;
+    /// let mut p = Particles::<2>::new();
+    /// for i in 0..100 {
+    ///     for k in 0..20 {
+    ///         let x = Vector2::new((i as f64 + 0.5) * dp, (k as f64 + 0.5) * dp);
+    ///         p.push(x, Vector2::zeros(), 1000.0, 1000.0 * dp * dp, ParticleKind::Fluid, BodyId(0));
+    ///     }
+    /// }
+    /// let kernel = WendlandC2::<2>::new(1.7 * dp).unwrap();
+    /// let all = KernelSampler::new(&p, kernel.support_radius());
+    /// let strip = KernelSampler::within_spans(&p, kernel.support_radius(), &[0.5..=0.5]);
+    /// // The strip holds the particles within 2h of x = 0.5 only, and reads the same there.
+    /// assert_eq!(all.len(), 2000);
+    /// assert!(strip.len() < 200);
+    /// let point = Vector2::new(0.5, 0.1);
+    /// assert_eq!(strip.fractions(&point, &kernel), all.fractions(&point, &kernel));
+    /// ```
+    pub fn within_spans(
+        particles: &Particles<D>,
+        support: Real,
+        spans: &[RangeInclusive<Real>],
+    ) -> Self {
+        // Monotonic rounding: x >= lo gives x - support >= lo - support, so every
+        // particle that [`KernelSampler::near`] finds for a point in a span is kept.
+        let reach: Vec<(Real, Real)> = spans
+            .iter()
+            .map(|s| (s.start() - support, s.end() + support))
+            .collect();
+        Self::keeping(particles, support, |x| {
+            reach.iter().any(|&(lo, hi)| x >= lo && x <= hi)
+        })
+    }
+
+    /// The sampler of the particles whose first coordinate passes `keep`.
+    fn keeping(particles: &Particles<D>, support: Real, keep: impl Fn(Real) -> bool) -> Self {
         let mut entries: Vec<Entry<D>> = (0..particles.len())
+            .filter(|&j| keep(particles.position[j][0]))
             .map(|j| Entry {
                 position: particles.position[j],
                 volume: particles.mass[j] / particles.density[j],
@@ -209,6 +262,16 @@ impl<const D: usize> KernelSampler<D> {
             .sort_by(|a, b| a.position[0].total_cmp(&b.position[0]));
         self.periods = periods;
         self
+    }
+
+    /// The number of particles the sampler holds.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Whether the sampler holds no particle.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
     }
 
     /// The entries within the support's reach of `x` in the first coordinate.

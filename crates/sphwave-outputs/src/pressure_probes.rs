@@ -4,6 +4,7 @@ use crate::kernel_samplers::{KernelSampler, Reconstruction};
 use crate::probes::{Probe, ProbeRecorder};
 use sphwave_core::{Real, Vector};
 use sphwave_kernels::Kernel;
+use std::ops::RangeInclusive;
 
 /// A pressure probe at a fixed point: the fluid's pressure interpolated there from the
 /// fluid particles around it ([`KernelSampler::pressure`], by default first-order
@@ -47,6 +48,11 @@ impl<const D: usize> Probe<D> for PressureProbe<D> {
             return Some(0.0);
         }
         sampler.pressure(&self.position, kernel, self.reconstruction)
+    }
+
+    /// The probe's point.
+    fn x_span(&self) -> Option<RangeInclusive<Real>> {
+        Some(self.position[0]..=self.position[0])
     }
 }
 

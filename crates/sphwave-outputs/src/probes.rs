@@ -6,6 +6,7 @@ use crate::series::{SampledSeries, SeriesRow};
 use crate::{Error, Result};
 use sphwave_core::{Particles, Real};
 use sphwave_kernels::Kernel;
+use std::ops::RangeInclusive;
 use std::path::Path;
 
 /// A probe: one number from the particles at an instant, or `None` where there is
@@ -13,6 +14,15 @@ use std::path::Path;
 pub trait Probe<const D: usize> {
     /// The probe's reading from a sampler of the particles ([`KernelSampler`]).
     fn measure_in<K: Kernel<D>>(&self, sampler: &KernelSampler<D>, kernel: &K) -> Option<Real>;
+
+    /// The span of the first coordinate of the points at which the probe queries the
+    /// sampler, or `None` where it cannot say (the default). When every probe of a
+    /// recorder gives its span, the recorder's sampler copies only the particles those
+    /// points can see ([`KernelSampler::within_spans`]) instead of all of them, with the
+    /// same readings.
+    fn x_span(&self) -> Option<RangeInclusive<Real>> {
+        None
+    }
 }
 
 /// An observer that samples probes of one kind at a fixed interval of simulated time
@@ -92,14 +102,27 @@ impl<const D: usize, K: Kernel<D>, P: Probe<D>> ProbeRecorder<D, K, P> {
         let values = if self.probes.is_empty() {
             Vec::new()
         } else {
-            let sampler = KernelSampler::new(particles, self.kernel.support_radius())
-                .with_periods(self.periods);
+            let sampler = self.sampler(particles);
             self.probes
                 .iter()
                 .map(|p| p.measure_in(&sampler, &self.kernel))
                 .collect()
         };
         self.series.record(time, values)
+    }
+
+    /// The sampler the probes read: of the particles their spans can see where each
+    /// gives one and no axis is periodic (where images from the far end count too),
+    /// else of all the particles.
+    fn sampler(&self, particles: &Particles<D>) -> KernelSampler<D> {
+        let support = self.kernel.support_radius();
+        let spans: Option<Vec<_>> = self.probes.iter().map(Probe::x_span).collect();
+        match spans {
+            Some(spans) if self.periods.iter().all(Option::is_none) => {
+                KernelSampler::within_spans(particles, support, &spans)
+            }
+            _ => KernelSampler::new(particles, support).with_periods(self.periods),
+        }
     }
 
     /// The probes.

@@ -5,6 +5,7 @@ use crate::kernel_samplers::KernelSampler;
 use crate::probes::{Probe, ProbeRecorder};
 use sphwave_core::{Real, Vector2};
 use sphwave_kernels::Kernel;
+use std::ops::RangeInclusive;
 
 /// A run-up probe along a polyline on a boundary's face (a beach, a sloping wall): the
 /// highest elevation z of the polyline's points where the water reaches, or `None`
@@ -131,7 +132,7 @@ impl<const D: usize> Probe<D> for RunUpProbe {
     fn measure_in<K: Kernel<D>>(&self, sampler: &KernelSampler<D>, kernel: &K) -> Option<Real> {
         let reached = |on: &Vector2, left: &Vector2| {
             (1..=4).any(|k| {
-                let p = on + left * (self.layer * k as Real / 4.0);
+                let p = self.off_face(on, left, k);
                 let x = sphwave_core::from_xyz::<D>(p.x, self.y, p.y);
                 sampler.fractions(&x, kernel).wet_share() >= self.threshold
             })
@@ -141,6 +142,26 @@ impl<const D: usize> Probe<D> for RunUpProbe {
             .filter(|(on, left)| reached(on, left))
             .map(|(on, _)| on.y)
             .reduce(Real::max)
+    }
+
+    /// From the least to the greatest x of the points sampled off the face.
+    fn x_span(&self) -> Option<RangeInclusive<Real>> {
+        let xs = self
+            .samples()
+            .into_iter()
+            .flat_map(|(on, left)| (1..=4).map(move |k| self.off_face(&on, &left, k).x));
+        let (lo, hi) = xs.fold((Real::INFINITY, Real::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
+        (lo <= hi).then_some(lo..=hi)
+    }
+}
+
+impl RunUpProbe {
+    /// The `k`th of the four points sampled off the face at `on` (k quarters of the
+    /// layer along the normal `left`).
+    fn off_face(&self, on: &Vector2, left: &Vector2, k: usize) -> Vector2 {
+        on + left * (self.layer * k as Real / 4.0)
     }
 }
 

@@ -307,3 +307,90 @@ fn probes_at_a_periodic_seam_see_across_it() {
     let f = blind.fractions(&Vector2::new(0.0, 0.1), &kernel);
     assert!((f.fluid - 0.5).abs() < 0.02, "{f:?}");
 }
+
+/// The recorders copy only the particles their probes can see (each probe's span of
+/// x, `Probe::x_span`, widened by the support): over a wavy surface and a beach,
+/// gauges, pressure probes and a run-up probe read through their recorders the same
+/// bits as from a sampler of every particle, from a small part of the copy.
+#[test]
+fn recorders_read_from_their_probes_strips_what_the_whole_sampler_reads() {
+    use sphwave_outputs::{
+        gauges::GaugeRecorder, pressure_probes::PressureRecorder, run_up_probes::RunUpRecorder,
+    };
+    let dp = 0.01;
+    let kernel = WendlandC2::<2>::new(1.7 * dp).unwrap();
+    let beach = vec![
+        Vector2::new(0.0, 0.0),
+        Vector2::new(1.0, 0.0),
+        Vector2::new(2.0, 0.4),
+    ];
+    let bed = Bed::new(beach.clone()).unwrap();
+    let lattice = Lattice::new(dp).unwrap();
+    let mut p = Particles::new();
+    for x in bed.lattice_points(&lattice, 3, 0.0, 2.0) {
+        push(&mut p, x, ParticleKind::FixedBoundary, dp);
+    }
+    // A wavy surface, every particle nudged off the lattice by a fixed pattern.
+    let surface = |x: Real| 0.25 + 0.03 * (9.0 * x).sin();
+    for (k, x) in lattice
+        .points_in(&Vector2::new(0.0, 0.0), &Vector2::new(2.0, 0.4))
+        .into_iter()
+        .enumerate()
+    {
+        let nudge = 0.2 * dp * Vector2::new((k as Real * 0.7).sin(), (k as Real * 1.3).cos());
+        let x = x + nudge;
+        if !bed.is_below(&x) && bed.distance(&x) > 0.6 * dp && x.y < surface(x.x) {
+            push(&mut p, x, ParticleKind::Fluid, dp);
+            let last = p.len() - 1;
+            p.pressure[last] = RHO0 * G * (surface(x.x) - x.y);
+        }
+    }
+    let all = KernelSampler::new(&p, kernel.support_radius());
+    let support = kernel.support_radius();
+    let bits = |v: &[Option<Real>]| v.iter().map(|r| r.map(Real::to_bits)).collect::<Vec<_>>();
+
+    let gauges: Vec<_> = [0.31, 0.77, 1.2, 1.613]
+        .iter()
+        .map(|&x| FreeSurfaceGauge::new(Vector2::new(x, 0.0), 0.0, 0.6, dp / 4.0))
+        .collect();
+    let whole: Vec<_> = gauges.iter().map(|g| g.measure_in(&all, &kernel)).collect();
+    let mut recorder =
+        GaugeRecorder::new(&["a", "b", "c", "d"], gauges.clone(), kernel, 0.0).unwrap();
+    recorder.sample(0.0, &p).unwrap();
+    assert_eq!(bits(&recorder.samples()[0].1), bits(&whole));
+    assert!(whole.iter().all(Option::is_some), "{whole:?}");
+    let spans: Vec<_> = gauges.iter().map(|g| g.x_span().unwrap()).collect();
+    let strips = KernelSampler::within_spans(&p, support, &spans);
+    // Four strips 4h wide, of a flume 2 m long: 14 % of the particles.
+    assert!(
+        strips.len() * 5 < all.len(),
+        "{} of {}",
+        strips.len(),
+        all.len()
+    );
+
+    let probes: Vec<_> = [(0.5, 0.0), (0.5, 0.1), (1.25, 0.12), (1.5, 0.3)]
+        .iter()
+        .map(|&(x, z)| PressureProbe::new(Vector2::new(x, z)))
+        .collect();
+    let whole: Vec<_> = probes.iter().map(|q| q.measure_in(&all, &kernel)).collect();
+    let mut recorder = PressureRecorder::new(&["a", "b", "c", "d"], probes, kernel, 0.0).unwrap();
+    recorder.sample(0.0, &p).unwrap();
+    assert_eq!(bits(&recorder.samples()[0].1), bits(&whole));
+    assert!(whole[1].unwrap() > 1000.0, "{whole:?}");
+
+    let run_up = RunUpProbe::new(beach, 2.0 * dp, dp / 4.0).unwrap();
+    let whole = [run_up.measure_in(&all, &kernel)];
+    let mut recorder = RunUpRecorder::new(&["beach"], vec![run_up.clone()], kernel, 0.0).unwrap();
+    recorder.sample(0.0, &p).unwrap();
+    assert_eq!(bits(&recorder.samples()[0].1), bits(&whole));
+    let span = Probe::<2>::x_span(&run_up).unwrap();
+    // Its points off the slope's face lie left of the polyline's end: the nearest, a
+    // quarter of the layer off, by a quarter of the layer's x part, 2 dp 0.4 / sqrt(1.16).
+    let inward = 2.0 * dp * 0.4 / (1.16 as Real).sqrt();
+    assert_eq!(*span.start(), 0.0);
+    assert!(
+        (*span.end() - (2.0 - inward / 4.0)).abs() < 1e-12,
+        "{span:?}"
+    );
+}

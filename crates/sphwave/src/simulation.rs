@@ -888,7 +888,7 @@ where
     pub fn build(self) -> Result<Simulation<D, K, E, V, Df, I>> {
         let parameters = self.parameters;
         parameters.validate()?;
-        let particles = self.particles;
+        let mut particles = self.particles;
         particles.validate()?;
         let (lo, hi) = self.domain;
         let fluid_z: Vec<Real> = (0..particles.len())
@@ -973,6 +973,8 @@ where
             parameters.formulation,
             self.boundary_model,
         );
+        // The run holds its arrays to the end: without the room they grew into.
+        particles.shrink_to_fit();
         let mut state = State::new(particles);
         state.bodies = self.floating;
         let mut forces = forces;

@@ -6,6 +6,7 @@ use clap::Parser;
 use sphwave::core::ParticleKind;
 use sphwave::kernels::Kernel;
 use sphwave::{Simulation, fluid, integrators};
+use sphwave_cli::cases::IntegratorChoice;
 use sphwave_examples::dam_break::DamBreakCase;
 use std::time::Instant;
 
@@ -41,6 +42,10 @@ struct Args {
     /// Particle shifting (Lind et al. 2012).
     #[arg(long, help_heading = "Physics")]
     shifting: bool,
+    /// The time integrator: "symplectic" (DualSPHysics's case's) or "verlet" (an Euler
+    /// step every 40, as DualSPHysics's VerletSteps).
+    #[arg(long, default_value = "symplectic", help_heading = "Physics")]
+    integrator: IntegratorChoice,
     /// Number of threads (0: all cores).
     #[arg(long, default_value_t = 0, help_heading = "Run")]
     threads: usize,
@@ -68,20 +73,33 @@ fn main() -> Result<()> {
             ..DamBreakCase::default()
         };
         let comm = launch.communicator.clone();
-        match args.dim {
-            2 => run(
+        let building = "building the dam-break case";
+        match (args.dim, args.integrator) {
+            (2, IntegratorChoice::Symplectic) => run(
                 &args,
-                case.build_on::<2>(0.0, comm)
-                    .context("building the dam-break case")?,
+                case.build_with::<2, _>(0.0, comm, integrators::Symplectic)
+                    .context(building)?,
                 &launch,
             ),
-            3 => run(
+            (2, IntegratorChoice::Verlet) => run(
                 &args,
-                case.build_on::<3>(args.span, comm)
-                    .context("building the 3D dam-break case")?,
+                case.build_with::<2, _>(0.0, comm, integrators::Verlet::default())
+                    .context(building)?,
                 &launch,
             ),
-            d => anyhow::bail!("--dim must be 2 or 3, not {d}"),
+            (3, IntegratorChoice::Symplectic) => run(
+                &args,
+                case.build_with::<3, _>(args.span, comm, integrators::Symplectic)
+                    .context(building)?,
+                &launch,
+            ),
+            (3, IntegratorChoice::Verlet) => run(
+                &args,
+                case.build_with::<3, _>(args.span, comm, integrators::Verlet::default())
+                    .context(building)?,
+                &launch,
+            ),
+            (d, _) => anyhow::bail!("--dim must be 2 or 3, not {d}"),
         }
     })
 }
@@ -104,18 +122,12 @@ fn memory_line(key: &str) -> Option<u64> {
     Some(kb * 1024)
 }
 
-type Case<const D: usize, K> = Simulation<
-    D,
-    K,
-    fluid::Tait,
-    fluid::MonaghanArtificial,
-    fluid::Fourtakas2019,
-    integrators::Symplectic,
->;
+type Case<const D: usize, K, I> =
+    Simulation<D, K, fluid::Tait, fluid::MonaghanArtificial, fluid::Fourtakas2019, I>;
 
-fn run<const D: usize, K: Kernel<D>>(
+fn run<const D: usize, K: Kernel<D>, I: integrators::Integrator<D>>(
     args: &Args,
-    mut sim: Case<D, K>,
+    mut sim: Case<D, K, I>,
     launch: &sphwave_cli::launches::Launch,
 ) -> Result<()> {
     // Counted from a gathered copy, dropped at once so that it does not count in the
@@ -128,11 +140,12 @@ fn run<const D: usize, K: Kernel<D>>(
     let (root, ranks) = (launch.is_root(), launch.rank_of().1);
     if root {
         sphwave_cli::say!(
-            "dam-break {D}D: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {} ranks x {} threads",
+            "dam-break {D}D: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {}, {} ranks x {} threads",
             n - fluid,
             args.dp,
             d.h,
             d.c0,
+            args.integrator,
             ranks,
             rayon::current_num_threads()
         );
@@ -141,7 +154,7 @@ fn run<const D: usize, K: Kernel<D>>(
     let mut particle_steps: u64 = 0;
     let mut next_report = 0.1;
     let mut excluded = 0;
-    let done = |sim: &Case<D, K>| match args.steps {
+    let done = |sim: &Case<D, K, I>| match args.steps {
         Some(s) => sim.state().step >= s,
         None => sim.time() >= args.t_end,
     };

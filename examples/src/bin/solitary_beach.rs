@@ -76,8 +76,9 @@ fn main() -> Result<()> {
         sphwave_cli::say!("{}", path.display());
         return Ok(());
     }
+    // The check takes its case's particles, and the run a case built again.
+    let estimate = sphwave_cli::check_owned(case.case()?)?;
     let built = case.case()?;
-    let estimate = sphwave_cli::check(&built)?;
     let limit = breaking_limit(case.cot_slope);
     sphwave_cli::say!(
         "beach: H/d = {}, d = {} m, 1:{} beach, toe at {:.2} m, dp = {:.4} m (d/dp = {}), {} particles, to t = {:.2} s",

@@ -153,9 +153,11 @@ fn main() -> Result<()> {
             _ if args.paper => case.t_end,
             _ => case.suggested_t_end()?,
         };
+        // The check takes its case's particles, and the run a case built again: the
+        // run never holds the case's particles beside the check's simulation.
+        let estimate = sphwave_cli::check_owned(case.case()?)?;
         let built = case.case()?;
         let n = built.counts().total();
-        let estimate = sphwave_cli::check(&built)?;
         let options = sphwave_cli::runs::RunOptions {
             communicator: started.launch.communicator.clone(),
             ..args.run.options(&args.out, &built, &started.interrupt)

@@ -76,6 +76,8 @@ struct RunArgs {
 }
 
 fn main() -> Result<()> {
+    // Before the case is built: its arrays are the run's.
+    sphwave_cli::allocators::map_large_arrays();
     match Cli::parse().command {
         Command::Check { case, ranks } => {
             let (scenario, text, dimension) = load(&case)?;
