@@ -28,6 +28,13 @@ fn case_b_builds_and_checks() {
     assert!((report.c0 - 20.0 * 9.81f64.sqrt()).abs() < 1e-9);
     assert!((report.h - 1.2 * 2f64.sqrt() * 0.05).abs() < 1e-12);
     assert!(report.first_dt > 0.0 && report.first_dt < 0.2 * report.h / report.c0 * 1.0001);
+    // Checked with its particles handed over (the main job's way), the same report.
+    let owned = sphwave_cli::check_owned(case.clone()).unwrap();
+    assert_eq!(owned.first_dt.to_bits(), report.first_dt.to_bits());
+    assert_eq!(
+        (owned.counts, owned.steps, owned.memory),
+        (report.counts, report.steps, report.memory)
+    );
 }
 
 #[test]
