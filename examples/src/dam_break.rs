@@ -16,9 +16,9 @@ use sphwave::{
     boundary_models::English2022Mdbc, parameters::Parameters, parameters::SmoothingLength,
     parameters::SoundSpeed,
 };
-pub use sphwave_cli::cases::BoundaryChoice;
-use sphwave_cli::cases::{KernelChoice, start_lattice};
 use sphwave_outputs::Result;
+pub use sphwave_scenarios::cases::BoundaryChoice;
+use sphwave_scenarios::cases::{KernelChoice, start_lattice};
 
 /// The dam-break simulation type: Wendland C2, Tait, artificial viscosity, Fourtakas
 /// diffusion, symplectic.

@@ -8,8 +8,8 @@ use crate::plots::{Curve, line_chart};
 use crate::solitary_box::BoxCase;
 use sphwave::core::Real;
 use sphwave::integrators::Constraints;
-use sphwave_cli::RunSummary;
 use sphwave_outputs::Result;
+use sphwave_scenarios::RunSummary;
 use std::path::Path;
 
 /// How the floating box may move.

@@ -3,10 +3,10 @@
 //! that acts on them, so that each example's `main` holds only its own case.
 
 use anyhow::{Context, Result, bail};
-use sphwave_cli::Case;
-use sphwave_cli::launches::Launch;
-use sphwave_cli::runs::{RunOptions, checkpoint_path};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
+use sphwave_scenarios::Case;
+use sphwave_scenarios::launches::Launch;
+use sphwave_scenarios::runs::{RunOptions, checkpoint_path};
 use std::path::Path;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -64,13 +64,13 @@ impl RunArgs {
     }
 
     /// [`RunArgs::start`] for an example that runs over the ranks `mpirun` started
-    /// (`sphwave_cli::launches::launch`): rank 0 alone opens the output folder, and no
+    /// (`sphwave_scenarios::launches::launch`): rank 0 alone opens the output folder, and no
     /// rank goes on if it refused; pass [`Started::launch`]'s communicator to the runs.
     ///
     /// # Errors
     /// As [`RunArgs::start`], and a launch that cannot join its ranks.
     pub fn start_on_ranks(&self, out: &Path) -> Result<Started> {
-        let launch = sphwave_cli::launches::launch()?;
+        let launch = sphwave_scenarios::launches::launch()?;
         let opened = if launch.is_root() {
             open_output_folder(out, self.force, self.resume)
         } else {

@@ -11,9 +11,9 @@
 use crate::plots::{Curve, ParticlePicture, line_chart, particle_picture};
 use sphwave::core::{ParticleKind, Real};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw};
-use sphwave_cli::cases::BoundaryChoice;
-use sphwave_cli::runs::Frame;
-use sphwave_cli::{Case, CliError, RunSummary, Scenario};
+use sphwave_scenarios::cases::BoundaryChoice;
+use sphwave_scenarios::runs::Frame;
+use sphwave_scenarios::{Case, Error, RunSummary, Scenario};
 use std::path::Path;
 
 /// The run-up law of Synolakis (1987, J. Fluid Mech. 185, 523-545, from the
@@ -259,7 +259,7 @@ frame_interval = {frames}
     ///
     /// # Errors
     /// The scenario's checks, naming the field at fault.
-    pub fn case(&self) -> Result<Case, CliError> {
+    pub fn case(&self) -> Result<Case, Error> {
         let text = self.scenario_text()?;
         let path = format!("{}.toml", self.name());
         Scenario::parse(&text, &path)?.build(&path, &text)

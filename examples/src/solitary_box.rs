@@ -19,15 +19,15 @@ use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::integrators::{BodyMass, Constraints, FloatingBody};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{parameters::Parameters, parameters::SmoothingLength, parameters::SoundSpeed};
-use sphwave_cli::RunSummary;
-use sphwave_cli::cases::{
+use sphwave_outputs::Result;
+use sphwave_outputs::loads::LoadProbe;
+use sphwave_scenarios::RunSummary;
+use sphwave_scenarios::cases::{
     BoundaryChoice, Case, DiffusionChoice, FloatingSpec, GaugeSpec, OutputSpec, Physics,
     PistonSpec, start_lattice,
 };
-use sphwave_cli::runs::Frame;
-use sphwave_cli::scenarios::{FIRST_BODY, FLUID, PADDLE, WALLS};
-use sphwave_outputs::Result;
-use sphwave_outputs::loads::LoadProbe;
+use sphwave_scenarios::runs::Frame;
+use sphwave_scenarios::scenarios::{FIRST_BODY, FLUID, PADDLE, WALLS};
 use std::path::Path;
 
 /// The box's body id (the first fixed body of a scenario).
@@ -126,7 +126,7 @@ impl Default for BoxCase {
 
 /// The main job's smoothing length rule, coefh (h = coefh sqrt(2) dp), chosen from the
 /// study in docs/validation.md ("Formulation and smoothing length").
-pub const DEFAULT_COEFH: Real = sphwave_cli::scenarios::DEFAULT_COEFH;
+pub const DEFAULT_COEFH: Real = sphwave_scenarios::scenarios::DEFAULT_COEFH;
 
 /// The main job's coefsound (c0 = coefsound sqrt(g d0)): 20, chosen by the round-off
 /// study of docs/solitary-box.md ("Sensitivity to round-off"): at 10 the box's acoustic
@@ -154,7 +154,7 @@ pub const BOX_MODE_WAVELENGTH: Real = 13.5;
 /// second, 2 threads), for its time estimates: the d0/dp = 30 run of the convergence
 /// study ran at 1.36 x 10^6 beside other work, `cargo run --release` at 2.1 x 10^6
 /// (2026-12-21, docs/solitary-box.md), the estimate takes 2.0 x 10^6. That is less than
-/// half the dam break's (`sphwave_cli::runs::REFERENCE_SPEED`), whose case differs in
+/// half the dam break's (`sphwave_scenarios::runs::REFERENCE_SPEED`), whose case differs in
 /// h = 1.41 dp against 1.70 dp (1.45 times fewer neighbours), walls one layer thick
 /// against three, and no probes sampled every 0.02 s.
 pub const REFERENCE_SPEED: Real = 2.0e6;
@@ -306,8 +306,9 @@ impl BoxCase {
     /// (`Lattice::layers_covering`; 3 with h = 1.70 dp, where two left the fluid by
     /// the walls pushed towards them: docs/validation.md, "Wall layers").
     pub fn layer_count(&self) -> usize {
-        self.layers
-            .unwrap_or_else(|| sphwave_cli::cases::covering_wall_layers::<2>(&self.parameters()))
+        self.layers.unwrap_or_else(|| {
+            sphwave_scenarios::cases::covering_wall_layers::<2>(&self.parameters())
+        })
     }
 
     /// The domain: the tank, its walls and a margin.
@@ -438,15 +439,15 @@ impl BoxCase {
     /// Builds the case and runs it quietly into `out` (series, loads, frames as the
     /// case asks), with the default run options: the summary row. For tests and
     /// studies that need no progress bar.
-    pub fn run_in(&self, out: &Path) -> std::result::Result<BoxResult, sphwave_cli::CliError> {
+    pub fn run_in(&self, out: &Path) -> std::result::Result<BoxResult, sphwave_scenarios::Error> {
         let built = self.case()?;
-        let options = sphwave_cli::runs::RunOptions::default();
-        let summary = sphwave_cli::run(
+        let options = sphwave_scenarios::runs::RunOptions::default();
+        let summary = sphwave_scenarios::run(
             &built,
             out,
             &options,
-            &mut sphwave_cli::runs::Quiet,
-            &mut sphwave_cli::runs::NoHook,
+            &mut sphwave_scenarios::runs::Quiet,
+            &mut sphwave_scenarios::runs::NoHook,
         )?;
         Ok(BoxResult::new(self, summary))
     }

@@ -12,7 +12,7 @@
 //!
 //! let case = CylinderCase { diameter: 0.12, ..CylinderCase::default() };
 //! let text = case.scenario();
-//! let built = sphwave_cli::Scenario::parse(&text, "cylinder.toml")
+//! let built = sphwave_scenarios::Scenario::parse(&text, "cylinder.toml")
 //!     .unwrap()
 //!     .build_in::<3>("cylinder.toml", &text)
 //!     .unwrap();

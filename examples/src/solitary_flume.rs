@@ -19,13 +19,13 @@ use sphwave::fluid::{EquationOfState, Formulation, Tait};
 use sphwave::wavemakers::theory::{crest_time, law_elevation};
 use sphwave::wavemakers::{Rayleigh, SolitaryLaw, WaveLaw};
 use sphwave::{parameters::Parameters, parameters::SmoothingLength, parameters::SoundSpeed};
-use sphwave_cli::CliError;
-use sphwave_cli::cases::{
+use sphwave_outputs::Result;
+use sphwave_scenarios::Error;
+use sphwave_scenarios::cases::{
     BoundaryChoice, Case, DiffusionChoice, GaugeSpec, OutputSpec, Physics, PistonSpec,
     start_lattice,
 };
-use sphwave_cli::runs::{NoHook, Progress, Quiet, RunOptions};
-use sphwave_outputs::Result;
+use sphwave_scenarios::runs::{NoHook, Progress, Quiet, RunOptions};
 use std::path::Path;
 
 /// The paddle's body id.
@@ -149,8 +149,9 @@ impl FlumeCase {
     /// The wall and paddle layers: as given, or as many as fill the kernel support 2h
     /// (`Lattice::layers_covering`; 3 with h = 1.70 dp).
     pub fn wall_layer_count(&self) -> usize {
-        self.wall_layers
-            .unwrap_or_else(|| sphwave_cli::cases::covering_wall_layers::<2>(&self.parameters()))
+        self.wall_layers.unwrap_or_else(|| {
+            sphwave_scenarios::cases::covering_wall_layers::<2>(&self.parameters())
+        })
     }
 
     /// The particle spacing dp (m): d0 over a whole number of layers, so that the lattice
@@ -265,7 +266,7 @@ impl FlumeCase {
         ]
     }
 
-    /// The case as a runnable [`Case`] for [`sphwave_cli::run`], named
+    /// The case as a runnable [`Case`] for [`sphwave_scenarios::run`], named
     /// `flume_Hd<ratio>`.
     pub fn case(&self) -> Result<Case> {
         let (particles, lo, hi) = self.assemble()?;
@@ -328,11 +329,11 @@ impl FlumeCase {
     ///
     /// # Errors
     /// A failed build or run.
-    pub fn run(&self, out: &Path) -> std::result::Result<FlumeResult, CliError> {
+    pub fn run(&self, out: &Path) -> std::result::Result<FlumeResult, Error> {
         match self.run_with(out, &RunOptions::default(), &mut Quiet)? {
             FlumeRun::Done(r) => Ok(*r),
             // With no step limit the runner reaches the end or fails; this is a guard.
-            FlumeRun::Stopped => Err(CliError::Invalid {
+            FlumeRun::Stopped => Err(Error::Invalid {
                 path: String::from("<case A>"),
                 field: String::from("t_end"),
                 value: self.t_end.to_string(),
@@ -351,8 +352,8 @@ impl FlumeCase {
         out: &Path,
         options: &RunOptions,
         progress: &mut dyn Progress,
-    ) -> std::result::Result<FlumeRun, CliError> {
-        let summary = sphwave_cli::run(&self.case()?, out, options, progress, &mut NoHook)?;
+    ) -> std::result::Result<FlumeRun, Error> {
+        let summary = sphwave_scenarios::run(&self.case()?, out, options, progress, &mut NoHook)?;
         if !summary.complete {
             return Ok(FlumeRun::Stopped);
         }

@@ -4,8 +4,8 @@
 
 use sphwave::boundaries::Bed;
 use sphwave::core::{ParticleKind, Real, Vector2};
-use sphwave_cli::runs::{Frame, Quiet, RunOptions};
 use sphwave_examples::solitary_beach::{BeachCase, BeachResult, synolakis_run_up};
+use sphwave_scenarios::runs::{Frame, Quiet, RunOptions};
 
 #[test]
 fn the_checked_in_scenario_is_the_default_case() {
@@ -62,7 +62,7 @@ fn the_run_up_probe_finds_the_shoreline_the_particles_show() {
         Ok(())
     };
     let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
+    let summary = sphwave_scenarios::run(
         &built,
         dir.path(),
         &RunOptions::default(),

@@ -2,9 +2,9 @@
 //! written and parsed back, and the scenario file against the Rust-assembled case.
 
 use sphwave::core::Real;
-use sphwave_cli::Scenario;
-use sphwave_cli::runs::{Quiet, RunOptions};
 use sphwave_examples::solitary_box::{BoxCase, BoxResult};
+use sphwave_scenarios::Scenario;
+use sphwave_scenarios::runs::{Quiet, RunOptions};
 
 /// A short flume (paddle at 30 m, far wall at 65 m) at d0/dp = 10, run until the crest
 /// has passed the box.
@@ -20,7 +20,7 @@ fn short_case(ratio: Real) -> BoxCase {
     let mut case = BoxCase {
         ratio,
         coefh: 1.0,
-        diffusion: sphwave_cli::cases::DiffusionChoice::MolteniColagrossi,
+        diffusion: sphwave_scenarios::cases::DiffusionChoice::MolteniColagrossi,
         formulation: sphwave::fluid::Formulation::paper(),
         dp: 0.1,
         // The wave decides the overtopping, not the box's acoustic mode: coefsound 10
@@ -120,7 +120,7 @@ fn the_scenario_file_builds_the_rust_case() {
 }
 
 fn files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
-    sphwave_cli::runs::output_files(dir).unwrap()
+    sphwave_scenarios::runs::output_files(dir).unwrap()
 }
 
 /// Case B at d0/dp = 10 on a short flume for 1.5 s, through the main job's whole
@@ -143,14 +143,15 @@ fn case_b_outputs_do_not_depend_on_the_thread_count() {
         let dir = tempfile::tempdir().unwrap();
         let built = case.case().unwrap();
         let out = dir.path().to_path_buf();
-        let mut hook = |frame: &sphwave_cli::runs::Frame<'_>| write_pictures(&out, "pic", frame);
+        let mut hook =
+            |frame: &sphwave_scenarios::runs::Frame<'_>| write_pictures(&out, "pic", frame);
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .unwrap();
         let summary = pool
             .install(|| {
-                sphwave_cli::run(
+                sphwave_scenarios::run(
                     &built,
                     dir.path(),
                     &RunOptions::default(),
@@ -180,7 +181,7 @@ fn case_b_outputs_do_not_depend_on_the_thread_count() {
             "written to 4 decimals"
         );
         for name in ["x35", "x60", "box_Cz"] {
-            let pick = |s: &sphwave_cli::RunSummary| {
+            let pick = |s: &sphwave_scenarios::RunSummary| {
                 if name.starts_with("box") {
                     s.load(name)
                 } else {

@@ -3,9 +3,9 @@
 //! its draft (issue 17).
 
 use sphwave::core::{ParticleKind, Real};
-use sphwave_cli::cases::BoundaryChoice;
 use sphwave_examples::floating_box::{BoxMotion, MotionResult};
 use sphwave_examples::solitary_box::BoxCase;
+use sphwave_scenarios::cases::BoundaryChoice;
 
 /// The buoyancy coefficient: the submerged area 0.4 m x 5 m over A = 0.6 m x 5 m.
 const BUOYANCY: Real = 0.4 * 5.0 / 3.0;

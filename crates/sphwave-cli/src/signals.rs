@@ -1,7 +1,7 @@
 //! Stopping runs cleanly on SIGINT and SIGTERM, and the command-line flags of
 //! checkpoints shared by the binaries.
 
-use crate::errors::CliError;
+use sphwave_scenarios::Error;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -10,11 +10,11 @@ use std::sync::atomic::{AtomicBool, Ordering};
 ///
 /// # Errors
 /// A handler is already installed, or the system refused it.
-pub fn stop_on_signals() -> Result<Arc<AtomicBool>, CliError> {
+pub fn stop_on_signals() -> Result<Arc<AtomicBool>, Error> {
     let flag = Arc::new(AtomicBool::new(false));
     let set = flag.clone();
     ctrlc::set_handler(move || set.store(true, Ordering::SeqCst)).map_err(|e| {
-        CliError::SignalHandler {
+        Error::SignalHandler {
             message: e.to_string(),
         }
     })?;

@@ -3,7 +3,7 @@
 //! give in its `# expect:` lines: a regression in an error message (its file, line,
 //! field or reason) fails here.
 
-use sphwave_cli::Scenario;
+use sphwave_scenarios::Scenario;
 use std::path::Path;
 
 /// Parses and builds `text` as the file `name`: the error's message, or `None` if the

@@ -4,8 +4,8 @@
 //! stays below 0.02 sqrt(g d).
 
 use sphwave::core::ParticleKind;
-use sphwave_cli::Scenario;
-use sphwave_cli::runs::{Frame, Quiet, RunOptions};
+use sphwave_scenarios::Scenario;
+use sphwave_scenarios::runs::{Frame, Quiet, RunOptions};
 
 /// A tank 2 m long with 0.3 m of still water over the bed `points`, run to 1 s.
 fn tank(points: &str, boundary: &str) -> String {
@@ -62,7 +62,7 @@ fn hydrostatic(z: f64) -> f64 {
 }
 
 /// The mean of a pressure probe's samples from 0.5 s on.
-fn mean_pressure(s: &sphwave_cli::RunSummary, name: &str) -> f64 {
+fn mean_pressure(s: &sphwave_scenarios::RunSummary, name: &str) -> f64 {
     let series: Vec<f64> = s
         .pressure(name)
         .unwrap()
@@ -136,7 +136,7 @@ fn still(text: &str, from: f64) -> Stillness {
         Ok(())
     };
     let dir = tempfile::tempdir().unwrap();
-    let s = sphwave_cli::run(
+    let s = sphwave_scenarios::run(
         &case,
         dir.path(),
         &RunOptions::default(),

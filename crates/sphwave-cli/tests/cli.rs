@@ -20,6 +20,46 @@ fn write_case(dir: &Path, text: &str) -> String {
     path.display().to_string()
 }
 
+/// An input error is a message, not a crash: with `RUST_BACKTRACE=1`, as on many a Rust
+/// developer's machine, `sphwave check` on a tank that does not fit its domain prints
+/// the one-line error and no backtrace (anyhow's report from `main` added some twenty
+/// frames); an error's backtrace comes only on request, with `RUST_LIB_BACKTRACE=1`.
+#[test]
+fn an_input_error_prints_no_backtrace_under_rust_backtrace() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = write_case(
+        dir.path(),
+        &SMALL.replace("[tank]\nmin = [-0.1", "[tank]\nmin = [-9.0"),
+    );
+    assert_ne!(
+        std::fs::read_to_string(&bad).unwrap(),
+        SMALL,
+        "the test's edit took"
+    );
+    let check = |vars: &[(&str, &str)]| {
+        let mut command = Command::new(env!("CARGO_BIN_EXE_sphwave"));
+        command
+            .args(["check", &bad])
+            .env_remove("RUST_LIB_BACKTRACE");
+        for (k, v) in vars {
+            command.env(k, v);
+        }
+        command.output().unwrap()
+    };
+    let out = check(&[("RUST_BACKTRACE", "1")]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.starts_with("Error: ") && err.contains("tank.max") && err.contains("case.toml:"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    assert!(!err.contains("backtrace"), "{err}");
+    let asked = check(&[("RUST_BACKTRACE", "1"), ("RUST_LIB_BACKTRACE", "1")]);
+    let err = String::from_utf8_lossy(&asked.stderr);
+    assert!(err.contains("Stack backtrace:"), "{err}");
+}
+
 #[test]
 fn check_reports_the_case_and_refuses_a_bad_file_with_its_line() {
     let dir = tempfile::tempdir().unwrap();

@@ -31,7 +31,7 @@ fn run_args<'a>(case: &'a str, out: &'a str) -> Vec<&'a str> {
 }
 
 fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    sphwave_cli::runs::output_files(dir).unwrap()
+    sphwave_scenarios::runs::output_files(dir).unwrap()
 }
 
 /// Waits (at most five minutes) for the child to print `sphwave: paused writing ...` on stderr.
@@ -151,9 +151,9 @@ fn a_run_killed_at_any_instant_resumes_to_the_same_bytes() {
 /// is the last good one, and the run goes on from it to the same bytes.
 #[test]
 fn a_failed_write_stops_the_run_and_keeps_the_last_good_checkpoint() {
-    use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
+    use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions};
     let text = case_text();
-    let case = sphwave_cli::Scenario::parse(&text, "small.toml")
+    let case = sphwave_scenarios::Scenario::parse(&text, "small.toml")
         .unwrap()
         .build("small.toml", &text)
         .unwrap();
@@ -162,19 +162,19 @@ fn a_failed_write_stops_the_run_and_keeps_the_last_good_checkpoint() {
         ..RunOptions::default()
     };
     let straight = tempfile::tempdir().unwrap();
-    sphwave_cli::run(&case, straight.path(), &options, &mut Quiet, &mut NoHook).unwrap();
+    sphwave_scenarios::run(&case, straight.path(), &options, &mut Quiet, &mut NoHook).unwrap();
 
     let cut = tempfile::tempdir().unwrap();
     let frames = cut.path().join("frames");
     let moved = cut.path().join("frames-moved");
-    let mut sabotage = |f: &sphwave_cli::runs::Frame<'_>| {
+    let mut sabotage = |f: &sphwave_scenarios::runs::Frame<'_>| {
         if f.time > 0.25 && !moved.exists() {
             std::fs::rename(&frames, &moved).unwrap();
             std::fs::write(&frames, b"a file where the frames folder was").unwrap();
         }
         Ok(())
     };
-    let err = sphwave_cli::run(&case, cut.path(), &options, &mut Quiet, &mut sabotage)
+    let err = sphwave_scenarios::run(&case, cut.path(), &options, &mut Quiet, &mut sabotage)
         .unwrap_err()
         .to_string();
     assert!(err.contains("frames"), "{err}");
@@ -187,7 +187,7 @@ fn a_failed_write_stops_the_run_and_keeps_the_last_good_checkpoint() {
         resume: true,
         ..options
     };
-    sphwave_cli::run(&case, cut.path(), &resume, &mut Quiet, &mut NoHook).unwrap();
+    sphwave_scenarios::run(&case, cut.path(), &resume, &mut Quiet, &mut NoHook).unwrap();
     let (a, b) = (files(straight.path()), files(cut.path()));
     assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
     for (name, bytes) in &a {
@@ -201,7 +201,7 @@ fn a_failed_write_stops_the_run_and_keeps_the_last_good_checkpoint() {
 /// Counts the steps a run reports.
 struct Steps(usize);
 
-impl sphwave_cli::runs::Progress for Steps {
+impl sphwave_scenarios::runs::Progress for Steps {
     fn step(&mut self, _report: &sphwave::observers::StepReport, _speed: f64) {
         self.0 += 1;
     }
@@ -213,9 +213,9 @@ impl sphwave_cli::runs::Progress for Steps {
 /// read-only folder (`/proc`, read-only even for root, who ignores permissions).
 #[test]
 fn an_output_folder_that_cannot_be_written_stops_the_run_before_any_step() {
-    use sphwave_cli::runs::{NoHook, RunOptions};
+    use sphwave_scenarios::runs::{NoHook, RunOptions};
     let text = case_text();
-    let case = sphwave_cli::Scenario::parse(&text, "small.toml")
+    let case = sphwave_scenarios::Scenario::parse(&text, "small.toml")
         .unwrap()
         .build("small.toml", &text)
         .unwrap();
@@ -228,9 +228,10 @@ fn an_output_folder_that_cannot_be_written_stops_the_run_before_any_step() {
     }
     for out in &folders {
         let mut steps = Steps(0);
-        let err = sphwave_cli::run(&case, out, &RunOptions::default(), &mut steps, &mut NoHook)
-            .unwrap_err()
-            .to_string();
+        let err =
+            sphwave_scenarios::run(&case, out, &RunOptions::default(), &mut steps, &mut NoHook)
+                .unwrap_err()
+                .to_string();
         assert!(err.contains(&out.display().to_string()), "{err}");
         assert_eq!(steps.0, 0, "{} steps ran before: {err}", steps.0);
     }

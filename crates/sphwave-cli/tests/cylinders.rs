@@ -7,8 +7,8 @@
 
 use sphwave::boundaries::{Axis, BoundaryShape};
 use sphwave::core::{ParticleKind, Real};
-use sphwave_cli::scenarios::FIRST_BODY;
-use sphwave_cli::{Case, Scenario};
+use sphwave_scenarios::scenarios::FIRST_BODY;
+use sphwave_scenarios::{Case, Scenario};
 
 use crate::common;
 use common::mean_from;

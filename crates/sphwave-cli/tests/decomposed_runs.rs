@@ -8,8 +8,8 @@ use crate::common;
 
 use common::{assert_same, checkpoint_pieces, files};
 use sphwave::communicators::{Communicator, InProcessRanks};
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
-use sphwave_cli::{Case, RunSummary, Scenario};
+use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions};
+use sphwave_scenarios::{Case, RunSummary, Scenario};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -27,7 +27,7 @@ fn small() -> Case {
 /// Runs `case` on `size` ranks (1: one process) into `dir`; rank 0's summary.
 fn run_on(size: usize, case: &Case, dir: &Path, options: &RunOptions) -> RunSummary {
     if size == 1 {
-        return sphwave_cli::run(case, dir, options, &mut Quiet, &mut NoHook).unwrap();
+        return sphwave_scenarios::run(case, dir, options, &mut Quiet, &mut NoHook).unwrap();
     }
     let ranks = InProcessRanks::new(size);
     std::thread::scope(|s| {
@@ -38,7 +38,9 @@ fn run_on(size: usize, case: &Case, dir: &Path, options: &RunOptions) -> RunSumm
                     communicator: Some(Arc::new(comm) as Arc<dyn Communicator>),
                     ..options.clone()
                 };
-                s.spawn(move || sphwave_cli::run(case, dir, &options, &mut Quiet, &mut NoHook))
+                s.spawn(move || {
+                    sphwave_scenarios::run(case, dir, &options, &mut Quiet, &mut NoHook)
+                })
             })
             .collect();
         let mut summaries: Vec<RunSummary> = handles

@@ -2,8 +2,8 @@
 //! resumed run that writes the same bytes.
 
 use sphwave::core::ParticleKind;
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
-use sphwave_cli::{Case, RunSummary, Scenario};
+use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions};
+use sphwave_scenarios::{Case, RunSummary, Scenario};
 use std::path::Path;
 
 /// A box of half the water's density, 0.3 m x 0.1 m, released 1 cm above its
@@ -19,7 +19,7 @@ fn case(text: &str) -> Case {
 
 /// Runs `case` quietly into `dir` with `options`.
 fn run_in(case: &Case, dir: &Path, options: &RunOptions) -> RunSummary {
-    sphwave_cli::run(case, dir, options, &mut Quiet, &mut NoHook).unwrap()
+    sphwave_scenarios::run(case, dir, options, &mut Quiet, &mut NoHook).unwrap()
 }
 
 /// Runs `case` into a new temporary folder (kept while the caller holds it).
@@ -118,8 +118,8 @@ fn a_resumed_floating_run_writes_the_same_bytes() {
     );
     assert!(second.complete);
     let (a, b) = (
-        sphwave_cli::runs::output_files(straight.path()).unwrap(),
-        sphwave_cli::runs::output_files(chunked.path()).unwrap(),
+        sphwave_scenarios::runs::output_files(straight.path()).unwrap(),
+        sphwave_scenarios::runs::output_files(chunked.path()).unwrap(),
     );
     assert!(a.contains_key("float_pontoon_motion.csv"));
     assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());

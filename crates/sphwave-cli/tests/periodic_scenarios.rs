@@ -5,7 +5,7 @@
 //! nodes are mirrored across the bed only).
 
 use sphwave::core::{ParticleKind, Real};
-use sphwave_cli::{Case, Scenario};
+use sphwave_scenarios::{Case, Scenario};
 
 use crate::common;
 use common::mean_from;

@@ -6,8 +6,8 @@
 
 use sphwave::boundaries::Polygon;
 use sphwave::core::{ParticleKind, Vector2};
-use sphwave_cli::Scenario;
-use sphwave_cli::runs::{Frame, Quiet, RunOptions};
+use sphwave_scenarios::Scenario;
+use sphwave_scenarios::runs::{Frame, Quiet, RunOptions};
 
 const BAR: &str = r#"
 name = "bar"
@@ -108,7 +108,7 @@ fn a_polygonal_bar_keeps_the_fluid_out_and_its_mass() {
         Ok(())
     };
     let dir = tempfile::tempdir().unwrap();
-    let summary = sphwave_cli::run(
+    let summary = sphwave_scenarios::run(
         &case,
         dir.path(),
         &RunOptions::default(),
@@ -175,7 +175,7 @@ fn the_breakwater_example_builds_its_bar_and_its_seawall() {
 /// the bit, as the file.
 #[test]
 fn the_rust_api_builds_the_breakwater_as_the_file_does() {
-    use sphwave_cli::scenarios::{Body, RunUp, SideName, Wall};
+    use sphwave_scenarios::scenarios::{Body, RunUp, SideName, Wall};
     let text = include_str!("../../../examples/breakwater_seawall.toml");
     let from_file = Scenario::parse(text, "breakwater_seawall.toml")
         .unwrap()

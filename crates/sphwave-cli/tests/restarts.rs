@@ -1,8 +1,8 @@
 //! Checkpoints and restarts of whole runs, diagnosed failures, and the same bytes at 1
 //! and 2 threads.
 
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions, checkpoint_path, fingerprint};
-use sphwave_cli::{Case, CliError, Scenario};
+use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions, checkpoint_path, fingerprint};
+use sphwave_scenarios::{Case, Error, Scenario};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -65,15 +65,15 @@ fn first_fluid_beyond(case: &Case, x: f64) -> usize {
 }
 
 fn files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
-    sphwave_cli::runs::output_files(dir).unwrap()
+    sphwave_scenarios::runs::output_files(dir).unwrap()
 }
 
 fn run_in(
     case: &Case,
     dir: &Path,
     options: &RunOptions,
-) -> Result<sphwave_cli::RunSummary, CliError> {
-    sphwave_cli::run(case, dir, options, &mut Quiet, &mut NoHook)
+) -> Result<sphwave_scenarios::RunSummary, Error> {
+    sphwave_scenarios::run(case, dir, options, &mut Quiet, &mut NoHook)
 }
 
 fn assert_same(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>) {
@@ -118,7 +118,7 @@ fn resumes_exactly(case: Case) {
         ..RunOptions::default()
     };
     let owned = |options: &RunOptions| {
-        sphwave_cli::run_owned(
+        sphwave_scenarios::run_owned(
             case.clone(),
             chunked.path(),
             options,
@@ -205,7 +205,7 @@ fn a_blown_up_particle_stops_the_run_with_a_diagnosis() {
     let err = run_in(&case, dir.path(), &options).unwrap_err();
     let text = err.to_string();
     assert!(text.contains("time step fell below its floor"), "{text}");
-    assert!(matches!(err, CliError::RunFailed { .. }), "{text}");
+    assert!(matches!(err, Error::RunFailed { .. }), "{text}");
     assert!(
         text.contains(&format!("{id} at (")),
         "{text} does not name particle {id}"

@@ -3,7 +3,7 @@
 //! panic, never a hang; an accepted name is always a safe file stem.
 
 use proptest::prelude::*;
-use sphwave_cli::Scenario;
+use sphwave_scenarios::Scenario;
 
 const CASE_B: &str = include_str!("../../../examples/solitary_box.toml");
 

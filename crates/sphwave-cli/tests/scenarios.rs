@@ -1,11 +1,11 @@
 //! Scenario files: malformed ones get an error with the line, impossible values are
 //! refused before any particle is made, and valid ones build.
 
-use sphwave_cli::{CliError, Scenario};
+use sphwave_scenarios::{Error, Scenario};
 
 const CASE_B: &str = include_str!("../../../examples/solitary_box.toml");
 
-fn build(text: &str) -> Result<sphwave_cli::Case, CliError> {
+fn build(text: &str) -> Result<sphwave_scenarios::Case, Error> {
     Scenario::parse(text, "case.toml")?.build("case.toml", text)
 }
 
@@ -23,13 +23,13 @@ fn case_b_builds_and_checks() {
     let case = build(CASE_B).unwrap();
     let counts = case.counts();
     assert!(counts.fluid > 20_000 && counts.moving > 0 && counts.fixed > 0);
-    let report = sphwave_cli::check(&case).unwrap();
+    let report = sphwave_scenarios::check(&case).unwrap();
     // c0 = 20 sqrt(g d0), h = coefh sqrt(2) dp with the file's coefh 1.2.
     assert!((report.c0 - 20.0 * 9.81f64.sqrt()).abs() < 1e-9);
     assert!((report.h - 1.2 * 2f64.sqrt() * 0.05).abs() < 1e-12);
     assert!(report.first_dt > 0.0 && report.first_dt < 0.2 * report.h / report.c0 * 1.0001);
     // Checked with its particles handed over (the main job's way), the same report.
-    let owned = sphwave_cli::check_owned(case.clone()).unwrap();
+    let owned = sphwave_scenarios::check_owned(case.clone()).unwrap();
     assert_eq!(owned.first_dt.to_bits(), report.first_dt.to_bits());
     assert_eq!(
         (owned.counts, owned.steps, owned.memory),
@@ -43,7 +43,7 @@ fn a_wrong_type_names_its_line_and_what_was_expected() {
     let Err(err) = Scenario::parse(&text, "case.toml") else {
         panic!("parsed")
     };
-    let CliError::Parse { line, message, .. } = &err else {
+    let Error::Parse { line, message, .. } = &err else {
         panic!("{err}")
     };
     assert_eq!(*line, line_of(&text, "dp = \"fine\""));
@@ -68,7 +68,7 @@ fn an_unknown_or_missing_field_is_named() {
 
 fn refused(text: &str, field: &str) -> String {
     match build(text) {
-        Err(e @ CliError::Invalid { .. }) => {
+        Err(e @ Error::Invalid { .. }) => {
             let s = e.to_string();
             assert!(s.contains(field), "{s} does not name {field}");
             s
@@ -132,7 +132,7 @@ fn a_scenario_survives_a_round_trip_through_toml() {
 /// fluid: the tank's inside, in front of the paddle, outside the box.
 #[test]
 fn an_mdbc_scenario_mirrors_every_boundary_particle_into_the_fluid() {
-    use sphwave_cli::cases::BoundaryChoice;
+    use sphwave_scenarios::cases::BoundaryChoice;
     let text = replace("boundary = \"dbc\"", "boundary = \"mdbc\"");
     let case = build(&text).unwrap();
     assert_eq!(case.physics.boundary, BoundaryChoice::Mdbc);
@@ -147,7 +147,7 @@ fn an_mdbc_scenario_mirrors_every_boundary_particle_into_the_fluid() {
         // Every ghost node lies in the flume (right of the paddle's face at 20 m, above
         // the bed, left of the far wall) and outside the box.
         let in_box = g.x > 50.0 && g.x < 55.0 && g.y > 0.6 && g.y < 1.2;
-        let behind_paddle = p.body[i] == sphwave_cli::scenarios::PADDLE && g.x < 20.0;
+        let behind_paddle = p.body[i] == sphwave_scenarios::scenarios::PADDLE && g.x < 20.0;
         assert!(
             g.y > 0.0 && g.x < 80.0 && !in_box && !behind_paddle,
             "{g:?}"
@@ -249,7 +249,7 @@ fn the_diffusion_scope_is_read_and_overrides_the_formulation() {
         "diffusion_scope = \"fluid-pairs\"",
         "diffusion_scope = \"walls\"",
     );
-    let Err(CliError::Parse { line, message, .. }) = Scenario::parse(&text, "case.toml") else {
+    let Err(Error::Parse { line, message, .. }) = Scenario::parse(&text, "case.toml") else {
         panic!("an unknown scope parsed")
     };
     assert_eq!(line, line_of(&text, "diffusion_scope"));
@@ -279,7 +279,7 @@ fn three_component_vectors_make_a_3d_scenario_never_a_cut_2d_one() {
     let scenario = Scenario::parse(&text, "case.toml").unwrap();
     assert_eq!(scenario.dimension("case.toml", &text).unwrap(), 3);
     let err = scenario.build("case.toml", &text).unwrap_err();
-    let CliError::Invalid { path, field, .. } = &err else {
+    let Error::Invalid { path, field, .. } = &err else {
         panic!("{err}")
     };
     let line = 1 + text

@@ -5,8 +5,8 @@
 
 use sphwave::boundaries::{BoundaryShape, TriangleMesh};
 use sphwave::core::{BodyId, Vector3};
-use sphwave_cli::Scenario;
-use sphwave_cli::scenarios::FIRST_BODY;
+use sphwave_scenarios::Scenario;
+use sphwave_scenarios::scenarios::FIRST_BODY;
 use std::path::Path;
 
 /// A closed 3D tank, 0.4 x 0.2 x 0.2 m of water at dp = 0.02 m, with one body.
@@ -47,7 +47,7 @@ fn write_stl(path: &Path, triangles: impl Iterator<Item = [Vector3; 3]>) {
     stl_io::write_stl(&mut file, triangles.iter()).unwrap();
 }
 
-fn build(dir: &Path, text: &str) -> Result<sphwave_cli::Case<3>, sphwave_cli::CliError> {
+fn build(dir: &Path, text: &str) -> Result<sphwave_scenarios::Case<3>, sphwave_scenarios::Error> {
     let path = dir.join("tank.toml");
     std::fs::write(&path, text).unwrap();
     let name = path.to_string_lossy().into_owned();
@@ -74,7 +74,7 @@ fn an_stl_cube_is_the_box_of_its_corners() {
     assert_eq!(from_mesh.particles.position, from_box.particles.position);
     assert_eq!(from_mesh.particles.kind, from_box.particles.kind);
     let block = BodyId(FIRST_BODY);
-    let count = |case: &sphwave_cli::Case<3>| {
+    let count = |case: &sphwave_scenarios::Case<3>| {
         (0..case.particles.len())
             .filter(|&i| case.particles.body[i] == block)
             .count()

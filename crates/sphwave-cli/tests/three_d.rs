@@ -1,4 +1,4 @@
-//! The runner in 3D: the same `sphwave_cli::run` as in 2D, on a `Case<3>`. Still water
+//! The runner in 3D: the same `sphwave_scenarios::run` as in 2D, on a `Case<3>`. Still water
 //! in a closed tank: a gauge at (x, y) reads the still level, the walls carry the
 //! water's weight with no net horizontal load, ParaView frames hold three-dimensional
 //! points, and the outputs do not depend on the number of threads.
@@ -7,9 +7,9 @@ use sphwave::boundaries::{BodyShape, BoundaryShape, TankFaces};
 use sphwave::core::{BodyId, Real, Vector3};
 use sphwave::fluid::{EquationOfState, Tait};
 use sphwave::parameters::{Parameters, SmoothingLength, SoundSpeed};
-use sphwave_cli::cases::{Case, GaugeSpec, KernelChoice, OutputSpec, Physics, start_lattice};
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions, output_files};
 use sphwave_outputs::loads::LoadProbe;
+use sphwave_scenarios::cases::{Case, GaugeSpec, KernelChoice, OutputSpec, Physics, start_lattice};
+use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions, output_files};
 
 use crate::common;
 use common::mean_from;
@@ -105,13 +105,15 @@ fn tank() -> Case<3> {
     }
 }
 
-fn run_with(threads: usize, out: &std::path::Path) -> sphwave_cli::RunSummary {
+fn run_with(threads: usize, out: &std::path::Path) -> sphwave_scenarios::RunSummary {
     let case = tank();
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .unwrap()
-        .install(|| sphwave_cli::run(&case, out, &RunOptions::default(), &mut Quiet, &mut NoHook))
+        .install(|| {
+            sphwave_scenarios::run(&case, out, &RunOptions::default(), &mut Quiet, &mut NoHook)
+        })
         .unwrap()
 }
 
@@ -199,7 +201,7 @@ fn a_3d_run_does_not_depend_on_the_thread_count() {
 #[test]
 fn check_reports_a_3d_case_in_3d() {
     let case = tank();
-    let report = sphwave_cli::check(&case).unwrap();
+    let report = sphwave_scenarios::check(&case).unwrap();
     assert_eq!(report.counts.total(), case.particles.len());
     assert!(
         (report.h / (1.2 * 3.0_f64.sqrt() * DP) - 1.0).abs() < 1e-12,
@@ -228,7 +230,7 @@ fn a_3d_run_resumes_from_its_checkpoint_exactly() {
     };
     let run = |dir: &std::path::Path, options: RunOptions, threads| {
         pool(threads)
-            .install(|| sphwave_cli::run(&case, dir, &options, &mut Quiet, &mut NoHook))
+            .install(|| sphwave_scenarios::run(&case, dir, &options, &mut Quiet, &mut NoHook))
             .unwrap()
     };
     let straight = tempfile::tempdir().unwrap();

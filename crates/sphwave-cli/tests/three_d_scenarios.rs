@@ -4,8 +4,8 @@
 //! spans the flume's width, and the wave it makes is the same across the width.
 
 use sphwave::core::{ParticleKind, Real};
-use sphwave_cli::scenarios::PADDLE;
-use sphwave_cli::{CliError, Scenario};
+use sphwave_scenarios::scenarios::PADDLE;
+use sphwave_scenarios::{Error, Scenario};
 
 use crate::common;
 
@@ -84,7 +84,7 @@ fn crest_of(series: &[(Real, Real)]) -> (Real, Real) {
     (t, top - series[0].1)
 }
 
-fn build3(text: &str) -> Result<sphwave_cli::Case<3>, CliError> {
+fn build3(text: &str) -> Result<sphwave_scenarios::Case<3>, Error> {
     Scenario::parse(text, "flume3d.toml")?.build_in::<3>("flume3d.toml", text)
 }
 
@@ -259,7 +259,7 @@ fn the_3d_box_example_builds() {
     // 500 x 40 x 20 lattice points of water, less the box's 100 x 20 x 8 below z = 0.2.
     assert_eq!(fluid, 500 * 40 * 20 - 100 * 20 * 8);
     assert_eq!(case.crowded, 0);
-    let box_id = sphwave::core::BodyId(sphwave_cli::scenarios::FIRST_BODY);
+    let box_id = sphwave::core::BodyId(sphwave_scenarios::scenarios::FIRST_BODY);
     let solid = (0..p.len()).filter(|&i| p.body[i] == box_id).count();
     assert_eq!(solid, 100 * 20 * 12);
     assert_eq!(case.probes.len(), 1);
@@ -271,7 +271,7 @@ fn the_3d_box_example_builds() {
         .find(|g| g.name == "x2.5_beside")
         .unwrap();
     assert_eq!((beside.x, beside.y), (2.5, 0.05));
-    let report = sphwave_cli::check(&case).unwrap();
+    let report = sphwave_scenarios::check(&case).unwrap();
     assert_eq!(report.counts.total(), p.len());
     assert!(
         (report.h / (1.2 * 3.0_f64.sqrt() * 0.01) - 1.0).abs() < 1e-12,

@@ -6,8 +6,8 @@
 
 use sphwave::boundaries::{Polyline, Side};
 use sphwave::core::{ParticleKind, Vector2};
-use sphwave_cli::Scenario;
-use sphwave_cli::runs::{Frame, Quiet, RunOptions};
+use sphwave_scenarios::Scenario;
+use sphwave_scenarios::runs::{Frame, Quiet, RunOptions};
 
 const DEPTH: f64 = 0.3;
 
@@ -84,7 +84,7 @@ fn still_water_against_a_seawall() {
             Ok(())
         };
         let dir = tempfile::tempdir().unwrap();
-        let s = sphwave_cli::run(
+        let s = sphwave_scenarios::run(
             &case,
             dir.path(),
             &RunOptions::default(),

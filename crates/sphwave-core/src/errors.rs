@@ -1,6 +1,6 @@
 //! The errors of the model: parameters, particles, geometry and grids. Each layer
 //! above has its own enum that holds this one (`sphwave::Error` adds files and
-//! checkpoints, `sphwave_outputs::Error` the outputs, `sphwave_cli::CliError` scenario
+//! checkpoints, `sphwave_outputs::Error` the outputs, `sphwave_scenarios::Error` scenario
 //! files and runs).
 
 use crate::Real;

@@ -6,8 +6,8 @@ use clap::Parser;
 use sphwave::core::ParticleKind;
 use sphwave::kernels::Kernel;
 use sphwave::{Simulation, fluid, integrators};
-use sphwave_cli::cases::IntegratorChoice;
 use sphwave_examples::dam_break::DamBreakCase;
+use sphwave_scenarios::cases::IntegratorChoice;
 use std::time::Instant;
 
 /// DualSPHysics's 2D dam break (CaseDambreakVal2D) as a speed benchmark.
@@ -38,7 +38,7 @@ struct Args {
     span: f64,
     /// The boundary model: "dbc" (DualSPHysics's case's) or "mdbc".
     #[arg(long, default_value = "dbc", help_heading = "Physics")]
-    boundary: sphwave_cli::cases::BoundaryChoice,
+    boundary: sphwave_scenarios::cases::BoundaryChoice,
     /// Particle shifting (Lind et al. 2012).
     #[arg(long, help_heading = "Physics")]
     shifting: bool,
@@ -55,10 +55,17 @@ struct Args {
     record: Option<std::path::PathBuf>,
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args = Args::parse();
     // Under `mpirun -np N` (built with `--features mpi`) the ranks share one run.
-    let launch = sphwave_cli::launches::launch()?;
+    let launch = sphwave_scenarios::launches::launch()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()
@@ -128,7 +135,7 @@ type Case<const D: usize, K, I> =
 fn run<const D: usize, K: Kernel<D>, I: integrators::Integrator<D>>(
     args: &Args,
     mut sim: Case<D, K, I>,
-    launch: &sphwave_cli::launches::Launch,
+    launch: &sphwave_scenarios::launches::Launch,
 ) -> Result<()> {
     // Counted from a gathered copy, dropped at once so that it does not count in the
     // peak memory reported below.
@@ -139,7 +146,7 @@ fn run<const D: usize, K: Kernel<D>, I: integrators::Integrator<D>>(
     let d = sim.derived();
     let (root, ranks) = (launch.is_root(), launch.rank_of().1);
     if root {
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "dam-break {D}D: {n} particles ({fluid} fluid, {} boundary), dp = {} m, h = {:.5} m, c0 = {:.2} m/s, {}, {} ranks x {} threads",
             n - fluid,
             args.dp,
@@ -163,7 +170,7 @@ fn run<const D: usize, K: Kernel<D>, I: integrators::Integrator<D>>(
         particle_steps += (n - report.total_excluded) as u64;
         excluded = report.total_excluded;
         if report.time >= next_report && root {
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "  t = {:.3} s, step {}, dt = {:.3e} s, excluded {}",
                 report.time,
                 report.step,
@@ -179,7 +186,7 @@ fn run<const D: usize, K: Kernel<D>, I: integrators::Integrator<D>>(
     }
     let steps = sim.state().step;
     let rate = particle_steps as f64 / wall;
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "steps: {steps}, wall time: {wall:.2} s, particle-steps/s: {rate:.3e} ({:.2} x DualSPHysics's 1.49e6), grid rebuilds: {}, excluded: {}",
         rate / 1.49e6,
         sim.forces().rebuilds(),
@@ -211,14 +218,14 @@ fn run<const D: usize, K: Kernel<D>, I: integrators::Integrator<D>>(
         .with_context(|| format!("writing {}", path.display()))?;
     }
     match peak_memory() {
-        Some(bytes) => sphwave_cli::say!(
+        Some(bytes) => sphwave_scenarios::say!(
             "neighbours per particle (within 2h + skin): {:.1}, peak memory: {:.1} MB, {:.0} bytes per particle (at the end {:.1} MB)",
             pairs as f64 / n as f64,
             bytes as f64 / 1e6,
             bytes as f64 / n as f64,
             resident_memory().unwrap_or(0) as f64 / 1e6
         ),
-        None => sphwave_cli::say!(
+        None => sphwave_scenarios::say!(
             "neighbours per particle (within 2h + skin): {:.1}",
             pairs as f64 / n as f64
         ),

@@ -5,12 +5,12 @@
 
 use anyhow::{Context, Result};
 use clap::Parser;
-use sphwave_cli::runs::{NoHook, ProgressBar};
 use sphwave_examples::floating_box::{
     BoxMotion, MotionResult, write_motion_figures, write_motion_summary,
 };
 use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_box::BoxCase;
+use sphwave_scenarios::runs::{NoHook, ProgressBar};
 use std::path::PathBuf;
 
 /// The paper's box floating in the H/d = 0.3 solitary wave: free, and heave only.
@@ -36,7 +36,14 @@ struct Args {
     run: RunArgs,
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args = Args::parse();
     let started = args.run.start(&args.out)?;
     let mut results = Vec::new();
@@ -57,7 +64,7 @@ fn main() -> Result<()> {
         };
         let built = case.case()?;
         let body = &built.floating[0].body;
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "floating box ({}): dp = {} m (d0/dp = {:.0}), {} particles, density {:.1} kg/m^3 (mass {:.1} kg/m, I_yy {:.2} kg m^2/m), to t = {:.2} s",
             motion.name(),
             case.dp,
@@ -74,18 +81,18 @@ fn main() -> Result<()> {
         let mut bar = ProgressBar::new(case.t_end, motion.name());
         let summary = started
             .pool
-            .install(|| sphwave_cli::run_owned(built, &out, &options, &mut bar, &mut NoHook));
+            .install(|| sphwave_scenarios::run_owned(built, &out, &options, &mut bar, &mut NoHook));
         bar.finish();
         let summary = summary.with_context(|| format!("running the {} box", motion.name()))?;
         if !summary.complete {
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "  stopped after {} steps with a checkpoint; go on with --resume",
                 summary.steps
             );
             continue;
         }
         let r = MotionResult::new(motion, case.dp, summary);
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  {} steps in {:.0} s: heave {:+.3} / {:+.3} m, surge {:+.3} / {:+.3} m (at the end {:+.3} m), pitch {:+.2} / {:+.2} deg",
             r.summary.steps,
             r.summary.wall_time,
@@ -101,7 +108,7 @@ fn main() -> Result<()> {
         write_motion_summary(&args.out.join("summary.csv"), &results)?;
         write_motion_figures(&args.out, &results)?;
     }
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "outputs in {}: summary.csv, floating_heave.png, floating_surge.png, floating_pitch.png, <motion>/*_box_motion.csv",
         args.out.display()
     );

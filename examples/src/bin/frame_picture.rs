@@ -63,7 +63,14 @@ fn numbers(s: &str) -> Result<Vec<Real>, String> {
         .collect()
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args = Args::parse();
     let frame = VtuFrame::read(&args.frame)?;
     let Some(values) = frame.scalar(&args.field) else {

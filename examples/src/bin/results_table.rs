@@ -56,7 +56,14 @@
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("crests") if args.len() >= 3 => {

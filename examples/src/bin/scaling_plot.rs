@@ -21,7 +21,14 @@ fn median(values: &mut [f64]) -> f64 {
     }
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let mut args = std::env::args().skip(1);
     let (Some(input), Some(output)) = (args.next(), args.next()) else {
         bail!("usage: scaling-plot RECORD.csv OUTPUT.png");

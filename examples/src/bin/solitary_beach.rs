@@ -4,12 +4,12 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
-use sphwave_cli::cases::BoundaryChoice;
-use sphwave_cli::runs::{Frame, ProgressBar, REFERENCE_SPEED};
 use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_beach::{
     BeachCase, BeachResult, Snapshot, breaking_limit, synolakis_run_up,
 };
+use sphwave_scenarios::cases::BoundaryChoice;
+use sphwave_scenarios::runs::{Frame, ProgressBar, REFERENCE_SPEED};
 use std::path::PathBuf;
 
 /// A solitary wave from a Rayleigh piston runs up a plane beach.
@@ -51,7 +51,14 @@ struct Args {
     run: RunArgs,
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args = Args::parse();
     if args.d_over_dp == 0 {
         bail!("--d-over-dp 0: the depth needs at least one particle layer");
@@ -73,14 +80,14 @@ fn main() -> Result<()> {
             .with_context(|| format!("creating {}", args.out.display()))?;
         let path = args.out.join(format!("{}.toml", case.name()));
         sphwave::files::write_atomic(&path, text.as_bytes())?;
-        sphwave_cli::say!("{}", path.display());
+        sphwave_scenarios::say!("{}", path.display());
         return Ok(());
     }
     // The check takes its case's particles, and the run a case built again.
-    let estimate = sphwave_cli::check_owned(case.case()?)?;
+    let estimate = sphwave_scenarios::check_owned(case.case()?)?;
     let built = case.case()?;
     let limit = breaking_limit(case.cot_slope);
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "beach: H/d = {}, d = {} m, 1:{} beach, toe at {:.2} m, dp = {:.4} m (d/dp = {}), {} particles, to t = {:.2} s",
         case.ratio,
         case.depth,
@@ -91,7 +98,7 @@ fn main() -> Result<()> {
         built.counts().total(),
         case.end_time()?
     );
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "  Synolakis (1987): R/d = {:.4}{}; about {:.2e} particle-steps, {:.1} min at {:.0e} particle-steps/s (2 cores)",
         synolakis_run_up(case.ratio, case.cot_slope),
         if case.ratio < limit {
@@ -116,25 +123,25 @@ fn main() -> Result<()> {
     let mut bar = ProgressBar::new(case.end_time()?, &case.name());
     let summary = started
         .pool
-        .install(|| sphwave_cli::run_owned(built, &args.out, &options, &mut bar, &mut hook));
+        .install(|| sphwave_scenarios::run_owned(built, &args.out, &options, &mut bar, &mut hook));
     bar.finish();
     let summary = summary.context("running the beach case")?;
     if !summary.complete {
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  stopped after {} steps with a checkpoint; go on with --resume",
             summary.steps
         );
         return Ok(());
     }
     let result = BeachResult::new(case, summary);
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "  {} steps in {:.0} s ({:.2e} particle-steps/s)",
         result.summary.steps,
         result.summary.wall_time,
         result.summary.speed
     );
     match (result.max_run_up, result.against_synolakis()) {
-        (Some((t, r)), Some(e)) => sphwave_cli::say!(
+        (Some((t, r)), Some(e)) => sphwave_scenarios::say!(
             "  largest run-up R = {r:.4} m at t = {t:.2} s: R/d = {:.4} (Synolakis {:.4}, {:+.1} %); offshore crest {:.4} m (H = {:.4} m)",
             r / case.depth,
             result.synolakis / case.depth,
@@ -142,12 +149,12 @@ fn main() -> Result<()> {
             result.offshore_crest.unwrap_or(f64::NAN),
             case.height()
         ),
-        _ => sphwave_cli::say!("  the run-up probe found no water on the beach"),
+        _ => sphwave_scenarios::say!("  the run-up probe found no water on the beach"),
     }
     result
         .write(&args.out, &snapshots)
         .context("writing the results")?;
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "outputs in {}: summary.csv, {name}_run_up.png, {name}_gauges.png, {name}_geometry.png, {name}_run_up_max.png, *_run_ups.csv, *_gauges.csv, *_pressures.csv, frames/*.pvd",
         args.out.display(),
         name = case.name()

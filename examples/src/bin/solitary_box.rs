@@ -3,13 +3,13 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
-use sphwave_cli::cases::DiffusionChoice;
-use sphwave_cli::runs::{Frame, ProgressBar};
 use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_box::{
     BoxCase, BoxResult, PAPER_RATIOS, REFERENCE_SPEED, RecordedRun, write_figures, write_pictures,
     write_summary,
 };
+use sphwave_scenarios::cases::DiffusionChoice;
+use sphwave_scenarios::runs::{Frame, ProgressBar};
 use std::path::PathBuf;
 
 /// A solitary wave from a Rayleigh piston strikes a fixed box: gauges, loads C_x and
@@ -63,7 +63,7 @@ struct Args {
     diffusion: Option<DiffusionChoice>,
     /// The boundary model: "dbc" or "mdbc" (default: the main job's).
     #[arg(long, help_heading = "Physics")]
-    boundary: Option<sphwave_cli::cases::BoundaryChoice>,
+    boundary: Option<sphwave_scenarios::cases::BoundaryChoice>,
     /// Particle shifting (Lind et al. 2012, DualSPHysics's defaults).
     #[arg(long, help_heading = "Physics")]
     shifting: bool,
@@ -92,7 +92,14 @@ struct Args {
     run: RunArgs,
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args = Args::parse();
     // Under `mpirun -np N` (built with `--features mpi`) each run is shared by the
     // ranks; rank 0 writes and reports.
@@ -155,23 +162,23 @@ fn main() -> Result<()> {
         };
         // The check takes its case's particles, and the run a case built again: the
         // run never holds the case's particles beside the check's simulation.
-        let estimate = sphwave_cli::check_owned(case.case()?)?;
+        let estimate = sphwave_scenarios::check_owned(case.case()?)?;
         let built = case.case()?;
         let n = built.counts().total();
-        let options = sphwave_cli::runs::RunOptions {
+        let options = sphwave_scenarios::runs::RunOptions {
             communicator: started.launch.communicator.clone(),
             ..args.run.options(&args.out, &built, &started.interrupt)
         };
         if !root {
             let summary = started.pool.install(|| {
-                let mut quiet = sphwave_cli::runs::Quiet;
-                let mut none = sphwave_cli::runs::NoHook;
-                sphwave_cli::run_owned(built, &args.out, &options, &mut quiet, &mut none)
+                let mut quiet = sphwave_scenarios::runs::Quiet;
+                let mut none = sphwave_scenarios::runs::NoHook;
+                sphwave_scenarios::run_owned(built, &args.out, &options, &mut quiet, &mut none)
             });
             summary.with_context(|| format!("running H/d = {ratio}"))?;
             continue;
         }
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "case B: H/d = {ratio}, dp = {} m (d0/dp = {:.0}), {} particles, flume {} to {} m, paddle starts at {} s, to t = {:.2} s",
             case.dp,
             case.depth / case.dp,
@@ -181,7 +188,7 @@ fn main() -> Result<()> {
             case.settle,
             case.t_end
         );
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  model: Wendland C2 with h = {:.3} dp (coefh {}), c0 = {} sqrt(g d0), alpha {}, diffusion {:?} delta 0.1, formulation {}, boundaries {} ({} layers), {}",
             case.coefh * 2.0_f64.sqrt(),
             case.coefh,
@@ -197,7 +204,7 @@ fn main() -> Result<()> {
                 "no shifting"
             }
         );
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores){}",
             estimate.particle_steps,
             estimate.particle_steps / REFERENCE_SPEED / 60.0,
@@ -228,20 +235,20 @@ fn main() -> Result<()> {
             Ok(())
         };
         let mut bar = ProgressBar::new(case.t_end, &format!("H/d = {ratio}"));
-        let summary = started
-            .pool
-            .install(|| sphwave_cli::run_owned(built, &args.out, &options, &mut bar, &mut hook));
+        let summary = started.pool.install(|| {
+            sphwave_scenarios::run_owned(built, &args.out, &options, &mut bar, &mut hook)
+        });
         bar.finish();
         let summary = summary.with_context(|| format!("running H/d = {ratio}"))?;
         if !summary.complete {
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "  stopped after {} steps with a checkpoint; go on with --resume",
                 summary.steps
             );
             continue;
         }
         let result = BoxResult::new(&case, summary);
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  {} steps in {:.0} s ({:.2e} particle-steps/s, {:.1} % in the solver's steps): Delta C_x = {:.4}, Delta C_z = {:.4}, peaks {}, overtopping {}, max speed {:.2} m/s, {} pictures",
             result.summary.steps,
             result.summary.wall_time,
@@ -260,7 +267,7 @@ fn main() -> Result<()> {
             drawn
         );
         if let Some((_, up)) = result.peaks.first() {
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "  crest at 35 m {:.0} % of H; load ranges over the wave's passage ({:.1} to {:.1} s) after a {:.2} s moving average (raw: Delta C_x {:.4}, Delta C_z {:.4}); resolution and convergence: docs/solitary-box.md",
                 100.0 * up / case.wave_height(),
                 result.event_window.0,
@@ -278,7 +285,7 @@ fn main() -> Result<()> {
     if !root {
         return Ok(());
     }
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "outputs in {}: summary.csv, *_gauges.csv, *_loads.csv, fig*.png, pictures, frames/*.pvd",
         args.out.display()
     );
@@ -290,7 +297,7 @@ fn main() -> Result<()> {
 fn print_distance_from_finest(result: &BoxResult) {
     let this = RecordedRun::from_result(result);
     match this.finest_on_record() {
-        Some(finer) => sphwave_cli::say!(
+        Some(finer) => sphwave_scenarios::say!(
             "  against the finest run of this model on record (d0/dp = {:.0}, docs/solitary-box.md \"Convergence\"): {}",
             1.0 / finer.dp,
             this.distance_from(&finer)
@@ -299,7 +306,7 @@ fn print_distance_from_finest(result: &BoxResult) {
                 .collect::<Vec<_>>()
                 .join(", ")
         ),
-        None => sphwave_cli::say!(
+        None => sphwave_scenarios::say!(
             "  no finer run of this model and H/d on record: its distance from converged is unmeasured (docs/solitary-box.md \"Convergence\")"
         ),
     }

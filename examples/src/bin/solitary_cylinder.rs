@@ -4,10 +4,10 @@
 
 use anyhow::{Context, Result};
 use clap::Parser;
-use sphwave_cli::runs::{NoHook, ProgressBar, reference_speed};
 use sphwave_examples::plots::{Curve, line_chart};
 use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_cylinder::{CylinderCase, CylinderResult};
+use sphwave_scenarios::runs::{NoHook, ProgressBar, reference_speed};
 use std::path::PathBuf;
 
 /// A solitary wave from a Rayleigh piston strikes a vertical circular cylinder on the
@@ -57,7 +57,14 @@ struct Args {
     run: RunArgs,
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args = Args::parse();
     let started = args.run.start(&args.out)?;
     let case = CylinderCase {
@@ -78,9 +85,9 @@ fn main() -> Result<()> {
     let text = case.scenario();
     std::fs::write(&file, &text).with_context(|| format!("writing {}", file.display()))?;
     let name = file.display().to_string();
-    let built = sphwave_cli::Scenario::parse(&text, &name)?.build_in::<3>(&name, &text)?;
-    let estimate = sphwave_cli::check(&built)?;
-    sphwave_cli::say!(
+    let built = sphwave_scenarios::Scenario::parse(&text, &name)?.build_in::<3>(&name, &text)?;
+    let estimate = sphwave_scenarios::check(&built)?;
+    sphwave_scenarios::say!(
         "solitary wave H/d = {} against a cylinder of diameter {} m at ({}, {}) m: d = {} m, dp = {} m (d/dp = {:.0}), {} particles, to t = {} s",
         case.ratio,
         case.diameter,
@@ -92,7 +99,7 @@ fn main() -> Result<()> {
         built.counts().total(),
         case.t_end
     );
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "  about {:.2e} particle-steps: {:.0} min at {:.0e} particle-steps/s (2 cores)",
         estimate.particle_steps,
         estimate.particle_steps / reference_speed::<3>() / 60.0,
@@ -102,11 +109,11 @@ fn main() -> Result<()> {
     let mut bar = ProgressBar::new(case.t_end, "cylinder");
     let summary = started
         .pool
-        .install(|| sphwave_cli::run(&built, &args.out, &options, &mut bar, &mut NoHook));
+        .install(|| sphwave_scenarios::run(&built, &args.out, &options, &mut bar, &mut NoHook));
     bar.finish();
     let summary = summary.context("running the cylinder case")?;
     if !summary.complete {
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  stopped after {} steps with a checkpoint; go on with --resume",
             summary.steps
         );
@@ -126,7 +133,7 @@ fn main() -> Result<()> {
     let result = CylinderResult::from_series(&fx, &front, &upstream)
         .context("empty series: the run wrote no samples")?;
     let h = case.ratio * case.depth;
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "  {} steps in {:.0} s ({:.2e} particle-steps/s): peak F_x {:.3} N at {:.2} s, run-up R = {:.4} m (R/H = {:.2}) at {:.2} s, upstream crest {:.4} m ({:.2} H)",
         summary.steps,
         summary.wall_time,

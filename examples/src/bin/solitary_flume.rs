@@ -4,9 +4,9 @@
 use anyhow::{Context, Result};
 use clap::Parser;
 use sphwave::wavemakers::SolitaryLaw;
-use sphwave_cli::runs::ProgressBar;
 use sphwave_examples::run_args::RunArgs;
 use sphwave_examples::solitary_flume::{FlumeCase, FlumeRun};
+use sphwave_scenarios::runs::ProgressBar;
 use std::path::PathBuf;
 
 /// Solitary waves from a Rayleigh piston in an empty flume, checked against theory.
@@ -55,10 +55,10 @@ struct Args {
     /// The density diffusion: "fourtakas" (default), "molteni-colagrossi" (the paper's)
     /// or "none".
     #[arg(long, default_value = "fourtakas", help_heading = "Physics")]
-    diffusion: sphwave_cli::cases::DiffusionChoice,
+    diffusion: sphwave_scenarios::cases::DiffusionChoice,
     /// The boundary model: "dbc" or "mdbc" (default: the main job's).
     #[arg(long, default_value_t = sphwave_examples::solitary_box::DEFAULT_BOUNDARY, help_heading = "Physics")]
-    boundary: sphwave_cli::cases::BoundaryChoice,
+    boundary: sphwave_scenarios::cases::BoundaryChoice,
     /// Particle shifting (Lind et al. 2012, DualSPHysics's defaults).
     #[arg(long, help_heading = "Physics")]
     shifting: bool,
@@ -69,7 +69,14 @@ struct Args {
     run: RunArgs,
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> std::process::ExitCode {
+    sphwave_cli::reports::exit_with(try_main())
+}
+
+/// The program.
+fn try_main() -> Result<()> {
     let args = Args::parse();
     let started = args.run.start(&args.out)?;
     let mut formulation = args.formulation;
@@ -97,7 +104,7 @@ fn main() -> Result<()> {
                 shifting: args.shifting,
                 ..FlumeCase::default()
             };
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "case A: H/d = {ratio}, d/dp = {} (dp = {:.5} m), flume {} m, {} s ...",
                 case.layers_in_depth(),
                 case.dp(),
@@ -106,7 +113,7 @@ fn main() -> Result<()> {
             );
             let tag = format!("Hd{:.2}", ratio);
             if args.run.resume && args.out.join(format!("case_a_{tag}.png")).exists() {
-                sphwave_cli::say!("  done before (case_a_{tag}.csv); skipped");
+                sphwave_scenarios::say!("  done before (case_a_{tag}.csv); skipped");
                 continue;
             }
             let options = args.run.options(&args.out, &case.case()?, &started.interrupt);
@@ -116,21 +123,21 @@ fn main() -> Result<()> {
             let result = match run.with_context(|| format!("running H/d = {ratio}"))? {
                 FlumeRun::Done(r) => *r,
                 FlumeRun::Stopped => {
-                    sphwave_cli::say!("  stopped with a checkpoint; go on with --resume");
+                    sphwave_scenarios::say!("  stopped with a checkpoint; go on with --resume");
                     continue;
                 }
             };
             result.write(&args.out).context("writing the results")?;
             result.record(&args.out).context("writing summary.csv")?;
             let grimshaw = sphwave::wavemakers::theory::Grimshaw1971::new(case.height(), case.depth, 9.81);
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "  celerity {:.4} m/s (first-order theory {:.4} m/s, {:+.2} %; Grimshaw 1971 {:.4} m/s)",
                 result.celerity,
                 case.law()?.celerity(),
                 100.0 * (result.celerity / case.law()?.celerity() - 1.0),
                 grimshaw.c
             );
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "  {} particles, {} steps, {:.1} s: L2 = {:.4}, crest {:.4} m (H = {:.4} m, {:+.1} %), crest (half-height centre) at {:.3} s (theory {:.3} s, {:+.2} %)",
                 result.particles,
                 result.steps,

@@ -8,10 +8,11 @@
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
-use sphwave_cli::runs::{NoHook, ProgressBar, Quiet, RunOptions, reference_speed};
 use sphwave_cli::signals::{CheckpointArgs, stop_on_signals};
-use sphwave_cli::{Compiled, CompiledDimension, Scenario, check, run_owned};
+use sphwave_scenarios::runs::{NoHook, ProgressBar, Quiet, RunOptions, reference_speed};
+use sphwave_scenarios::{Compiled, CompiledDimension, RunSummary, Scenario, check, run_owned};
 use std::path::{Path, PathBuf};
+use std::process::ExitCode;
 
 /// Weakly compressible delta-SPH for free-surface flows: scenario files.
 #[derive(Debug, Parser)]
@@ -75,10 +76,17 @@ struct RunArgs {
     threads: usize,
 }
 
-fn main() -> Result<()> {
+/// Prints an error as its message and causes alone, whatever `RUST_BACKTRACE` says
+/// (`sphwave_cli::reports`).
+fn main() -> ExitCode {
     // Before the case is built: its arrays are the run's.
-    sphwave_cli::allocators::map_large_arrays();
-    match Cli::parse().command {
+    sphwave_scenarios::allocators::map_large_arrays();
+    sphwave_cli::reports::exit_with(dispatch(Cli::parse()))
+}
+
+/// Runs the subcommand.
+fn dispatch(cli: Cli) -> Result<()> {
+    match cli.command {
         Command::Check { case, ranks } => {
             let (scenario, text, dimension) = load(&case)?;
             let name = case.display().to_string();
@@ -115,13 +123,13 @@ fn main() -> Result<()> {
 }
 
 /// `sphwave check`: the case's size, time step, cost and memory.
-fn check_case<const D: usize>(case: &sphwave_cli::Case<D>, ranks: Option<usize>) -> Result<()>
+fn check_case<const D: usize>(case: &sphwave_scenarios::Case<D>, ranks: Option<usize>) -> Result<()>
 where
     Compiled: CompiledDimension<D>,
 {
     let r = check(case)?;
-    sphwave_cli::say!("{}: valid ({D}D)", case.name);
-    sphwave_cli::say!(
+    sphwave_scenarios::say!("{}: valid ({D}D)", case.name);
+    sphwave_scenarios::say!(
         "  particles: {} ({} fluid, {} fixed boundary, {} moving boundary)",
         r.counts.total(),
         r.counts.fluid,
@@ -143,26 +151,26 @@ where
             .filter(|&a| case.periodic[a])
             .map(|a| format!("{} m", hi[a] - lo[a]))
             .collect();
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  periodic along {} (period {})",
             axes.join(", "),
             periods.join(", ")
         );
     }
     if case.crowded > 0 {
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  {} fluid particle(s) removed for crowding a boundary particle (nearer than dp/2)",
             case.crowded
         );
     }
-    sphwave_cli::say!(
+    sphwave_scenarios::say!(
         "  dp = {} m, h = {:.5} m, c0 = {:.3} m/s",
         case.parameters.dp,
         r.h,
         r.c0
     );
-    sphwave_cli::say!("  first dt = {:.3e} s", r.first_dt);
-    sphwave_cli::say!(
+    sphwave_scenarios::say!("  first dt = {:.3e} s", r.first_dt);
+    sphwave_scenarios::say!(
         "  cost: about {:.3e} steps to t = {} s, {:.3e} particle-steps (about {:.1} min at {:.0e} particle-steps/s)",
         r.steps,
         case.output.t_end,
@@ -170,17 +178,17 @@ where
         r.particle_steps / reference_speed::<D>() / 60.0,
         reference_speed::<D>()
     );
-    sphwave_cli::say!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
+    sphwave_scenarios::say!("  memory: about {:.0} MiB", r.memory / (1024.0 * 1024.0));
     if let Some(ranks) = ranks {
-        let shares = sphwave_cli::runs::plan(case, ranks)?;
+        let shares = sphwave_scenarios::runs::plan(case, ranks)?;
         let total: usize = shares.iter().map(|s| s.particles).sum();
         let largest = shares.iter().map(|s| s.particles).max().unwrap_or(0);
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "  on {ranks} ranks (slabs of the grid along x; the largest rank {:.1} % above the mean):",
             100.0 * (largest as f64 * ranks as f64 / total.max(1) as f64 - 1.0)
         );
         for (r, s) in shares.iter().enumerate() {
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "    rank {r}: slabs {}..{} (x {:.3} to {:.3} m), {} particles, {} halo copies",
                 s.slabs.start,
                 s.slabs.end,
@@ -196,7 +204,7 @@ where
 
 /// `sphwave run`: runs the case to its end or to a checkpoint (the case's particles
 /// handed over to the simulation).
-fn run_case<const D: usize>(case: sphwave_cli::Case<D>, args: RunArgs) -> Result<()>
+fn run_case<const D: usize>(case: sphwave_scenarios::Case<D>, args: RunArgs) -> Result<()>
 where
     Compiled: CompiledDimension<D>,
 {
@@ -214,7 +222,7 @@ where
         (None, None) => PathBuf::from("out").join(&case.name),
     };
     // Under mpirun every rank runs this; rank 0 alone writes and reports.
-    let launch = sphwave_cli::launches::launch()?;
+    let launch = sphwave_scenarios::launches::launch()?;
     let root = launch.is_root();
     let prepared = if resume.is_none() && root {
         prepare_output(&out, force)
@@ -256,7 +264,7 @@ where
         return Ok(());
     }
     if !summary.complete {
-        sphwave_cli::say!(
+        sphwave_scenarios::say!(
             "{}: stopped after step {} with a checkpoint; go on with --resume {}",
             name,
             summary.steps,
@@ -264,7 +272,14 @@ where
         );
         return Ok(());
     }
-    sphwave_cli::say!(
+    report_summary::<D>(&name, &summary, &out);
+    Ok(())
+}
+
+/// The report of a finished run: its size, steps and speed, each run-up probe's
+/// highest point and each floating body's last place.
+fn report_summary<const D: usize>(name: &str, summary: &RunSummary, out: &Path) {
+    sphwave_scenarios::say!(
         "{}: {} particles, {} steps in {:.1} s ({:.3e} particle-steps/s, {:.1} % of the time in the solver's steps), {} excluded; outputs in {}",
         name,
         summary.counts.total(),
@@ -283,9 +298,9 @@ where
             .reduce(|a, b| if b.1 > a.1 { b } else { a });
         match highest {
             Some((t, z)) => {
-                sphwave_cli::say!("  run-up `{name}`: highest z = {z:.4} m at t = {t:.3} s")
+                sphwave_scenarios::say!("  run-up `{name}`: highest z = {z:.4} m at t = {t:.3} s")
             }
-            None => sphwave_cli::say!("  run-up `{name}`: no water reached it"),
+            None => sphwave_scenarios::say!("  run-up `{name}`: no water reached it"),
         }
     }
     for (name, rows) in &summary.motions {
@@ -293,7 +308,7 @@ where
             let value =
                 |row: &sphwave_outputs::series::SeriesRow, k: usize| row.1[k].unwrap_or(f64::NAN);
             let vertical = if D == 2 { 1 } else { 2 };
-            sphwave_cli::say!(
+            sphwave_scenarios::say!(
                 "  floating `{name}`: centre at z = {:.4} m at t = {:.3} s (from {:.4} m); motion in {}_{name}_motion.csv",
                 value(last, vertical),
                 last.0,
@@ -302,7 +317,6 @@ where
             );
         }
     }
-    Ok(())
 }
 
 /// Creates the output folder; refuses one that holds a run unless `force`.

@@ -3,8 +3,8 @@
 
 use sphwave::checkpoints::{Checkpoint, CheckpointManifest};
 use sphwave::core::Real;
-use sphwave_cli::runs::{NoHook, Quiet, RunOptions};
-use sphwave_cli::{Case, Compiled, CompiledDimension, RunSummary};
+use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions};
+use sphwave_scenarios::{Case, Compiled, CompiledDimension, RunSummary};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -13,7 +13,7 @@ pub fn run_quietly<const D: usize>(case: &Case<D>, dir: &Path) -> RunSummary
 where
     Compiled: CompiledDimension<D>,
 {
-    sphwave_cli::run(case, dir, &RunOptions::default(), &mut Quiet, &mut NoHook).unwrap()
+    sphwave_scenarios::run(case, dir, &RunOptions::default(), &mut Quiet, &mut NoHook).unwrap()
 }
 
 /// The mean of a series over the samples at `from <= t`.
@@ -26,12 +26,12 @@ pub fn mean_from(series: &[(Real, Real)], from: Real) -> Real {
     tail.iter().sum::<Real>() / tail.len() as Real
 }
 
-/// Every file under an output folder (`sphwave_cli::runs::output_files`), by name; a
+/// Every file under an output folder (`sphwave_scenarios::runs::output_files`), by name; a
 /// decomposed run's checkpoint (a manifest and one piece per rank) as the one
 /// checkpoint file that its pieces assemble into ([`Checkpoint::read`]), so that it
 /// compares with one process's byte for byte.
 pub fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    let mut files = sphwave_cli::runs::output_files(dir).unwrap();
+    let mut files = sphwave_scenarios::runs::output_files(dir).unwrap();
     let manifests: Vec<(String, u32)> = files
         .iter()
         .filter_map(|(name, bytes)| {
@@ -52,7 +52,7 @@ pub fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 
 /// The pieces of a decomposed run's checkpoints in `dir` (`<name>.checkpoint.step...`).
 pub fn checkpoint_pieces(dir: &Path) -> Vec<String> {
-    sphwave_cli::runs::output_files(dir)
+    sphwave_scenarios::runs::output_files(dir)
         .unwrap()
         .into_keys()
         .filter(|n| n.contains(".checkpoint.step"))

@@ -3,8 +3,8 @@
 //! handed to the caller's [`FrameHook`]; and the largest fluid speed
 //! seen.
 
-use crate::errors::CliError;
-use crate::runs::{Frame, FrameHook};
+use super::frames::{Frame, FrameHook};
+use crate::errors::Error;
 use sphwave::core::{ParticleKind, Particles, Real, Vector};
 use sphwave::integrators::State;
 use sphwave::kernels::Kernel;
@@ -57,7 +57,7 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
     }
 
     /// The first frame, at t = 0, if the schedule has one there.
-    pub fn start(&mut self, state: &State<D>) -> Result<(), CliError> {
+    pub fn start(&mut self, state: &State<D>) -> Result<(), Error> {
         if self.schedule.first().is_some_and(|t| *t <= 0.0) {
             self.write(0.0, state)?;
             self.next = 1;
@@ -67,7 +67,7 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
 
     /// Writes a frame at `time` if one is due, and steps the schedule past every time
     /// that `time` has reached (a long step writes one frame for several).
-    pub fn write_if_due(&mut self, time: Real, state: &State<D>) -> Result<(), CliError> {
+    pub fn write_if_due(&mut self, time: Real, state: &State<D>) -> Result<(), Error> {
         if self.is_due(time) {
             self.write(time, state)?;
             while self.next < self.schedule.len() && self.schedule[self.next] <= time + SLACK {
@@ -83,7 +83,7 @@ impl<'h, const D: usize, K: Kernel<D>> FrameWriter<'h, D, K> {
     }
 
     /// Writes a frame at `time` now, off the schedule (the last state of a failed run).
-    pub fn write(&mut self, time: Real, state: &State<D>) -> Result<(), CliError> {
+    pub fn write(&mut self, time: Real, state: &State<D>) -> Result<(), Error> {
         let p = &state.particles;
         let speed = sphwave::fields::speeds(p);
         let vorticity = sphwave::fields::vorticity_with_periodic_axes(

@@ -3,7 +3,7 @@
 //! checkpoint state.
 
 use crate::cases::Case;
-use crate::errors::CliError;
+use crate::errors::Error;
 use sphwave::core::{Real, from_xyz};
 use sphwave::integrators::State;
 use sphwave::kernels::Kernel;
@@ -42,7 +42,7 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
         folder: &OutputFolder,
         stem: &str,
         kernel: K,
-    ) -> Result<Self, CliError> {
+    ) -> Result<Self, Error> {
         let dp = case.parameters.dp;
         let interval = case.output.sample_interval;
         // Probes at a periodic seam see the particles beyond it.
@@ -134,7 +134,7 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
     }
 
     /// Samples what is due after a step (`report`); true if the gauges sampled.
-    pub fn observe(&mut self, report: &StepReport, state: &State<D>) -> Result<bool, CliError> {
+    pub fn observe(&mut self, report: &StepReport, state: &State<D>) -> Result<bool, Error> {
         let sampled = self.gauges.samples().len();
         self.gauges.observe(report, state)?;
         Observer::<D>::observe(&mut self.loads, report, state)?;
@@ -152,7 +152,7 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
 
     /// The first samples, of the initial state (t = 0): the probes that read the
     /// particles alone (the loads need a step's accelerations).
-    pub fn start(&mut self, state: &State<D>) -> Result<(), CliError> {
+    pub fn start(&mut self, state: &State<D>) -> Result<(), Error> {
         let report = StepReport::default();
         self.gauges.observe(&report, state)?;
         if let Some(p) = &mut self.pressures {
@@ -190,9 +190,9 @@ impl<const D: usize, K: Kernel<D>> Recorders<D, K> {
     /// # Errors
     /// `StateMismatch` if the checkpoint holds another number of series than this case
     /// records.
-    pub fn restore(&mut self, states: Vec<RecorderState>) -> Result<(), CliError> {
+    pub fn restore(&mut self, states: Vec<RecorderState>) -> Result<(), Error> {
         if states.len() != 4 + self.motions.len() {
-            return Err(CliError::from(sphwave::core::Error::StateMismatch {
+            return Err(Error::from(sphwave::core::Error::StateMismatch {
                 reason: format!(
                     "the checkpoint holds {} series, this case records {}",
                     states.len(),

@@ -286,7 +286,7 @@ pub struct Case<const D: usize = 2> {
     /// The load probes.
     pub probes: Vec<LoadProbe>,
     /// The fluid particles removed when the case was built for crowding a boundary
-    /// particle (nearer than `sphwave_cli::scenarios::CROWDING` dp; 0 for a case
+    /// particle (nearer than `sphwave_scenarios::scenarios::CROWDING` dp; 0 for a case
     /// assembled without that rule).
     pub crowded: usize,
     /// The pressure probes (`<name>_pressures.csv`, none if empty).

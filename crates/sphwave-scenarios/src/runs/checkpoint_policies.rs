@@ -1,7 +1,7 @@
 //! When a run writes a checkpoint: every N steps, every T seconds of wall-clock time,
 //! on an interruption, and at the end of a chunk of steps.
 
-use crate::runs::RunOptions;
+use super::run_options::RunOptions;
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 

@@ -1,10 +1,10 @@
-//! The errors of scenario files and runs, the top layer: a [`CliError`] holds the
+//! The errors of scenario files and runs, the top layer: an [`Error`] holds the
 //! outputs' errors, which hold the engine's, which hold the model's.
 
-/// An error of the command line's library: a scenario that does not parse or cannot be
-/// built, or a failed run.
+/// An error of a scenario or a run: a scenario that does not parse or cannot be built,
+/// or a failed run.
 #[derive(Debug, thiserror::Error)]
-pub enum CliError {
+pub enum Error {
     /// The scenario file is not valid TOML, or a field has the wrong type or is missing.
     #[error("{path}:{line}:{column}: {message}")]
     Parse {
@@ -75,14 +75,19 @@ pub enum CliError {
     Outputs(#[from] sphwave_outputs::Error),
 }
 
-impl From<sphwave::Error> for CliError {
+impl From<sphwave::Error> for Error {
     fn from(e: sphwave::Error) -> Self {
-        CliError::Outputs(e.into())
+        Error::Outputs(e.into())
     }
 }
 
-impl From<sphwave::core::Error> for CliError {
+impl From<sphwave::core::Error> for Error {
     fn from(e: sphwave::core::Error) -> Self {
-        CliError::Outputs(e.into())
+        Error::Outputs(e.into())
     }
 }
+
+/// The name of [`Error`] in `sphwave-cli` 0.1, before the scenarios and the runner left
+/// the command line's crate (issue 42): kept for one release.
+#[deprecated(note = "renamed `sphwave_scenarios::Error`")]
+pub type CliError = Error;

@@ -2,7 +2,7 @@
 //! (`mpirun -np N program`) every copy of the program is one rank of one run, and
 //! [`launch`] connects them (with the `mpi` feature); started alone, it is one process.
 
-use crate::errors::CliError;
+use crate::errors::Error;
 use sphwave::communicators::Communicator;
 use std::sync::Arc;
 
@@ -56,10 +56,10 @@ pub fn launcher_ranks() -> Option<usize> {
 /// ([`crate::allocators::map_large_arrays`]).
 ///
 /// # Errors
-/// [`CliError::Launch`] when started as one of several ranks by a build without the
+/// [`Error::Launch`] when started as one of several ranks by a build without the
 /// `mpi` feature (each copy would run the whole case and write the same files), or
 /// when MPI refuses to initialize.
-pub fn launch() -> Result<Launch, CliError> {
+pub fn launch() -> Result<Launch, Error> {
     crate::allocators::map_large_arrays();
     let ranks = launcher_ranks().unwrap_or(1);
     if ranks <= 1 {
@@ -69,8 +69,8 @@ pub fn launch() -> Result<Launch, CliError> {
 }
 
 #[cfg(feature = "mpi")]
-fn connect(ranks: usize) -> Result<Launch, CliError> {
-    let (universe, world) = sphwave_mpi::initialize().map_err(|e| CliError::Launch {
+fn connect(ranks: usize) -> Result<Launch, Error> {
+    let (universe, world) = sphwave_mpi::initialize().map_err(|e| Error::Launch {
         ranks,
         reason: e.to_string(),
     })?;
@@ -81,8 +81,8 @@ fn connect(ranks: usize) -> Result<Launch, CliError> {
 }
 
 #[cfg(not(feature = "mpi"))]
-fn connect(ranks: usize) -> Result<Launch, CliError> {
-    Err(CliError::Launch {
+fn connect(ranks: usize) -> Result<Launch, Error> {
+    Err(Error::Launch {
         ranks,
         reason: String::from(
             "this build has no MPI: build with `--features mpi` (it needs Open MPI, \

@@ -3,7 +3,7 @@
 //! that a rank could take alone (a sample, a checkpoint, a stop) is taken together, so
 //! that the ranks make the same collective calls in the same order.
 
-use crate::errors::CliError;
+use crate::errors::Error;
 use sphwave::ExclusionCounts;
 use sphwave::communicators::Communicator;
 use std::sync::Arc;
@@ -47,10 +47,10 @@ impl Ranks {
 
     /// `result` on every rank if it is `Ok` on all; an error on every rank where it
     /// failed on any (this rank's own where it failed here).
-    pub fn together<T>(&self, result: Result<T, CliError>) -> Result<T, CliError> {
+    pub fn together<T>(&self, result: Result<T, Error>) -> Result<T, Error> {
         let failed = self.agree(u8::from(result.is_err())) != 0;
         match result {
-            Ok(_) if failed => Err(CliError::from(sphwave::core::Error::Decomposition {
+            Ok(_) if failed => Err(Error::from(sphwave::core::Error::Decomposition {
                 reason: String::from("another rank failed (its error is reported there)"),
             })),
             r => r,
