@@ -25,7 +25,7 @@ outputs() {  # outputs BIN OUT
         [ "$(basename "$f")" = Cargo.toml ] && continue
         local n; n=$(echo "$f" | tr '/' '_')
         "$bin/sphwave" check "$f" > "$out/check_$n.txt" 2>&1 || true
-        "$bin/sphwave" run "$f" --out "$out/run_$n" --stop-after-steps 15 > "$out/run_$n.txt" 2>&1
+        "$bin/sphwave" run "$f" --out "$out/run_$n" --stop-after-steps 15 > "$out/run_$n.txt" 2>&1 || true
     done
     for f in "$corpus"/*.toml; do
         RUST_BACKTRACE=0 "$bin/sphwave" check "$f" > "$out/bad_$(basename "$f").txt" 2>&1 || true

@@ -409,6 +409,7 @@ impl BoxCase {
                 start: self.settle,
                 x: self.paddle_x,
             }],
+            wave_paddles: Vec::new(),
             gauges: GAUGES
                 .iter()
                 .map(|&(name, x)| GaugeSpec {

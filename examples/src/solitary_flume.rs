@@ -300,6 +300,7 @@ impl FlumeCase {
                 start: 0.0,
                 x: 0.0,
             }],
+            wave_paddles: Vec::new(),
             gauges,
             probes: Vec::new(),
             crowded: 0,

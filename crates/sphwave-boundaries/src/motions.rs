@@ -2,17 +2,33 @@
 
 use sphwave_core::{Real, Vector};
 
-/// A rigid translation prescribed in time: the displacement of a body from its initial
-/// position, and its velocity, at time `t`.
+/// A rigid motion prescribed in time: the place and velocity at time `t` of each
+/// particle of a moving body, from its initial position.
 ///
-/// The solver sets every particle of a moving body to x = x_initial + displacement(t)
-/// and v = velocity(t); the velocity must be the time derivative of the displacement.
+/// The solver sets every particle of a moving body that started at x0 to
+/// x = [`Motion::position_of`]`(x0, t)` and v = [`Motion::velocity_of`]`(x0, t)`. A
+/// translation gives only [`Motion::displacement`] and [`Motion::velocity`], the same
+/// for every particle (the defaults: x0 + displacement(t) and velocity(t)); a rotation
+/// (a flap paddle) overrides the two per-particle methods. The velocity must be the
+/// time derivative of the position.
 pub trait Motion<const D: usize>: Send + Sync + std::fmt::Debug {
-    /// The displacement from the initial position at time `t` (m).
+    /// The displacement from the initial position at time `t` (m); for a rotation,
+    /// that of the point the body is driven by (a flap's still-water level).
     fn displacement(&self, t: Real) -> Vector<D>;
 
-    /// The velocity at time `t` (m/s).
+    /// The velocity at time `t` (m/s); for a rotation, that of the point the body is
+    /// driven by.
     fn velocity(&self, t: Real) -> Vector<D>;
+
+    /// Where the particle that started at `origin` is at time `t` (m).
+    fn position_of(&self, origin: &Vector<D>, t: Real) -> Vector<D> {
+        origin + self.displacement(t)
+    }
+
+    /// The velocity at time `t` of the particle that started at `origin` (m/s).
+    fn velocity_of(&self, _origin: &Vector<D>, t: Real) -> Vector<D> {
+        self.velocity(t)
+    }
 }
 
 /// No motion at all.

@@ -21,3 +21,4 @@ mod stl_bodies;
 mod three_d;
 mod three_d_scenarios;
 mod walls;
+mod wave_tanks;

@@ -5,7 +5,7 @@ use sphwave::boundaries::BodyShape;
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, Vector2};
 use sphwave::integrators::FloatingBody;
 use sphwave::parameters::Parameters;
-use sphwave::wavemakers::WaveLaw;
+use sphwave::wavemakers::{WaveLaw, WavePaddle};
 use sphwave_outputs::loads::LoadProbe;
 
 /// The kernel (`sphwave::kernels`).
@@ -187,6 +187,17 @@ pub struct PistonSpec {
     pub x: Real,
 }
 
+/// A wave tank's paddle driving the moving boundary particles of `body` by its signal
+/// (`sphwave::wavemakers::WavePaddle`: a piston or a flap, for regular, irregular or
+/// focused waves).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WavePaddleSpec {
+    /// The paddle's body.
+    pub body: BodyId,
+    /// The paddle and its law.
+    pub paddle: WavePaddle,
+}
+
 /// A floating body of a case (`sphwave::integrators::FloatingBody`), with the name of
 /// its motion series, `<case>_<name>_motion.csv`.
 #[derive(Debug, Clone, PartialEq)]
@@ -277,8 +288,10 @@ pub struct Case<const D: usize = 2> {
     /// mDBC ghost nodes (`sphwave::boundaries::GhostNodes`); a body without one stays
     /// DBC under mDBC.
     pub shapes: Vec<BodyShape<D>>,
-    /// The wave makers.
+    /// The solitary-wave makers.
     pub pistons: Vec<PistonSpec>,
+    /// The wave tank's paddles (regular waves).
+    pub wave_paddles: Vec<WavePaddleSpec>,
     /// The floating bodies (their particles are `ParticleKind::FloatingBoundary`).
     pub floating: Vec<FloatingSpec>,
     /// The free-surface gauges.

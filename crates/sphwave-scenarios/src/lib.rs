@@ -34,6 +34,7 @@ pub mod scenarios;
 
 pub use cases::{
     Case, GaugeSpec, OutputSpec, ParticleCounts, Physics, PistonSpec, PressureSpec, RunUpSpec,
+    WavePaddleSpec,
 };
 #[allow(deprecated)]
 pub use errors::CliError;

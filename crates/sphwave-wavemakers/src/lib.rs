@@ -1,9 +1,15 @@
-//! Piston wave makers for solitary waves, and the solitary-wave theory that checks them.
+//! Piston wave makers for solitary and regular waves, and the wave theory that checks
+//! them.
 //!
 //! A [`Piston`] moves a block of moving boundary particles along x by a
 //! [`SolitaryLaw`]: [`Rayleigh`] (the paper's), [`Goring1978`] or [`KdV`]. Each law gives
 //! the paddle position x_s(tau) over one stroke, tau = min(t - t0, T_f) - T_f/2; the piston
 //! is still before t0 and after the stroke.
+//!
+//! [`linear`] holds linear (Airy) wave theory and Biesel's (1951) transfer functions of
+//! pistons and flaps; [`spectra`] the JONSWAP spectrum and its components;
+//! [`paddle_signals`] a paddle's first-order signal for regular, irregular and focused
+//! (NewWave) waves, which a [`PistonPaddle`] or a [`FlapPaddle`] follows.
 //!
 //! [`theory`] holds the first-order (Rayleigh / Green-Naghdi) and Grimshaw (1971)
 //! third-order solitary waves, their celerities, and the time at which a law's crest
@@ -23,10 +29,19 @@
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod flap_paddles;
 mod laws;
+pub mod linear;
+pub mod paddle_signals;
+mod piston_paddles;
 mod pistons;
 pub mod radiation;
+pub mod spectra;
 pub mod theory;
+mod wave_paddles;
 
+pub use flap_paddles::FlapPaddle;
 pub use laws::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
+pub use piston_paddles::PistonPaddle;
 pub use pistons::Piston;
+pub use wave_paddles::WavePaddle;

@@ -468,8 +468,8 @@ where
                 continue;
             }
             if let Some(m) = self.motions.iter().find(|m| m.body == p.body[i]) {
-                p.position[i] = state.origin[i] + m.motion.displacement(t);
-                p.velocity[i] = m.motion.velocity(t);
+                p.position[i] = m.motion.position_of(&state.origin[i], t);
+                p.velocity[i] = m.motion.velocity_of(&state.origin[i], t);
             }
         }
     }

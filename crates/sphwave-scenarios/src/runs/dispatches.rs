@@ -137,6 +137,9 @@ where
     for p in &case.pistons {
         builder = builder.motion(p.body, Box::new(Piston::new(p.law, p.start)));
     }
+    for p in &case.wave_paddles {
+        builder = builder.motion(p.body, Box::new(p.paddle.clone()));
+    }
     for f in &case.floating {
         builder = builder.floating(f.body.clone());
     }

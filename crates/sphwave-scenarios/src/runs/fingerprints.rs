@@ -25,7 +25,7 @@ impl CaseFacts {
 /// the checkpoint so that a checkpoint of another case is refused.
 pub fn fingerprint<const D: usize>(case: &Case<D>) -> u32 {
     let mut h = crc32fast::Hasher::new();
-    let description = format!(
+    let mut description = format!(
         "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
         case.name,
         case.parameters,
@@ -39,6 +39,11 @@ pub fn fingerprint<const D: usize>(case: &Case<D>) -> u32 {
         case.run_ups,
         case.output
     );
+    // The wave tank's paddles, where the case has any: a case without them keeps the
+    // fingerprint it had before they existed, so that its checkpoints still resume.
+    if !case.wave_paddles.is_empty() {
+        description.push_str(&format!("|{:?}", case.wave_paddles));
+    }
     h.update(description.as_bytes());
     let p = &case.particles;
     for i in 0..p.len() {

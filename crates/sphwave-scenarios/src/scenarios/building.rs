@@ -64,7 +64,7 @@ impl Scenario {
             particles: fluid,
             shapes: Vec::new(),
         };
-        let pistons = self.solid_boundaries(&mut at, &outlines)?;
+        let paddles = self.solid_boundaries(&mut at, &outlines)?;
         self.planar_boundaries_placed(&mut at, &outlines, &planar)?;
         let Placement {
             mut particles,
@@ -93,7 +93,8 @@ impl Scenario {
                 boundary_velocity: self.physics.boundary_velocity,
             },
             shapes,
-            pistons,
+            pistons: paddles.pistons,
+            wave_paddles: paddles.wave_paddles,
             floating,
             gauges: self.gauge_specs::<D>(),
             probes: self.load_probes(),

@@ -8,7 +8,7 @@
 //!
 //! The module holds one file a section, each with its schema and its checks: `physics`,
 //! `tanks` (the fluid blocks and the tank), `beds`, `walls`, `bodies` (with their
-//! `outlines`), `wave_makers`, `probes` and `outputs`; `checker`, which names a field
+//! `outlines`), `wave_makers` (with `wave_maker_checks`), `probes` and `outputs`; `checker`, which names a field
 //! and its line in a refusal; `validation`, the order in which the sections are
 //! checked; `building`, the case assembled from them, with `solids`, its boundary
 //! particles; `coordinates`, the vectors and points of a file.
@@ -29,6 +29,7 @@ mod solids;
 mod tanks;
 mod validation;
 mod walls;
+mod wave_maker_checks;
 mod wave_makers;
 
 pub use beds::BedSection;
@@ -44,7 +45,10 @@ pub use probes::{Gauge, Load, Pressure, ReconstructionChoice, RunUp};
 pub use solids::CROWDING;
 pub use tanks::{Face, FluidBlock, Tank};
 pub use walls::{SideName, Wall};
-pub use wave_makers::{LawName, MAX_WAVE_RATIO, WaveMaker};
+pub use wave_makers::{
+    DEFAULT_COMPONENTS, DEFAULT_RAMP_PERIODS, LawName, MAX_WAVE_RATIO, PaddleName, SpectrumName,
+    WaveMaker,
+};
 
 use crate::errors::Error;
 use checker::line_column;
@@ -160,9 +164,6 @@ mod defaults {
     }
     pub fn half() -> Real {
         0.5
-    }
-    pub fn one() -> Real {
-        1.0
     }
     pub fn sample_interval() -> Real {
         0.02

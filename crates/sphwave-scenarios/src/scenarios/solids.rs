@@ -6,7 +6,7 @@ use super::coordinates::{AxisName, from_xz};
 use super::outlines::Outline;
 use super::tanks::Face;
 use super::{FIRST_BODY, PADDLE, Scenario, WALLS};
-use crate::cases::PistonSpec;
+use crate::cases::{PistonSpec, WavePaddleSpec};
 use crate::errors::Error;
 use sphwave::boundaries::{Bed, BodyShape, BoundaryShape, Lattice, Polyline, TankFaces};
 use sphwave::core::{BodyId, ParticleKind, Particles, Real, Vector, from_xyz};
@@ -117,18 +117,27 @@ impl<const D: usize> Placement<'_, D> {
     }
 }
 
+/// A case's wave makers: solitary pistons and wave tank paddles.
+#[derive(Debug, Default)]
+pub(super) struct Paddles {
+    /// The solitary pistons.
+    pub(super) pistons: Vec<PistonSpec>,
+    /// The wave tank's paddles.
+    pub(super) wave_paddles: Vec<WavePaddleSpec>,
+}
+
 impl Scenario {
     /// Appends the tank's walls, the paddle and the bodies, with their shapes; returns
-    /// the wave maker.
+    /// the wave maker: a solitary piston or a wave tank's paddle.
     pub(super) fn solid_boundaries<const D: usize>(
         &self,
         at: &mut Placement<'_, D>,
         outlines: &[Outline],
-    ) -> Result<Vec<PistonSpec>, Error> {
+    ) -> Result<Paddles, Error> {
         self.tank_walls_placed(at)?;
-        let pistons = self.paddle_placed(at)?;
+        let paddles = self.paddle_placed(at)?;
         self.bodies_placed(at, outlines)?;
-        Ok(pistons)
+        Ok(paddles)
     }
 
     /// Appends the tank's walls (none across a periodic axis, none under a bed), with
@@ -184,13 +193,10 @@ impl Scenario {
     }
 
     /// Appends the paddle, a moving box behind its face, with its half-space shape;
-    /// returns its piston.
-    fn paddle_placed<const D: usize>(
-        &self,
-        at: &mut Placement<'_, D>,
-    ) -> Result<Vec<PistonSpec>, Error> {
+    /// returns its law.
+    fn paddle_placed<const D: usize>(&self, at: &mut Placement<'_, D>) -> Result<Paddles, Error> {
         let Some(w) = &self.wave_maker else {
-            return Ok(Vec::new());
+            return Ok(Paddles::default());
         };
         let th = self.wall_layers(w.layers) as Real * self.physics.dp;
         let (bottom, top) = self.paddle_span(w);
@@ -215,12 +221,25 @@ impl Scenario {
             },
         };
         at.place(paddle, face)?;
-        Ok(vec![PistonSpec {
-            body: PADDLE,
-            law: self.law(w)?,
-            start: w.start,
-            x: w.x,
-        }])
+        if !w.law.is_solitary() {
+            let paddle = self.paddle(w)?;
+            return Ok(Paddles {
+                wave_paddles: vec![WavePaddleSpec {
+                    body: PADDLE,
+                    paddle,
+                }],
+                ..Paddles::default()
+            });
+        }
+        Ok(Paddles {
+            pistons: vec![PistonSpec {
+                body: PADDLE,
+                law: self.law(w)?,
+                start: w.start,
+                x: w.x,
+            }],
+            ..Paddles::default()
+        })
     }
 
     /// Appends the bodies, each on the lattice points of its outline, with its shape.

@@ -1,40 +1,95 @@
-//! `[wave_maker]`: a piston paddle and its solitary-wave law; checked for the wave's
-//! range, the paddle's place and its stroke's room.
+//! `[wave_maker]`: the paddle at the tank's left end and its law: a piston stroke for
+//! one solitary wave, or a piston or a flap driven by a first-order signal for regular
+//! waves, an irregular sea from a spectrum, or a focused group (NewWave). Its checks are
+//! in `wave_maker_checks`.
 
 use super::Scenario;
-use super::checker::Checker;
-use super::coordinates::overlaps;
-use super::defaults;
-use super::outlines::Outline;
-use crate::errors::Error;
 use serde::{Deserialize, Serialize};
 use sphwave::core::Real;
-use sphwave::wavemakers::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
+use sphwave::wavemakers::linear::{LinearWave, Paddle};
+use sphwave::wavemakers::paddle_signals::PaddleSignal;
+use sphwave::wavemakers::spectra::{Discretization, Jonswap};
+use sphwave::wavemakers::{
+    FlapPaddle, Goring1978, KdV, PistonPaddle, Rayleigh, SolitaryLaw, WaveLaw, WavePaddle,
+};
 
 /// The largest solitary wave: H/d of about 0.78 (McCowan 1891; Longuet-Higgins & Fenton
 /// 1974 give 0.83 for the exact highest wave), above which no solitary wave exists.
 pub const MAX_WAVE_RATIO: Real = 0.78;
 
-/// A solitary-wave law.
+/// The ramp of a signal that gives none: two (peak) periods.
+pub const DEFAULT_RAMP_PERIODS: Real = 2.0;
+
+/// The spectral components of a record that gives no count.
+pub const DEFAULT_COMPONENTS: usize = 200;
+
+/// A wave maker's law.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum LawName {
-    /// `sphwave::wavemakers::Rayleigh`, the paper's.
+    /// One solitary wave: `sphwave::wavemakers::Rayleigh`, the paper's.
     Rayleigh,
-    /// `sphwave::wavemakers::Goring1978`.
+    /// One solitary wave: `sphwave::wavemakers::Goring1978`.
     Goring1978,
-    /// `sphwave::wavemakers::KdV`.
+    /// One solitary wave: `sphwave::wavemakers::KdV`.
     Kdv,
+    /// Regular linear waves of `height` and `period` (`PaddleSignal::regular`).
+    Regular,
+    /// An irregular sea of significant height `height` (Hm0) and peak period `period`
+    /// (Tp) from a spectrum (`PaddleSignal::irregular`).
+    Irregular,
+    /// A focused wave group, NewWave, of crest `height` at `focus_x` and `focus_time`,
+    /// with the spectrum's shape of peak period `period` (`PaddleSignal::focused`).
+    Focused,
 }
 
-/// `[wave_maker]`: a piston paddle whose face stands at `x` at rest, `layers` particles
-/// thick behind it, from the tank's bottom to `top`.
+impl LawName {
+    /// Whether the law makes one solitary wave (a piston's stroke).
+    pub fn is_solitary(self) -> bool {
+        matches!(self, Self::Rayleigh | Self::Goring1978 | Self::Kdv)
+    }
+
+    /// Whether the law draws its components from a spectrum.
+    pub fn is_spectral(self) -> bool {
+        matches!(self, Self::Irregular | Self::Focused)
+    }
+}
+
+/// A wave maker's paddle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PaddleName {
+    /// A piston: the paddle translated along x.
+    #[default]
+    Piston,
+    /// A flap: the paddle rotated about a horizontal hinge at `hinge` above the floor
+    /// (not for solitary laws).
+    Flap,
+}
+
+/// A spectrum by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpectrumName {
+    /// JONSWAP with `gamma` (default 3.3; `sphwave::wavemakers::spectra::Jonswap`).
+    #[default]
+    Jonswap,
+    /// Pierson-Moskowitz: JONSWAP with gamma = 1.
+    PiersonMoskowitz,
+}
+
+/// `[wave_maker]`: a paddle whose face stands at `x` at rest, `layers` particles thick
+/// behind it, from the tank's bottom to `top`.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct WaveMaker {
     /// The law.
     pub law: LawName,
-    /// The wave height H (m).
+    /// The paddle: `"piston"` (default) or `"flap"`.
+    #[serde(default, skip_serializing_if = "is_piston")]
+    pub paddle: PaddleName,
+    /// The wave height H (m): a solitary or regular wave's height, an irregular sea's
+    /// Hm0, a focused group's crest elevation.
     pub height: Real,
     /// The still depth d (m).
     pub depth: Real,
@@ -47,23 +102,86 @@ pub struct WaveMaker {
     pub layers: Option<usize>,
     /// The paddle's top z (m; default: the tank's top).
     pub top: Option<Real>,
-    /// The duration coefficient C_d of the stroke (default 1).
-    #[serde(default = "defaults::one")]
-    pub duration_coefficient: Real,
+    /// The duration coefficient C_d of a solitary stroke (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub duration_coefficient: Option<Real>,
+    /// The period T of a regular law, the peak period Tp of a spectral one (s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub period: Option<Real>,
+    /// How long the signal ramps up from rest (s; default two periods).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ramp: Option<Real>,
+    /// A flap's hinge: its elevation above the tank's floor (m; default 0, at the
+    /// floor), below the still water level.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hinge: Option<Real>,
+    /// The spectrum of a spectral law: `"jonswap"` (default) or `"pierson-moskowitz"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spectrum: Option<SpectrumName>,
+    /// JONSWAP's peak enhancement gamma (default 3.3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma: Option<Real>,
+    /// The lowest component's band edge (Hz; default 0.5 / Tp).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub f_min: Option<Real>,
+    /// The highest component's band edge (Hz; default 3 / Tp).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub f_max: Option<Real>,
+    /// The number of components (default 200); the record repeats after
+    /// components / (f_max - f_min) seconds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub components: Option<usize>,
+    /// The seed of the random phases (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// Random amplitudes too, Rayleigh-distributed (default false).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub random_amplitudes: Option<bool>,
+    /// Where a focused group's crest forms (m, absolute x).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub focus_x: Option<Real>,
+    /// When a focused group's crest forms (s, absolute time).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub focus_time: Option<Real>,
+}
+
+fn is_piston(p: &PaddleName) -> bool {
+    *p == PaddleName::Piston
+}
+
+impl WaveMaker {
+    /// The spectrum of a spectral law of Hm0 `height` and Tp `period`.
+    ///
+    /// # Errors
+    /// `Jonswap::new`'s refusals.
+    pub fn jonswap(&self, period: Real) -> sphwave::core::Result<Jonswap> {
+        match self.spectrum.unwrap_or_default() {
+            SpectrumName::Jonswap => Jonswap::new(self.height, period, self.gamma.unwrap_or(3.3)),
+            SpectrumName::PiersonMoskowitz => Jonswap::pierson_moskowitz(self.height, period),
+        }
+    }
+
+    /// How a spectral law's spectrum is cut into components.
+    pub fn discretization(&self, period: Real) -> Discretization {
+        Discretization {
+            f_min: self.f_min.unwrap_or(0.5 / period),
+            f_max: self.f_max.unwrap_or(3.0 / period),
+            count: self.components.unwrap_or(DEFAULT_COMPONENTS),
+            seed: self.seed.unwrap_or(0),
+            random_amplitudes: self.random_amplitudes.unwrap_or(false),
+        }
+    }
 }
 
 impl Scenario {
-    /// The wave maker's law.
+    /// The wave maker's solitary-wave law.
     ///
     /// # Errors
-    /// The law refuses its height, depth or duration coefficient.
+    /// The law refuses its height, depth or duration coefficient, or the law is not a
+    /// solitary one.
     pub fn law(&self, w: &WaveMaker) -> sphwave::core::Result<WaveLaw> {
-        let (h, d, g, cd) = (
-            w.height,
-            w.depth,
-            self.physics.gravity,
-            w.duration_coefficient,
-        );
+        let (h, d, g) = (w.height, w.depth, self.physics.gravity);
+        let cd = w.duration_coefficient.unwrap_or(1.0);
         Ok(match w.law {
             LawName::Rayleigh => {
                 WaveLaw::Rayleigh(Rayleigh::with_duration_coefficient(h, d, g, cd)?)
@@ -72,7 +190,101 @@ impl Scenario {
                 WaveLaw::Goring1978(Goring1978::with_duration_coefficient(h, d, g, cd)?)
             }
             LawName::Kdv => WaveLaw::KdV(KdV::with_duration_coefficient(h, d, g, cd)?),
+            LawName::Regular | LawName::Irregular | LawName::Focused => {
+                return Err(sphwave::core::Error::InvalidParameter {
+                    name: "law",
+                    value: h,
+                    reason: "a paddle's law (`Scenario::paddle`), not a solitary stroke",
+                });
+            }
         })
+    }
+
+    /// The paddle of a regular, irregular or focused law: a piston, or a flap hinged at
+    /// `hinge` above the floor, following the law's first-order signal from its start,
+    /// ramped up over `ramp`.
+    ///
+    /// # Errors
+    /// The wave, the spectrum or the paddle refuses its values (a regular wave past
+    /// Miche's breaking limit, a hinge above the still water level), a law without its
+    /// period, or a solitary law.
+    pub fn paddle(&self, w: &WaveMaker) -> sphwave::core::Result<WavePaddle> {
+        let Some(period) = w.period.filter(|_| !w.law.is_solitary()) else {
+            return Err(sphwave::core::Error::InvalidParameter {
+                name: "period",
+                value: w.height,
+                reason: "only a regular, irregular or focused law with a period drives a paddle",
+            });
+        };
+        let (floor, _) = self.paddle_span(w);
+        let paddle = match w.paddle {
+            PaddleName::Piston => Paddle::Piston,
+            PaddleName::Flap => Paddle::Flap {
+                hinge: w.hinge.unwrap_or(0.0),
+            },
+        };
+        let water = (w.depth, self.physics.gravity);
+        let timing = (w.start, w.ramp.unwrap_or(DEFAULT_RAMP_PERIODS * period));
+        let signal = match w.law {
+            LawName::Irregular => PaddleSignal::irregular(
+                &w.jonswap(period)?,
+                &w.discretization(period),
+                water,
+                paddle,
+                timing,
+            )?,
+            LawName::Focused => {
+                let focus = (
+                    w.focus_x.unwrap_or(w.x) - w.x,
+                    w.focus_time.unwrap_or(w.start) - w.start,
+                );
+                PaddleSignal::focused(
+                    &w.jonswap(period)?,
+                    &w.discretization(period),
+                    water,
+                    paddle,
+                    (w.height, focus),
+                    timing,
+                )?
+            }
+            _ => {
+                let wave = LinearWave::new(w.height, period, w.depth, self.physics.gravity)?;
+                PaddleSignal::regular(&wave, paddle, timing.0, timing.1)?
+            }
+        };
+        Ok(match paddle {
+            Paddle::Piston => WavePaddle::Piston(PistonPaddle::new(signal)),
+            Paddle::Flap { hinge } => WavePaddle::Flap(FlapPaddle::new(
+                signal,
+                [w.x, floor + hinge],
+                floor + w.depth,
+            )?),
+        })
+    }
+
+    /// How far the paddle's face travels from its rest (m), forwards and backwards: a
+    /// solitary stroke S forwards; a paddle's largest excursion over the run each way
+    /// (S/2 for a regular wave), a flap's top in proportion to its height above the
+    /// hinge.
+    pub(super) fn paddle_travel(&self, w: &WaveMaker) -> sphwave::core::Result<(Real, Real)> {
+        if w.law.is_solitary() {
+            return Ok((self.law(w)?.stroke(), 0.0));
+        }
+        let paddle = self.paddle(w)?;
+        let signal = paddle.signal();
+        let reach = match w.law {
+            LawName::Regular => 0.5 * signal.stroke(),
+            _ => signal.peak_excursion(self.output.t_end - w.start),
+        };
+        let scale = match &paddle {
+            WavePaddle::Piston(_) => 1.0,
+            WavePaddle::Flap(flap) => {
+                let (floor, top) = self.paddle_span(w);
+                let hinge = floor + w.hinge.unwrap_or(0.0);
+                ((top - hinge) / flap.lever()).max(1.0)
+            }
+        };
+        Ok((reach * scale, reach * scale))
     }
 
     /// The paddle's vertical span (m): from the tank's floor (the domain's bottom without
@@ -88,81 +300,5 @@ impl Scenario {
                 .map_or(self.domain.max.vertical(), |t| t.max.vertical()),
         );
         (bottom, top)
-    }
-
-    /// Checks the wave maker: a wave its law can make (H/d below the solitary-wave
-    /// limit), a paddle inside the domain, and no body within its stroke.
-    pub(super) fn check_wave_maker(
-        &self,
-        c: &Checker<'_>,
-        d: usize,
-        outlines: &[Outline],
-    ) -> Result<(), Error> {
-        let Some(w) = &self.wave_maker else {
-            return Ok(());
-        };
-        let (dmin, dmax) = (self.domain.min.as_slice(), self.domain.max.as_slice());
-        let (z, dp) = (d - 1, self.physics.dp);
-        c.positive("wave_maker.height", w.height)?;
-        c.positive("wave_maker.depth", w.depth)?;
-        c.non_negative("wave_maker.start", w.start)?;
-        c.finite("wave_maker.x", w.x)?;
-        c.positive("wave_maker.duration_coefficient", w.duration_coefficient)?;
-        let ratio = w.height / w.depth;
-        if ratio > MAX_WAVE_RATIO {
-            return Err(c.fail(
-                "wave_maker.height",
-                w.height,
-                &format!(
-                    "H/d = {ratio:.3} is above the solitary-wave limit of about {MAX_WAVE_RATIO}"
-                ),
-            ));
-        }
-        if let Some(l) = w.layers
-            && (l == 0 || l > 10)
-        {
-            return Err(c.fail("wave_maker.layers", l, "must be 1 to 10"));
-        }
-        let law = self
-            .law(w)
-            .map_err(|e| c.fail("wave_maker.height", w.height, &e.to_string()))?;
-        let th = self.wall_layers(w.layers) as Real * dp;
-        if w.x - th < dmin[0] {
-            return Err(c.fail("wave_maker.x", w.x, "the paddle lies outside the domain"));
-        }
-        let h = if d == 3 {
-            self.parameters().smoothing_length::<3>()
-        } else {
-            self.parameters().smoothing_length::<2>()
-        }
-        .unwrap_or(dp);
-        let reach = [w.x - th, w.x + law.stroke() + 2.0 * h];
-        let (bottom, top) = self.paddle_span(w);
-        if !(top > bottom && top <= dmax[z]) {
-            return Err(c.fail(
-                "wave_maker.top",
-                top,
-                "the paddle's top must lie above the bottom and inside the domain",
-            ));
-        }
-        for (b, outline) in self.body.iter().zip(outlines) {
-            let (lo, hi) = outline.bounds();
-            // The stroke's box: its x, the whole width (3D), bottom to top.
-            let mut sweep = (dmin.to_vec(), dmax.to_vec());
-            (sweep.0[0], sweep.1[0], sweep.0[z], sweep.1[z]) = (reach[0], reach[1], bottom, top);
-            if overlaps(&sweep.0, &sweep.1, &lo, &hi) {
-                return Err(c.fail(
-                    "wave_maker.x",
-                    w.x,
-                    &format!(
-                        "body `{}` stands within the paddle's stroke ({:.3} m, to x = {:.3} m with 2h)",
-                        b.name,
-                        law.stroke(),
-                        reach[1]
-                    ),
-                ));
-            }
-        }
-        Ok(())
     }
 }

@@ -1,0 +1,107 @@
+//! The wave tank's paddles in scenario files (issue 43): a regular law on a piston and
+//! on a flap builds the paddle of Biesel's transfer function, and a short, coarse run
+//! of each makes the wave height asked for one wavelength from the paddle, where a
+//! wrong transfer function (the other paddle's, or none) misses it by a third or more.
+
+use sphwave::wavemakers::WavePaddle;
+use sphwave::wavemakers::linear::{LinearWave, Paddle, height_to_stroke};
+use sphwave_analysis::zero_crossings;
+use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions};
+use sphwave_scenarios::{Scenario, run_owned};
+
+/// A flume of d = 0.4 m at d/dp = 10 with a paddle at x = 0, a far wall at 7 m and
+/// gauges at 1 L (2.393 m) and 1.1 L; the regular wave of H = 0.06 m, T = 1.4 s.
+fn flume(paddle: &str) -> String {
+    format!(
+        r#"
+name = "flume"
+[domain]
+min = [-0.4, -0.2]
+max = [7.2, 0.8]
+[physics]
+dp = 0.04
+coefsound = 10.0
+[[fluid]]
+min = [0.0, 0.0]
+max = [7.0, 0.4]
+[tank]
+min = [-0.2, 0.0]
+max = [7.0, 0.7]
+open = ["left", "top"]
+[wave_maker]
+law = "regular"
+{paddle}
+height = 0.06
+period = 1.4
+depth = 0.4
+start = 0.0
+x = 0.0
+[[gauge]]
+name = "x1L"
+x = 2.393
+[[gauge]]
+name = "x1.1L"
+x = 2.632
+[output]
+t_end = 8.4
+sample_interval = 0.02
+"#
+    )
+}
+
+fn build(text: &str) -> sphwave_scenarios::Case {
+    Scenario::parse(text, "flume.toml")
+        .and_then(|s| s.build("flume.toml", text))
+        .unwrap()
+}
+
+#[test]
+fn the_regular_law_drives_the_paddle_of_biesels_transfer_function() {
+    let wave = LinearWave::new(0.06, 1.4, 0.4, 9.81).unwrap();
+    let k = wave.wavenumber();
+    let piston = build(&flume(r#"paddle = "piston""#));
+    assert!(piston.pistons.is_empty());
+    let [spec] = piston.wave_paddles.as_slice() else {
+        panic!("{:?}", piston.wave_paddles)
+    };
+    assert!(matches!(spec.paddle, WavePaddle::Piston(_)));
+    let expected = 0.06 / height_to_stroke(Paddle::Piston, k, 0.4);
+    assert!((spec.paddle.stroke() - expected).abs() < 1e-12);
+    let flap = build(&flume("paddle = \"flap\"\nhinge = 0.1"));
+    let expected = 0.06 / height_to_stroke(Paddle::Flap { hinge: 0.1 }, k, 0.4);
+    assert!((flap.wave_paddles[0].paddle.stroke() - expected).abs() < 1e-12);
+}
+
+/// The mean zero-crossing height at the 1 L gauge over t = 5.6-8.4 s: after the ramp's
+/// front has passed, before the far wall's reflection returns (the group travels at
+/// 1.30 m/s: the reflection of the ramp's start reaches 1 L after 8.9 s).
+fn height_at_one_wavelength(paddle: &str) -> f64 {
+    let case = build(&flume(paddle));
+    let dir = tempfile::tempdir().unwrap();
+    let summary = run_owned(
+        case,
+        dir.path(),
+        &RunOptions::default(),
+        &mut Quiet,
+        &mut NoHook,
+    )
+    .unwrap();
+    let series = summary.gauge("x1L").unwrap();
+    let eta: Vec<f64> = series
+        .iter()
+        .filter(|(t, _)| *t >= 5.6)
+        .map(|(_, z)| z - 0.4)
+        .collect();
+    let heights = zero_crossings::wave_heights(&eta, 0.02).unwrap();
+    assert!(heights.count >= 1, "{heights:?}");
+    heights.mean
+}
+
+#[test]
+fn a_piston_and_a_flap_make_the_height_asked_for_one_wavelength_out() {
+    for paddle in [r#"paddle = "piston""#, r#"paddle = "flap""#] {
+        let h = height_at_one_wavelength(paddle);
+        println!("{paddle}: H at 1 L = {h:.4} m (target 0.06)");
+        assert!((h / 0.06 - 1.0).abs() < 0.15, "{paddle}: H = {h}");
+    }
+}

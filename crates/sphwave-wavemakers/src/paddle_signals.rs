@@ -1,0 +1,225 @@
+//! A paddle's first-order signal: the displacement of its face at the still water
+//! level, a sum of harmonics, each the stroke that Biesel's (1951) transfer function
+//! gives for its wave, ramped up from rest. Regular waves are one harmonic; irregular
+//! waves a spectrum's components; a focused group (NewWave) the same components in
+//! phase at a place and time.
+
+use crate::linear::{LinearWave, Paddle, height_to_stroke, wavenumber};
+use crate::spectra::{Component, Discretization, Jonswap, components};
+use sphwave_core::{Error, Real, Result};
+use std::f64::consts::PI;
+
+/// One harmonic of a signal: X = half_stroke sin(omega tau + phase), for the wave
+/// eta = a cos(omega tau + phase) at the paddle (linear theory puts the elevation a
+/// quarter period ahead of the displacement).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Harmonic {
+    /// The angular frequency omega (rad/s).
+    pub omega: Real,
+    /// Half the stroke at the still water level (m).
+    pub half_stroke: Real,
+    /// The phase (rad).
+    pub phase: Real,
+}
+
+/// A paddle's signal X(t): at rest before `start`, then
+///
+/// X(t) = r(tau) sum_n (S_n / 2) sin(omega_n tau + phi_n), tau = t - start,
+///
+/// with r a half-cosine ramp over `ramp` seconds, r = (1 - cos(pi tau / T_r)) / 2 up
+/// to T_r and 1 after, so that the paddle starts from rest with no jump in position or
+/// velocity (wave makers ramp their signals up; DualSPHysics's too, Altomare et al.
+/// 2017, Coastal Eng. 127).
+///
+/// ```
+/// use sphwave_wavemakers::linear::{LinearWave, Paddle};
+/// use sphwave_wavemakers::paddle_signals::PaddleSignal;
+/// let wave = LinearWave::new(0.08, 1.4, 0.4, 9.81).unwrap();
+/// let signal = PaddleSignal::regular(&wave, Paddle::Piston, 0.0, 2.8).unwrap();
+/// assert_eq!(signal.at(0.0), (0.0, 0.0));
+/// // After the ramp, half of the stroke H / 1.0275 at the signal's crest.
+/// approx::assert_relative_eq!(signal.at(2.8 + 0.35).0, 0.5 * 0.08 / 1.0275, epsilon = 1e-4);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaddleSignal {
+    harmonics: Vec<Harmonic>,
+    start: Real,
+    ramp: Real,
+}
+
+impl PaddleSignal {
+    /// The signal of `harmonics` from `start` (s), ramped up over `ramp` (s; 0: none).
+    ///
+    /// # Errors
+    /// A start or ramp that is negative or not finite, or a harmonic that is not
+    /// finite.
+    pub fn new(harmonics: Vec<Harmonic>, start: Real, ramp: Real) -> Result<Self> {
+        for (name, value) in [("start", start), ("ramp", ramp)] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(Error::InvalidParameter {
+                    name,
+                    value,
+                    reason: "must be a finite number of seconds, 0 or above",
+                });
+            }
+        }
+        if let Some(h) = harmonics
+            .iter()
+            .find(|h| !(h.omega.is_finite() && h.half_stroke.is_finite() && h.phase.is_finite()))
+        {
+            return Err(Error::InvalidParameter {
+                name: "harmonic",
+                value: h.omega,
+                reason: "a harmonic's frequency, stroke and phase must be finite",
+            });
+        }
+        Ok(Self {
+            harmonics,
+            start,
+            ramp,
+        })
+    }
+
+    /// The regular wave `wave` from `paddle`: one harmonic of stroke H / (H/S).
+    ///
+    /// # Errors
+    /// As [`PaddleSignal::new`].
+    pub fn regular(wave: &LinearWave, paddle: Paddle, start: Real, ramp: Real) -> Result<Self> {
+        let half_stroke = 0.5 * wave.stroke(paddle);
+        let harmonic = Harmonic {
+            omega: wave.omega(),
+            half_stroke,
+            phase: 0.0,
+        };
+        Self::new(vec![harmonic], start, ramp)
+    }
+
+    /// The record of `parts` (each eta = a cos(2 pi f t + phase) at the paddle) on depth
+    /// `depth` from `paddle`: each component's stroke 2 a / (H/S) at its own k d.
+    ///
+    /// # Errors
+    /// A component whose wavenumber cannot be found (a frequency that is not positive),
+    /// or as [`PaddleSignal::new`].
+    pub fn of_components(
+        parts: &[Component],
+        (depth, g): (Real, Real),
+        paddle: Paddle,
+        start: Real,
+        ramp: Real,
+    ) -> Result<Self> {
+        let harmonics = parts
+            .iter()
+            .map(|c| {
+                let omega = 2.0 * PI * c.frequency;
+                let k = wavenumber(omega, depth, g)?;
+                Ok(Harmonic {
+                    omega,
+                    half_stroke: c.amplitude / height_to_stroke(paddle, k, depth),
+                    phase: c.phase,
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Self::new(harmonics, start, ramp)
+    }
+
+    /// An irregular sea of `spectrum` cut by `cut` (random phases from its seed) on
+    /// depth `depth` from `paddle`, first order.
+    ///
+    /// # Errors
+    /// As [`components`] and [`PaddleSignal::of_components`].
+    pub fn irregular(
+        spectrum: &Jonswap,
+        cut: &Discretization,
+        (depth, g): (Real, Real),
+        paddle: Paddle,
+        (start, ramp): (Real, Real),
+    ) -> Result<Self> {
+        Self::of_components(&components(spectrum, cut)?, (depth, g), paddle, start, ramp)
+    }
+
+    /// A focused wave group, NewWave (Tromans, Anaturk & Hagemeijer 1991, Proc. 1st
+    /// ISOPE): the expected shape of a crest of height `crest` in the sea of `spectrum`,
+    /// eta(x, t) = (A / m0) sum_n S(f_n) df cos(k_n (x - x_f) - omega_n (t - t_f)),
+    /// focused at `focus` = (x_f, t_f) (x_f from the paddle's face, t_f from the
+    /// signal's start), linear theory; the components of `cut` without its phases and
+    /// random amplitudes. At the paddle (x = 0) each is a_n cos(omega_n t + k_n x_f -
+    /// omega_n t_f).
+    ///
+    /// # Errors
+    /// As [`PaddleSignal::of_components`].
+    pub fn focused(
+        spectrum: &Jonswap,
+        cut: &Discretization,
+        (depth, g): (Real, Real),
+        paddle: Paddle,
+        (crest, focus): (Real, (Real, Real)),
+        (start, ramp): (Real, Real),
+    ) -> Result<Self> {
+        let deterministic = Discretization {
+            random_amplitudes: false,
+            ..*cut
+        };
+        let mut parts = components(spectrum, &deterministic)?;
+        let m0: Real = parts.iter().map(|c| 0.5 * c.amplitude * c.amplitude).sum();
+        for c in &mut parts {
+            let omega = 2.0 * PI * c.frequency;
+            let k = wavenumber(omega, depth, g)?;
+            // a_n = A S_n df / m0, with S_n df = a_n^2 / 2 of the components.
+            c.amplitude = crest * 0.5 * c.amplitude * c.amplitude / m0;
+            c.phase = k * focus.0 - omega * focus.1;
+        }
+        Self::of_components(&parts, (depth, g), paddle, start, ramp)
+    }
+
+    /// The harmonics.
+    pub fn harmonics(&self) -> &[Harmonic] {
+        &self.harmonics
+    }
+
+    /// The largest |X| the signal can reach: the sum of the half strokes (m).
+    pub fn max_excursion(&self) -> Real {
+        self.harmonics.iter().map(|h| h.half_stroke.abs()).sum()
+    }
+
+    /// The largest |X| over the first `duration` seconds of the signal, sampled 20
+    /// times a period of its fastest harmonic (m): what an irregular record's paddle
+    /// needs, far below [`Self::max_excursion`]'s bound.
+    pub fn peak_excursion(&self, duration: Real) -> Real {
+        let fastest = self.harmonics.iter().map(|h| h.omega).fold(0.0, Real::max);
+        if fastest <= 0.0 || !(duration > 0.0) {
+            return 0.0;
+        }
+        let step = 2.0 * PI / fastest / 20.0;
+        let n = (duration / step).ceil().min(1e7) as usize;
+        (0..=n)
+            .map(|i| self.at(self.start + i as Real * step).0.abs())
+            .fold(0.0, Real::max)
+    }
+
+    /// The peak-to-peak stroke of a regular signal's one harmonic, the bound 2
+    /// [`Self::max_excursion`] of any other (m).
+    pub fn stroke(&self) -> Real {
+        2.0 * self.max_excursion()
+    }
+
+    /// X(t) (m) and dX/dt (m/s).
+    pub fn at(&self, t: Real) -> (Real, Real) {
+        let tau = t - self.start;
+        if tau <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let (r, dr) = if tau >= self.ramp {
+            (1.0, 0.0)
+        } else {
+            let a = PI / self.ramp;
+            (0.5 * (1.0 - (a * tau).cos()), 0.5 * a * (a * tau).sin())
+        };
+        let (mut x, mut dx) = (0.0, 0.0);
+        for h in &self.harmonics {
+            let (s, c) = (h.omega * tau + h.phase).sin_cos();
+            x += h.half_stroke * s;
+            dx += h.half_stroke * h.omega * c;
+        }
+        (r * x, dr * x + r * dx)
+    }
+}
