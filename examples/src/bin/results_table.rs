@@ -44,6 +44,11 @@
 //!   `filter_window_s` set to it: a run summarised under an earlier filter rule, made
 //!   comparable with the runs of today's (`BoxCase::load_filter_window`) without
 //!   rerunning it.
+//! - `results-table wave-heights H FROM TO DIR...`: for each wave-tank run folder and
+//!   each gauge of its `*_gauges.csv`, the waves between FROM and TO s by zero
+//!   up-crossing (`sphwave_analysis::zero_crossings`, the series interpolated linearly
+//!   onto an even 0.01 s grid first): their count, mean height, significant height and
+//!   mean period, the heights over the target H (m).
 //! - `results-table twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX`: a 2D run and its
 //!   3D twin, periodic across its width (`examples/periodic`): for C_x and C_z of the
 //!   load probe `box` (the 3D one per unit width, by its area), the series' largest and
@@ -89,6 +94,17 @@ fn try_main() -> Result<()> {
                     .with_context(|| format!("argument {k}: {:?} is not a number", args[k]))
             };
             resummarise(number(1)?, number(2)?, Path::new(&args[3]))
+        }
+        Some("wave-heights") if args.len() >= 5 => {
+            let number = |s: &str, what: &str| -> Result<f64> {
+                s.parse()
+                    .with_context(|| format!("{what}: a number, not {s:?}"))
+            };
+            wave_heights(
+                number(&args[1], "H")?,
+                (number(&args[2], "FROM")?, number(&args[3], "TO")?),
+                &args[4..],
+            )
         }
         Some("twin") if args.len() == 7 => {
             let number = |k: usize| -> Result<f64> {
@@ -370,6 +386,66 @@ fn paper_l2(ratio: f64) -> String {
 
 /// The table of `flume`: case A's rows from `solitary-flume`'s summaries, sorted by
 /// resolution, then by height.
+/// `results-table wave-heights`: the zero-crossing waves of every gauge of each run
+/// folder between `from` and `to` s, against the target height `h`.
+fn wave_heights(h: f64, (from, to): (f64, f64), dirs: &[String]) -> Result<()> {
+    println!("| run | gauge | waves | H_mean / H | H_1/3 / H | T_z (s) |");
+    println!("| --- | --- | --- | --- | --- | --- |");
+    for dir in dirs {
+        let csv = std::fs::read_dir(dir)
+            .with_context(|| format!("reading {dir}"))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .find(|p| p.to_string_lossy().ends_with("_gauges.csv"))
+            .with_context(|| format!("no *_gauges.csv in {dir}"))?;
+        let (names, rows) = sphwave_outputs::series::read_csv_series(&csv)?;
+        for (k, name) in names.iter().enumerate() {
+            let samples: Vec<(f64, f64)> = rows
+                .iter()
+                .filter_map(|(t, v)| v[k].map(|z| (*t, z)))
+                .filter(|(t, _)| *t >= from && *t <= to)
+                .collect();
+            let dt = 0.01;
+            let even = evenly_sampled(&samples, dt);
+            match sphwave_analysis::zero_crossings::wave_heights(&even, dt) {
+                Ok(w) => println!(
+                    "| {dir} | {name} | {} | {:.3} | {:.3} | {:.3} |",
+                    w.count,
+                    w.mean / h,
+                    w.significant / h,
+                    w.mean_period
+                ),
+                Err(e) => println!("| {dir} | {name} | {e} | | | |"),
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The series (t, z) interpolated linearly onto the times t_0 + k dt (the runner
+/// samples at the first step past each sampling time, a step late at most).
+fn evenly_sampled(samples: &[(f64, f64)], dt: f64) -> Vec<f64> {
+    let (Some(first), Some(last)) = (samples.first(), samples.last()) else {
+        return Vec::new();
+    };
+    let n = ((last.0 - first.0) / dt).floor() as usize + 1;
+    let mut j = 0;
+    (0..n)
+        .map(|i| {
+            let t = first.0 + i as f64 * dt;
+            while j + 2 < samples.len() && samples[j + 1].0 < t {
+                j += 1;
+            }
+            let (a, b) = (samples[j], samples[(j + 1).min(samples.len() - 1)]);
+            let w = if b.0 > a.0 {
+                ((t - a.0) / (b.0 - a.0)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            a.1 + w * (b.1 - a.1)
+        })
+        .collect()
+}
+
 fn flume_rows(files: &[String]) -> Result<()> {
     println!(
         "| d/dp | H/d | particles | L2 | paper L2 (d/dp = 71) | crest / H | crest time vs theory | celerity vs sqrt(g (d + H)) | steps | wall time (s) |"
