@@ -1,7 +1,7 @@
 //! A wave tank's flap: the paddle rotated about a horizontal hinge by a
 //! [`PaddleSignal`].
 
-use crate::paddle_signals::PaddleSignal;
+use crate::paddle_signals::{PaddleSignal, along_x};
 use sphwave_boundaries::Motion;
 use sphwave_core::{Error, Real, Result, Vector};
 
@@ -85,16 +85,12 @@ impl FlapPaddle {
 impl<const D: usize> Motion<D> for FlapPaddle {
     /// The still-water point's horizontal displacement X(t).
     fn displacement(&self, t: Real) -> Vector<D> {
-        let mut v = Vector::<D>::zeros();
-        v[0] = self.signal.at(t).0;
-        v
+        along_x(self.signal.at(t).0)
     }
 
     /// The still-water point's horizontal velocity dX/dt.
     fn velocity(&self, t: Real) -> Vector<D> {
-        let mut v = Vector::<D>::zeros();
-        v[0] = self.signal.at(t).1;
-        v
+        along_x(self.signal.at(t).1)
     }
 
     /// The origin rotated by theta(t) about the hinge in the x-z plane (z the last

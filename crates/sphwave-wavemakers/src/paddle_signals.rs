@@ -6,7 +6,7 @@
 
 use crate::linear::{LinearWave, Paddle, height_to_stroke, wavenumber};
 use crate::spectra::{Component, Discretization, Jonswap, components};
-use sphwave_core::{Error, Real, Result};
+use sphwave_core::{Error, Real, Result, Vector};
 use std::f64::consts::PI;
 
 /// One harmonic of a signal: X = half_stroke sin(omega tau + phase), for the wave
@@ -222,4 +222,12 @@ impl PaddleSignal {
         }
         (r * x, dr * x + r * dx)
     }
+}
+
+/// The vector of `D` components with `x` along x and 0 elsewhere: a paddle's motion at
+/// the still water level.
+pub(crate) fn along_x<const D: usize>(x: Real) -> Vector<D> {
+    let mut v = Vector::<D>::zeros();
+    v[0] = x;
+    v
 }

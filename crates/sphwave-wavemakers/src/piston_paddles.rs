@@ -1,6 +1,6 @@
 //! A wave tank's piston: the paddle translated along x by a [`PaddleSignal`].
 
-use crate::paddle_signals::PaddleSignal;
+use crate::paddle_signals::{PaddleSignal, along_x};
 use sphwave_boundaries::Motion;
 use sphwave_core::{Real, Vector};
 
@@ -37,14 +37,10 @@ impl PistonPaddle {
 
 impl<const D: usize> Motion<D> for PistonPaddle {
     fn displacement(&self, t: Real) -> Vector<D> {
-        let mut v = Vector::<D>::zeros();
-        v[0] = self.signal.at(t).0;
-        v
+        along_x(self.signal.at(t).0)
     }
 
     fn velocity(&self, t: Real) -> Vector<D> {
-        let mut v = Vector::<D>::zeros();
-        v[0] = self.signal.at(t).1;
-        v
+        along_x(self.signal.at(t).1)
     }
 }
