@@ -38,20 +38,26 @@ pub fn wavenumber(omega: Real, depth: Real, g: Real) -> Result<Real> {
     require_positive("omega", omega)?;
     require_positive("depth", depth)?;
     require_positive("g", g)?;
-    let deep = omega * omega / g;
-    let x = (deep * depth).powf(0.75);
-    let mut k = deep / x.tanh().powf(2.0 / 3.0);
+    Ok(dispersion_root(omega * omega / g, depth))
+}
+
+/// The root k > 0 of k tanh(k d) = K, K = omega^2 / g > 0 (the dispersion relation over
+/// g): Newton's method from Fenton & McKee's (1990) start k0 = K coth((K d)^(3/4))^(2/3),
+/// to the last bits. [`wavenumber`] checks its arguments and calls it; so does the
+/// radiation problem's propagating mode (`radiation`).
+pub(crate) fn dispersion_root(big_k: Real, depth: Real) -> Real {
+    let mut k = big_k / (big_k * depth).powf(0.75).tanh().powf(2.0 / 3.0);
     for _ in 0..50 {
         let t = (k * depth).tanh();
-        let f = g * k * t - omega * omega;
-        let df = g * t + g * k * depth * (1.0 - t * t);
+        let f = k * t - big_k;
+        let df = t + k * depth * (1.0 - t * t);
         let step = f / df;
         k -= step;
         if step.abs() <= 1e-15 * k {
             break;
         }
     }
-    Ok(k)
+    k
 }
 
 /// A paddle: what moves the water at the tank's end.

@@ -326,25 +326,10 @@ impl Modes {
     }
 }
 
-/// The root k of k tanh(k h) = K (the propagating wave number), by Newton's method from
-/// the deep- or shallow-water guess.
+/// The root k of k tanh(k h) = K (the propagating wave number): the dispersion
+/// relation's root (`linear::dispersion_root`).
 fn propagating_wavenumber(big_k: Real, h: Real) -> Real {
-    let mut k = if big_k * h > 1.0 {
-        big_k
-    } else {
-        (big_k / h).sqrt()
-    };
-    for _ in 0..100 {
-        let t = (k * h).tanh();
-        let f = k * t - big_k;
-        let df = t + k * h * (1.0 - t * t);
-        let step = f / df;
-        k -= step;
-        if step.abs() <= 1e-15 * k {
-            break;
-        }
-    }
-    k
+    crate::linear::dispersion_root(big_k, h)
 }
 
 /// The m-th root k_m of k tan(k h) = -K, in ((m - 1/2) pi / h, m pi / h), by bisection.
