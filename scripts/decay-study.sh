@@ -5,8 +5,11 @@
 # model and with one change at a time among the remedies of the literature: laminar
 # viscosity instead of artificial, no density diffusion or Molteni & Colagrossi's
 # instead of Fourtakas's, a larger h (coefh 1.5), particle shifting (Lind et al.
-# 2012), mDBC. Then the heights along the tank (zero crossings over the last 10
-# periods) from the runs' own series, by `results-table wave-heights`.
+# 2012), mDBC, the low-dissipation Riemann solver of Zhang, Hu & Adams (2017) with
+# laminar viscosity and no diffusion (`riemann`: the hydrostatic part of the pressure
+# out of its velocity jump; `zhang2017`: as published). Then the heights along the
+# tank (zero crossings over the last 10 periods) from the runs' own series, by
+# `results-table wave-heights`.
 #
 #   scripts/decay-study.sh OUT_DIR [D_OVER_DP] [WAVELENGTHS] [VARIANT...]
 #
@@ -41,6 +44,10 @@ physics_of() {
         coefh1.5) echo 'coefh = 1.5' ;;
         shifting) echo 'shifting = "lind2012"' ;;
         mdbc) echo 'boundary = "mdbc"' ;;
+        # Zhang, Hu & Adams (2017): its jumps replace the artificial viscosity and the
+        # diffusion (awk reads the \n of -v as a line break).
+        riemann) echo 'formulation = "riemann"\ndiffusion = "none"\nviscosity = "laminar"' ;;
+        zhang2017) echo 'formulation = "zhang2017"\ndiffusion = "none"\nviscosity = "laminar"' ;;
         *) echo "unknown variant $1" >&2; exit 2 ;;
     esac
 }

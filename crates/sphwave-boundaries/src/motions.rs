@@ -30,6 +30,14 @@ pub trait Motion<const D: usize>: Send + Sync + std::fmt::Debug {
         self.velocity(t)
     }
 
+    /// A vector fixed in the body (a boundary particle's normal or mDBC ghost offset)
+    /// turned from its initial direction as the body has turned it, for the particle
+    /// that started at `origin` and is now at `position`: unchanged (the default) for a
+    /// translation.
+    fn turned(&self, _origin: &Vector<D>, _position: &Vector<D>, v: &Vector<D>) -> Vector<D> {
+        *v
+    }
+
     /// For a motion that reads the flow (an absorbing paddle's controller): the
     /// vertical line on which the solver measures the free surface after the step that
     /// ended at `t` (before [`Motion::read_surface`] of that step); `None` (the default)

@@ -77,8 +77,12 @@ fn the_regular_law_drives_the_paddle_of_biesels_transfer_function() {
 /// The mean zero-crossing height at the 1 L gauge over t = 5.6-8.4 s: after the ramp's
 /// front has passed, before the far wall's reflection returns (the group travels at
 /// 1.30 m/s: the reflection of the ramp's start reaches 1 L after 8.9 s).
-fn height_at_one_wavelength(paddle: &str) -> f64 {
-    let case = build(&flume(paddle));
+fn height_at_one_wavelength(paddle: &str, boundary: &str) -> f64 {
+    let text = flume(paddle).replace(
+        "coefsound = 10.0",
+        &format!("coefsound = 10.0\nboundary = \"{boundary}\""),
+    );
+    let case = build(&text);
     let dir = tempfile::tempdir().unwrap();
     let summary = run_owned(
         case,
@@ -99,12 +103,20 @@ fn height_at_one_wavelength(paddle: &str) -> f64 {
     heights.mean
 }
 
+/// With mDBC the flap's ghost nodes turn with it (`Motion::turned`).
 #[test]
 fn a_piston_and_a_flap_make_the_height_asked_for_one_wavelength_out() {
-    for paddle in [r#"paddle = "piston""#, r#"paddle = "flap""#] {
-        let h = height_at_one_wavelength(paddle);
-        println!("{paddle}: H at 1 L = {h:.4} m (target 0.06)");
-        assert!((h / 0.06 - 1.0).abs() < 0.15, "{paddle}: H = {h}");
+    for (paddle, boundary) in [
+        (r#"paddle = "piston""#, "dbc"),
+        (r#"paddle = "flap""#, "dbc"),
+        (r#"paddle = "flap""#, "mdbc"),
+    ] {
+        let h = height_at_one_wavelength(paddle, boundary);
+        println!("{paddle}, {boundary}: H at 1 L = {h:.4} m (target 0.06)");
+        assert!(
+            (h / 0.06 - 1.0).abs() < 0.15,
+            "{paddle}, {boundary}: H = {h}"
+        );
     }
 }
 

@@ -39,3 +39,21 @@ pub fn require_non_negative(name: &'static str, value: Real) -> Result<Real> {
         })
     }
 }
+
+/// `value` if it is finite (of either sign), else [`Error::InvalidParameter`].
+///
+/// ```
+/// assert_eq!(sphwave_core::require_finite("gz", -9.81).unwrap(), -9.81);
+/// assert!(sphwave_core::require_finite("gz", f64::INFINITY).is_err());
+/// ```
+pub fn require_finite(name: &'static str, value: Real) -> Result<Real> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            name,
+            value,
+            reason: "must be finite",
+        })
+    }
+}

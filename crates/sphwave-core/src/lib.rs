@@ -27,7 +27,7 @@ mod periods;
 mod permutations;
 mod pseudo_randoms;
 
-pub use checks::{require_non_negative, require_positive};
+pub use checks::{require_finite, require_non_negative, require_positive};
 pub use dimensions::{Real, Vector, Vector2, Vector3, assert_supported_dimension, from_xyz};
 pub use errors::{Error, Result};
 pub use particles::{BodyId, ParticleKind, Particles, retain_by_mask};

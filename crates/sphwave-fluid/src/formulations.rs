@@ -22,6 +22,11 @@ pub enum PressureForm {
     /// (Domínguez et al. 2022, "DualSPHysics: from fluid dynamics to multiphysics
     /// problems", Comp. Part. Mech. 9:867-895, its momentum equation; and its 5.4 source).
     OverDensityProduct,
+    /// -sum_j m_j 2 P*_ij / (rho_i rho_j) grad_i W_ij, with P*_ij the pressure of the
+    /// pair's Riemann problem and its low-dissipation limiter
+    /// ([`crate::Zhang2017Riemann`]; Zhang, Hu & Adams 2017): DualSPHysics's form plus
+    /// a pressure jump in compression, which does the artificial viscosity's work.
+    Riemann,
 }
 
 /// The continuity equation's pair sum.
@@ -33,6 +38,23 @@ pub enum ContinuityForm {
     /// drho_i/dt = rho_i sum_j (m_j / rho_j) v_ij . grad_i W_ij: DualSPHysics
     /// (Domínguez et al. 2022, its continuity equation; and its 5.4 source).
     Volume,
+    /// drho_i/dt = 2 rho_i sum_j V_j (v_i - v*_ij) . grad_i W_ij, with v*_ij the
+    /// velocity of the pair's Riemann problem ([`crate::Zhang2017Riemann`]): the volume
+    /// form plus a velocity jump (P_i - P_j) / (rho0 c0), which does the density
+    /// diffusion's work, as Zhang, Hu & Adams (2017) publish it.
+    Riemann,
+    /// [`Self::Riemann`] with the velocity jump of the pressure less its hydrostatic
+    /// part (`Zhang2017Riemann::hydrostatic_removed`), so that still water stays still
+    /// under a free surface (the correction of Fourtakas et al. 2019, made to the
+    /// Riemann solver's jump).
+    RiemannHydrostaticRemoved,
+}
+
+impl ContinuityForm {
+    /// Whether the form takes the velocity of the pair's Riemann problem.
+    pub fn is_riemann(&self) -> bool {
+        matches!(self, Self::Riemann | Self::RiemannHydrostaticRemoved)
+    }
 }
 
 /// Which fluid particles the density diffusion term acts on.
@@ -220,12 +242,43 @@ impl Formulation {
         }
     }
 
+    /// The low-dissipation Riemann formulation (Zhang, Hu & Adams 2017,
+    /// [`crate::Zhang2017Riemann`]) for both equations, with the hydrostatic part of the
+    /// pressure removed from the velocity jump, on sphwave's balanced start. Its jumps do
+    /// the work of the artificial viscosity and of the density diffusion: pair it with
+    /// no density diffusion and a laminar (or no) viscosity, as docs/validation.md
+    /// ("What dissipates the wave") measures it.
+    pub const fn riemann() -> Self {
+        Self {
+            pressure: PressureForm::Riemann,
+            continuity: ContinuityForm::RiemannHydrostaticRemoved,
+            diffusion_scope: DiffusionScope::FluidPairs,
+            start: HydrostaticStart::Balanced,
+        }
+    }
+
+    /// [`Self::riemann`] with the velocity jump of the whole pressure, as Zhang, Hu &
+    /// Adams (2017) publish it.
+    pub const fn zhang2017() -> Self {
+        Self {
+            continuity: ContinuityForm::Riemann,
+            ..Self::riemann()
+        }
+    }
+
+    /// Whether either equation takes the pair's Riemann problem.
+    pub fn uses_riemann(&self) -> bool {
+        self.pressure == PressureForm::Riemann || self.continuity.is_riemann()
+    }
+
     /// The preset's name, as [`FromStr`] reads it, if this is one of the presets.
     pub fn preset_name(&self) -> Option<&'static str> {
         [
             ("sphwave", Self::default()),
             ("dualsphysics", Self::dualsphysics()),
             ("paper", Self::paper()),
+            ("riemann", Self::riemann()),
+            ("zhang2017", Self::zhang2017()),
         ]
         .into_iter()
         .find(|(_, f)| f == self)
@@ -238,10 +291,15 @@ impl fmt::Display for Formulation {
         let pressure = match self.pressure {
             PressureForm::OverDensitySquared => "P/rho^2",
             PressureForm::OverDensityProduct => "(Pi+Pj)/(rhoi rhoj)",
+            PressureForm::Riemann => "2 P*/(rhoi rhoj)",
         };
         let continuity = match self.continuity {
             ContinuityForm::Mass => "sum m_j",
             ContinuityForm::Volume => "rho_i sum V_j",
+            ContinuityForm::Riemann => "2 rho_i sum V_j (v_i - v*)",
+            ContinuityForm::RiemannHydrostaticRemoved => {
+                "2 rho_i sum V_j (v_i - v*), hydrostatic jump removed"
+            }
         };
         let scope = match self.diffusion_scope {
             DiffusionScope::AwayFromWalls => "diffusion off next to walls",
@@ -260,18 +318,23 @@ impl fmt::Display for Formulation {
 
 /// An unknown preset name.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown formulation `{0}` (expected \"sphwave\", \"dualsphysics\" or \"paper\")")]
+#[error(
+    "unknown formulation `{0}` (expected \"sphwave\", \"dualsphysics\", \"paper\", \"riemann\" or \"zhang2017\")"
+)]
 pub struct UnknownFormulation(pub String);
 
 impl FromStr for Formulation {
     type Err = UnknownFormulation;
 
-    /// `"sphwave"` (the default), `"dualsphysics"` or `"paper"`.
+    /// `"sphwave"` (the default), `"dualsphysics"`, `"paper"`, `"riemann"` or
+    /// `"zhang2017"`.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "sphwave" => Ok(Self::default()),
             "dualsphysics" => Ok(Self::dualsphysics()),
             "paper" => Ok(Self::paper()),
+            "riemann" => Ok(Self::riemann()),
+            "zhang2017" => Ok(Self::zhang2017()),
             other => Err(UnknownFormulation(other.to_string())),
         }
     }
@@ -287,6 +350,8 @@ mod tests {
             Formulation::default(),
             Formulation::dualsphysics(),
             Formulation::paper(),
+            Formulation::riemann(),
+            Formulation::zhang2017(),
         ] {
             let name = f.preset_name().unwrap();
             assert_eq!(name.parse::<Formulation>().unwrap(), f);

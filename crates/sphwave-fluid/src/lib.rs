@@ -6,6 +6,9 @@
 //!   (eq. 3) pair terms.
 //! - [`Formulation`]: the discrete forms of eq. 3-4 ([`PressureForm`],
 //!   [`ContinuityForm`]) and where the diffusion acts next to walls ([`DiffusionScope`]).
+//! - [`Zhang2017Riemann`]: the pressure and velocity of each pair from a Riemann
+//!   problem with a low-dissipation limiter ([`PressureForm::Riemann`],
+//!   [`ContinuityForm::Riemann`]).
 //! - [`Viscosity`]: [`MonaghanArtificial`] (eq. 7-8), [`Laminar`] (Lo & Shao 2002),
 //!   [`Inviscid`].
 //! - [`DensityDiffusion`]: [`MolteniColagrossi2009`] (eq. 5), [`Fourtakas2019`],
@@ -29,6 +32,7 @@ mod density_diffusions;
 mod equations_of_state;
 mod formulations;
 mod pairs;
+mod riemann_solvers;
 mod shiftings;
 mod viscosities;
 
@@ -42,5 +46,6 @@ pub use pairs::{
     PairState, convective_rate, density_rate, density_rate_per_mass, density_rates_volume_form,
     pressure_acceleration, pressure_acceleration_per_mass, pressure_acceleration_per_mass_product,
 };
+pub use riemann_solvers::{ZHANG2017_LIMITER, Zhang2017Riemann};
 pub use shiftings::Lind2012Shifting;
 pub use viscosities::{Inviscid, Laminar, MonaghanArtificial, Viscosity};

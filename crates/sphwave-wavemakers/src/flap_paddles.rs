@@ -30,6 +30,10 @@ use sphwave_core::{Error, Real, Result, Vector};
 /// // At the crest of the signal the face crosses the still water level S/2 ahead.
 /// let (theta, _) = flap.angle(2.8 + 0.35);
 /// approx::assert_relative_eq!(0.4 * theta.tan(), 0.5 * signal.stroke(), epsilon = 1e-12);
+/// // A vector fixed in the flap (its face's normal, -x) turns with it.
+/// let top = Vector2::new(0.0, 0.4);
+/// let normal = flap.turned(&top, &flap.position_of(&top, 3.15), &Vector2::new(-1.0, 0.0));
+/// approx::assert_relative_eq!(normal, Vector2::new(-theta.cos(), theta.sin()), epsilon = 1e-12);
 /// // A particle below the hinge's level does not move.
 /// let below = Vector2::new(-0.05, -0.02);
 /// assert_eq!(flap.position_of(&below, 3.0), below);
@@ -106,6 +110,24 @@ impl<const D: usize> Motion<D> for FlapPaddle {
         p[0] = self.hinge.0 + rx * c + rz * s;
         p[D - 1] = self.hinge.1 - rx * s + rz * c;
         p
+    }
+
+    /// `v` turned by the rotation that took the particle from `origin` to `position`
+    /// about the hinge, the rotation of [`Motion::position_of`]: with a = origin - hinge
+    /// and b = position - hinge in the x-z plane, cos theta = a . b / (|a| |b|) and
+    /// sin theta = (a_z b_x - a_x b_z) / (|a| |b|); unturned below the hinge (and at it).
+    fn turned(&self, origin: &Vector<D>, position: &Vector<D>, v: &Vector<D>) -> Vector<D> {
+        let (ax, az) = (origin[0] - self.hinge.0, origin[D - 1] - self.hinge.1);
+        let (bx, bz) = (position[0] - self.hinge.0, position[D - 1] - self.hinge.1);
+        let norms = (ax * ax + az * az).sqrt() * (bx * bx + bz * bz).sqrt();
+        if az < 0.0 || norms == 0.0 {
+            return *v;
+        }
+        let (c, s) = ((ax * bx + az * bz) / norms, (az * bx - ax * bz) / norms);
+        let mut turned = *v;
+        turned[0] = v[0] * c + v[D - 1] * s;
+        turned[D - 1] = -v[0] * s + v[D - 1] * c;
+        turned
     }
 
     /// The time derivative of [`Motion::position_of`]: theta' (-r_x sin theta + r_z cos

@@ -40,6 +40,10 @@ pub struct BoundaryInput<'a, const D: usize> {
     pub rho0: Real,
     /// The floating bodies, whose particles' ghost offsets turn with them.
     pub bodies: &'a [FloatingBody],
+    /// For sorted moving-boundary particle i, a vector fixed in its body (its ghost
+    /// offset) turned as its prescribed motion has turned it (`Motion::turned`: a
+    /// flap's rotation; a piston's translation leaves it).
+    pub turn_moving: &'a (dyn Fn(usize, &Vector<D>) -> Vector<D> + Sync),
     /// The particles whose values to set: all of them in one process; on a rank of a
     /// decomposed run its own, whose halo copies then take them from the rank.
     pub owned: Range<usize>,
@@ -179,11 +183,16 @@ impl<const D: usize> English2022Mdbc<D> {
             return None;
         }
         let mut offset = self.ghosts.offset(p.id[i])?;
-        if p.kind[i] == ParticleKind::FloatingBoundary {
+        match p.kind[i] {
             // A floating body's normals, hence its ghost nodes, turn with it.
-            if let Some(body) = input.bodies.iter().find(|b| b.body == p.body[i]) {
-                offset = body.rotate(&offset);
+            ParticleKind::FloatingBoundary => {
+                if let Some(body) = input.bodies.iter().find(|b| b.body == p.body[i]) {
+                    offset = body.rotate(&offset);
+                }
             }
+            // And a flap's with the flap.
+            ParticleKind::MovingBoundary => offset = (input.turn_moving)(i, &offset),
+            _ => {}
         }
         let mut ghost = p.position[i] + offset;
         // Across a periodic seam the ghost node is sampled where it lies in the period.

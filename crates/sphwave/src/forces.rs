@@ -8,7 +8,10 @@ use crate::slab_sweeps::{RateWindow, SlabSweep, sweep_slabs};
 use rayon::prelude::*;
 use sphwave_boundaries::{Motion, dbc_density_floor};
 use sphwave_core::{BodyId, ParticleKind, Real, Result, Vector};
-use sphwave_fluid::{DensityDiffusion, DiffusionScope, EquationOfState, Formulation, Viscosity};
+use sphwave_fluid::{
+    ContinuityForm, DensityDiffusion, DiffusionScope, EquationOfState, Formulation, Viscosity,
+    Zhang2017Riemann,
+};
 use sphwave_integrators::{BodyLoad, Rates, State, System, body_loads};
 use sphwave_kernels::Kernel;
 use sphwave_neighbours::{CellGrid, NeighbourList};
@@ -167,6 +170,15 @@ where
         let kernel = self.kernel;
         let at = move |r: Real| (kernel.value(r), kernel.gradient_factor(r));
         let particles = &state.particles;
+        let (motions, origin) = (&self.motions, &state.origin);
+        let turn_moving = move |i: usize, v: &Vector<D>| {
+            motions
+                .iter()
+                .find(|m| m.body == particles.body[i])
+                .map_or(*v, |m| {
+                    m.motion.turned(&origin[i], &particles.position[i], v)
+                })
+        };
         let input = BoundaryInput {
             particles,
             grid: &self.grid,
@@ -174,6 +186,7 @@ where
             kernel: &at,
             rho0: self.eos.reference_density(),
             bodies: &state.bodies,
+            turn_moving: &turn_moving,
             owned: self.owned(particles.len()),
         };
         self.boundary_density.clear();
@@ -206,6 +219,22 @@ where
         Df::ACTIVE
             && self.formulation.diffusion_scope == DiffusionScope::AwayFromWalls
             && !self.boundaries.sets_densities()
+    }
+
+    /// The pairs' Riemann problem (Zhang, Hu & Adams 2017) for the fluid's reference
+    /// density and sound speed, with the hydrostatic part of the pressure removed from
+    /// its velocity jump where the formulation says so; read only by the Riemann forms.
+    pub fn riemann(&self) -> Result<Zhang2017Riemann> {
+        let riemann = Zhang2017Riemann::new(
+            self.eos.reference_density(),
+            self.eos.reference_sound_speed(),
+        )?;
+        match self.formulation.continuity {
+            ContinuityForm::RiemannHydrostaticRemoved => {
+                riemann.hydrostatic_removed(self.gravity[D - 1])
+            }
+            _ => Ok(riemann),
+        }
     }
 
     /// The gravity vector (m/s^2).
@@ -369,6 +398,7 @@ where
             volume: &self.volume,
             inv_rho: &self.inv_rho,
             formulation: self.formulation,
+            riemann: self.riemann()?,
             diffusion_apart: apart,
             grid: &self.grid,
             list: &self.list,

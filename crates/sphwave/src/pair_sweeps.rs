@@ -7,7 +7,7 @@ use crate::slab_sweeps::RateWindow;
 use sphwave_core::{ParticleKind, Real, Vector};
 use sphwave_fluid::{
     ContinuityForm, DensityDiffusion, Formulation, PairState, PressureForm, Viscosity,
-    convective_rate, density_rate_per_mass, density_rates_volume_form,
+    Zhang2017Riemann, convective_rate, density_rate_per_mass, density_rates_volume_form,
     pressure_acceleration_per_mass, pressure_acceleration_per_mass_product,
 };
 use sphwave_kernels::Kernel;
@@ -36,6 +36,10 @@ pub(crate) struct PairSweep<'a, const D: usize, K, V, Df> {
     pub inv_rho: &'a [Real],
     /// The discrete forms of eq. 3-4 and the diffusion's scope.
     pub formulation: Formulation,
+    /// The pairs' Riemann problem, for the forms that take it (with the hydrostatic
+    /// part removed from its velocity jump for
+    /// [`ContinuityForm::RiemannHydrostaticRemoved`]).
+    pub riemann: Zhang2017Riemann,
     /// Whether the diffusion rates go to the window's separate sums and wall marks (to
     /// be dropped next to walls) rather than straight into the density rates.
     pub diffusion_apart: bool,
@@ -222,14 +226,22 @@ where
         lanes.rho[l] = self.rho[j];
         lanes.mass[l] = self.mass[j];
         lanes.volume[l] = self.volume[j];
-        match self.formulation.pressure {
-            PressureForm::OverDensitySquared => lanes.p_over_rho2[l] = self.p_over_rho2[j],
-            PressureForm::OverDensityProduct => {
-                lanes.pressure[l] = self.pressure[j];
-                lanes.inv_rho[l] = self.inv_rho[j];
-            }
+        if self.formulation.pressure == PressureForm::OverDensitySquared {
+            lanes.p_over_rho2[l] = self.p_over_rho2[j];
+        }
+        if self.reads_pressures() {
+            lanes.pressure[l] = self.pressure[j];
+            lanes.inv_rho[l] = self.inv_rho[j];
         }
         lanes.len = l + 1;
+    }
+
+    /// Whether the pair terms read P_j and 1 / rho_j: every form but the paper's
+    /// pressure term with the paper's or DualSPHysics's continuity.
+    #[inline(always)]
+    fn reads_pressures(&self) -> bool {
+        self.formulation.pressure != PressureForm::OverDensitySquared
+            || self.formulation.continuity.is_riemann()
     }
 
     /// The terms of every lane (those past `lanes.len` too, whose values are never
@@ -252,7 +264,7 @@ where
                 terms.a_i[c][l] = a_i[c];
                 terms.a_j[c][l] = a_j[c];
             }
-            (terms.d_i[l], terms.d_j[l]) = self.continuity(&pair, me);
+            (terms.d_i[l], terms.d_j[l]) = self.continuity(&pair, me, lanes.pressure[l]);
             if Df::ACTIVE {
                 let (di, dj, exact) =
                     self.diffusion
@@ -329,19 +341,35 @@ where
                 me.inv_rho,
                 inv_rho_j,
             ),
+            PressureForm::Riemann => self.riemann.acceleration_per_mass(
+                pair,
+                me.pressure,
+                pressure_j,
+                me.inv_rho,
+                inv_rho_j,
+            ),
         };
         g_pressure + self.viscosity.acceleration_per_mass(pair)
     }
 
-    /// The continuity rates of i and j (eq. 3, in the [`ContinuityForm`] chosen).
+    /// The continuity rates of i and j (eq. 3, in the [`ContinuityForm`] chosen), given
+    /// P_j (read by the Riemann forms only).
     #[inline(always)]
-    fn continuity(&self, pair: &PairState<D>, me: &RowParticle<D>) -> (Real, Real) {
+    fn continuity(
+        &self,
+        pair: &PairState<D>,
+        me: &RowParticle<D>,
+        pressure_j: Real,
+    ) -> (Real, Real) {
         match self.formulation.continuity {
             ContinuityForm::Mass => {
                 let continuity = density_rate_per_mass(pair);
                 (continuity * pair.mass_j, continuity * me.mass)
             }
             ContinuityForm::Volume => density_rates_volume_form(pair, me.volume),
+            ContinuityForm::Riemann | ContinuityForm::RiemannHydrostaticRemoved => self
+                .riemann
+                .density_rates(pair, me.pressure, pressure_j, me.volume),
         }
     }
 
@@ -372,6 +400,7 @@ where
             volume,
             inv_rho,
             formulation,
+            riemann,
             diffusion_apart,
             grid,
             list,
@@ -439,6 +468,13 @@ where
                         inv_rho_i,
                         inv_rho[j],
                     ),
+                    PressureForm::Riemann => riemann.acceleration_per_mass(
+                        &pair,
+                        p_i,
+                        pressure[j],
+                        inv_rho_i,
+                        inv_rho[j],
+                    ),
                 };
                 let g = g_pressure + viscosity.acceleration_per_mass(&pair);
                 let (mut d_i, mut d_j) = match formulation.continuity {
@@ -447,6 +483,9 @@ where
                         (continuity * pair.mass_j, continuity * m_i)
                     }
                     ContinuityForm::Volume => density_rates_volume_form(&pair, vol_i),
+                    ContinuityForm::Riemann | ContinuityForm::RiemannHydrostaticRemoved => {
+                        riemann.density_rates(&pair, p_i, pressure[j], vol_i)
+                    }
                 };
                 if fluid_i && fluid_j {
                     let (di, dj) = diffusion.density_rates(&pair, r[D - 1], vol_i);
@@ -609,7 +648,12 @@ mod tests {
     /// kept apart next to walls or not, and with the diffusion's hydrostatic term taken
     /// by its series for every pair (gravity 9.81) or, with `steep`, by `powf` for
     /// most (a gravity a thousand times stronger, so the lane loop's fallback runs).
-    fn rates(how: PairLoop, apart: bool, steep: bool) -> (Vec<Vector2>, Vec<Real>, Real) {
+    fn rates(
+        how: PairLoop,
+        apart: bool,
+        steep: bool,
+        formulation: Formulation,
+    ) -> (Vec<Vector2>, Vec<Real>, Real) {
         let (dp, h) = (0.01, 0.0141);
         let mut x = Vec::new();
         let mut kind = Vec::new();
@@ -667,7 +711,11 @@ mod tests {
             p_over_rho2: &p_over_rho2,
             volume: &volume,
             inv_rho: &inv_rho,
-            formulation: Formulation::paper(),
+            formulation,
+            riemann: Zhang2017Riemann::new(1000.0, 30.0)
+                .unwrap()
+                .hydrostatic_removed(-9.81)
+                .unwrap(),
             diffusion_apart: apart,
             grid: &grid,
             list: &list,
@@ -716,17 +764,25 @@ mod tests {
 
     #[test]
     fn every_build_of_the_lane_loop_gives_the_one_pair_loops_bits() {
-        for apart in [false, true] {
-            for steep in [false, true] {
-                let reference = rates(PairLoop::OnePair, apart, steep);
-                assert!(reference.0.iter().any(|a| a.norm() > 1.0));
-                assert!(reference.2 > 0.0);
-                for how in builds() {
-                    assert_eq!(
-                        bits(&reference),
-                        bits(&rates(how, apart, steep)),
-                        "{how:?}, diffusion apart: {apart}, steep: {steep}"
-                    );
+        let formulations = [
+            Formulation::paper(),
+            Formulation::dualsphysics(),
+            Formulation::riemann(),
+            Formulation::zhang2017(),
+        ];
+        for formulation in formulations {
+            for apart in [false, true] {
+                for steep in [false, true] {
+                    let reference = rates(PairLoop::OnePair, apart, steep, formulation);
+                    assert!(reference.0.iter().any(|a| a.norm() > 1.0));
+                    assert!(reference.2 > 0.0);
+                    for how in builds() {
+                        assert_eq!(
+                            bits(&reference),
+                            bits(&rates(how, apart, steep, formulation)),
+                            "{how:?}, {formulation}, diffusion apart: {apart}, steep: {steep}"
+                        );
+                    }
                 }
             }
         }
@@ -743,8 +799,8 @@ mod tests {
         // A test of the test: with gravity 1000 times stronger the hydrostatic term is
         // out of the series' range for most pairs, and the rates differ.
         let (mild, steep) = (
-            rates(PairLoop::OnePair, false, false),
-            rates(PairLoop::OnePair, false, true),
+            rates(PairLoop::OnePair, false, false, Formulation::paper()),
+            rates(PairLoop::OnePair, false, true, Formulation::paper()),
         );
         assert_ne!(bits(&mild), bits(&steep));
     }

@@ -4,7 +4,7 @@ use crate::common;
 
 use sphwave::{SimulationBuilder, parameters::Parameters, parameters::SoundSpeed};
 use sphwave_core::{BodyId, ParticleKind, Particles, Real, Vector2};
-use sphwave_fluid::MolteniColagrossi2009;
+use sphwave_fluid::{Formulation, MolteniColagrossi2009};
 
 /// A free blob of water with no walls and no gravity, with a swirling velocity field and
 /// a density bump, so that every pair term is active.
@@ -45,7 +45,19 @@ fn momentum(p: &Particles<2>) -> (Vector2, Real) {
 
 #[test]
 fn pair_forces_conserve_momentum_and_masses_never_change() {
-    let (particles, parameters) = blob();
+    conserves_momentum_and_masses(Formulation::default());
+}
+
+/// Zhang, Hu & Adams's P* is symmetric in the pair, so its pressure term is as
+/// antisymmetric as the others.
+#[test]
+fn riemann_pair_forces_conserve_momentum() {
+    conserves_momentum_and_masses(Formulation::riemann());
+}
+
+fn conserves_momentum_and_masses(formulation: Formulation) {
+    let (particles, mut parameters) = blob();
+    parameters.formulation = formulation;
     let (p0, scale) = momentum(&particles);
     let mut masses0: Vec<(u32, u64)> = particles
         .id

@@ -6,7 +6,8 @@ use common::*;
 use sphwave::{SimulationBuilder, models::FromParameters};
 use sphwave_core::{ParticleKind, Real, Vector2};
 use sphwave_fluid::{
-    DensityDiffusion, EquationOfState, Fourtakas2019, HydrostaticStart, MolteniColagrossi2009, Tait,
+    DensityDiffusion, EquationOfState, Formulation, Fourtakas2019, HydrostaticStart,
+    MolteniColagrossi2009, NoDiffusion, Tait,
 };
 use sphwave_kernels::Kernel;
 
@@ -20,11 +21,16 @@ struct Outcome {
 }
 
 fn settle<Df: DensityDiffusion + FromParameters<Tait>>() -> Outcome {
+    settle_in::<Df>(Formulation::default())
+}
+
+fn settle_in<Df: DensityDiffusion + FromParameters<Tait>>(formulation: Formulation) -> Outcome {
     let dp = DEPTH / 30.0;
     // coefsound 10 (the paper's cases): the fluid compresses by 1 % at the bottom. From
     // GenCase's start (masses rho0 dp^D) the compression brings a pressure excess of 3 %
     // and this test fails; from the balanced start it passes.
-    let (particles, parameters, lo, hi) = still_tank::<2>(DEPTH, 1.0, dp, 2, 10.0);
+    let (particles, mut parameters, lo, hi) = still_tank::<2>(DEPTH, 1.0, dp, 2, 10.0);
+    parameters.formulation = formulation;
     let top_row: Vec<u32> = (0..particles.len())
         .filter(|&i| {
             particles.kind[i] == ParticleKind::Fluid && particles.position[i].y > DEPTH - dp
@@ -125,6 +131,13 @@ fn still_water_stays_hydrostatic_with_fourtakas_diffusion() {
 #[test]
 fn still_water_stays_hydrostatic_with_molteni_colagrossi_diffusion() {
     check("MolteniColagrossi2009", settle::<MolteniColagrossi2009>());
+}
+
+/// Zhang, Hu & Adams's Riemann solver in both equations, with no density diffusion (its
+/// velocity jump is one), once the hydrostatic part of the pressure is out of that jump.
+#[test]
+fn still_water_stays_hydrostatic_with_the_riemann_formulation() {
+    check("Riemann", settle_in::<NoDiffusion>(Formulation::riemann()));
 }
 
 /// The vertical acceleration over g, at t = 0, of the fluid away from the walls and the

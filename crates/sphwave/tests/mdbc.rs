@@ -126,6 +126,7 @@ fn settle(model: impl BoundaryModel<2> + 'static, ghosts: &GhostNodes<2>) -> Out
             kernel: &at,
             rho0,
             bodies: &[],
+            turn_moving: &|_, v| *v,
             owned: 0..sorted.len(),
         };
         for i in 0..sorted.len() {

@@ -38,6 +38,7 @@ fn the_lane_loops_give_the_one_pair_loops_bits_in_every_formulation() {
         Formulation::default(),
         Formulation::paper(),
         Formulation::dualsphysics(),
+        Formulation::riemann(),
     ] {
         let (reference, speed) = dam_break(formulation, PairLoop::OnePair);
         // The column has started to collapse: the pairs' terms are far from rest.

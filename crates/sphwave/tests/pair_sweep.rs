@@ -7,16 +7,24 @@ use crate::common;
 use sphwave::SimulationBuilder;
 use sphwave_core::{ParticleKind, Real, Vector};
 use sphwave_fluid::{
-    ContinuityForm, DensityDiffusion, DiffusionScope, Formulation, PairState, PressureForm,
-    Viscosity, convective_rate, density_rate, pressure_acceleration,
+    ContinuityForm, DensityDiffusion, DiffusionScope, EquationOfState, Formulation, PairState,
+    PressureForm, Viscosity, convective_rate, density_rate, pressure_acceleration,
 };
 use sphwave_integrators::Rates;
 use sphwave_kernels::Kernel;
 
+/// The reference fluid's rho0 and c0, for the Riemann forms.
+struct Reference {
+    rho0: Real,
+    c0: Real,
+}
+
 /// Acceleration and density rate of every particle, by the definition (paper eq. 3-5,
-/// 7-8, in the forms of `formulation`; DBC walls see the fluid only, diffusion acts
-/// between fluid particles only, and with [`DiffusionScope::AwayFromWalls`] not at all on
-/// a fluid particle with a boundary particle within its support).
+/// 7-8, in the forms of `formulation`, the Riemann forms as Zhang, Hu & Adams (2017)
+/// write them, from the left and right states along e_ij; DBC walls see the fluid only,
+/// diffusion acts between fluid particles only, and with
+/// [`DiffusionScope::AwayFromWalls`] not at all on a fluid particle with a boundary
+/// particle within its support).
 #[allow(clippy::too_many_arguments)]
 fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
     p: &sphwave_core::Particles<2>,
@@ -26,6 +34,7 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
     gravity: Vector<2>,
     p_over_rho2: &[Real],
     formulation: Formulation,
+    Reference { rho0, c0 }: Reference,
 ) -> (Vec<Vector<2>>, Vec<Real>, Rates) {
     let h = kernel.smoothing_length();
     let support = kernel.support_radius();
@@ -57,6 +66,17 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
                 p.density[j],
                 h,
             );
+            // The Riemann problem along e_ij, from i to j: U_L, U_R and U*.
+            let e = -r / r.norm();
+            let (ul, ur) = (p.velocity[i].dot(&e), p.velocity[j].dot(&e));
+            let hydrostatic = match formulation.continuity {
+                ContinuityForm::RiemannHydrostaticRemoved => rho0 * gravity.y * r.y,
+                _ => 0.0,
+            };
+            let u_star =
+                0.5 * (ul + ur) + (p.pressure[i] - p.pressure[j] - hydrostatic) / (2.0 * rho0 * c0);
+            let v_star =
+                e * u_star + ((p.velocity[i] + p.velocity[j]) * 0.5 - e * (0.5 * (ul + ur)));
             let pressure = match formulation.pressure {
                 PressureForm::OverDensitySquared => {
                     pressure_acceleration(&pair, p_over_rho2[i], p_over_rho2[j])
@@ -66,12 +86,22 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
                         * (-p.mass[j] * (p.pressure[i] + p.pressure[j])
                             / (p.density[i] * p.density[j]))
                 }
+                PressureForm::Riemann => {
+                    let beta = (3.0 * (ul - ur).max(0.0)).min(c0);
+                    let p_star =
+                        0.5 * (p.pressure[i] + p.pressure[j]) + 0.5 * beta * rho0 * (ul - ur);
+                    pair.grad() * (-2.0 * p.mass[j] * p_star / (p.density[i] * p.density[j]))
+                }
             };
             acc[i] += pressure + viscosity.acceleration(&pair);
             drho[i] += match formulation.continuity {
                 ContinuityForm::Mass => density_rate(&pair),
                 ContinuityForm::Volume => {
                     p.density[i] * p.mass[j] / p.density[j] * pair.v.dot(&pair.grad())
+                }
+                ContinuityForm::Riemann | ContinuityForm::RiemannHydrostaticRemoved => {
+                    2.0 * p.density[i] * p.mass[j] / p.density[j]
+                        * (p.velocity[i] - v_star).dot(&pair.grad())
                 }
             };
             if fluid_i && fluid_j {
@@ -96,6 +126,8 @@ fn the_pair_sweep_equals_the_sum_over_all_neighbours_in_every_formulation() {
         Formulation::default(),
         Formulation::paper(),
         Formulation::dualsphysics(),
+        Formulation::riemann(),
+        Formulation::zhang2017(),
     ] {
         sweep_against_definition(formulation);
     }
@@ -127,6 +159,10 @@ fn sweep_against_definition(formulation: Formulation) {
         forces.gravity(),
         &p_over_rho2,
         formulation,
+        Reference {
+            rho0: forces.eos().reference_density(),
+            c0: forces.eos().reference_sound_speed(),
+        },
     );
     // The time step from the sweep's maxima against the one from the definition's.
     let (dt_reference, _) = sim.time_step_control().dt(&rates);

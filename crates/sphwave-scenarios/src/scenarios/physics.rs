@@ -32,6 +32,13 @@ pub enum FormulationChoice {
     /// `Formulation::paper()`: the paper's eq. 3-5 as printed, diffusion on every fluid
     /// pair, DualSPHysics's start (masses rho0 dp^D).
     Paper,
+    /// `Formulation::riemann()`: the low-dissipation Riemann solver of Zhang, Hu &
+    /// Adams (2017) in both equations, the hydrostatic part of the pressure removed
+    /// from its velocity jump.
+    Riemann,
+    /// `Formulation::zhang2017()`: the same with the jump of the whole pressure, as
+    /// published.
+    Zhang2017,
 }
 
 impl FormulationChoice {
@@ -42,6 +49,8 @@ impl FormulationChoice {
             Self::Sphwave => Formulation::default(),
             Self::Dualsphysics => Formulation::dualsphysics(),
             Self::Paper => Formulation::paper(),
+            Self::Riemann => Formulation::riemann(),
+            Self::Zhang2017 => Formulation::zhang2017(),
         }
     }
 }
@@ -127,8 +136,10 @@ pub struct PhysicsSection {
     #[serde(default = "defaults::delta")]
     pub delta: Real,
     /// The discrete forms of the equations and where the diffusion acts: `"sphwave"`
-    /// (default), `"dualsphysics"` (to reproduce a DualSPHysics run) or `"paper"`
-    /// (`sphwave::fluid::Formulation`).
+    /// (default), `"dualsphysics"` (to reproduce a DualSPHysics run), `"paper"`,
+    /// `"riemann"` or `"zhang2017"` (the low-dissipation Riemann solver of Zhang, Hu &
+    /// Adams 2017, with or without the hydrostatic part of its velocity jump;
+    /// `sphwave::fluid::Formulation`).
     #[serde(default)]
     pub formulation: FormulationChoice,
     /// How still water starts: `"balanced"` (in the discrete balance of the kernel on

@@ -10,7 +10,6 @@ use super::wave_makers::{
     AbsorptionName, LawName, MAX_STOKES2_URSELL, MAX_WAVE_RATIO, PaddleName, SpectrumName,
     WaveMaker,
 };
-use crate::cases::BoundaryChoice;
 use crate::errors::Error;
 use sphwave::core::Real;
 use sphwave::wavemakers::linear::{LinearWave, miche_limit, wavenumber};
@@ -366,13 +365,6 @@ impl Scenario {
                         "wave_maker.hinge",
                         hinge,
                         "the hinge's elevation above the floor must lie in [0, depth)",
-                    ));
-                }
-                if self.physics.boundary == BoundaryChoice::Mdbc {
-                    return Err(c.fail(
-                        "physics.boundary",
-                        "\"mdbc\"",
-                        "mDBC's ghost nodes do not turn with a flap yet: give a flap boundary = \"dbc\"",
                     ));
                 }
                 Ok(())
