@@ -41,8 +41,7 @@ use sphwave_core::{Error, Real, Result, Vector};
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlapPaddle {
     signal: PaddleSignal,
-    hinge: (Real, Real),
-    lever: Real,
+    hinge: Hinge,
 }
 
 impl FlapPaddle {
@@ -52,18 +51,9 @@ impl FlapPaddle {
     /// # Errors
     /// A hinge that is not finite or not below the still water level.
     pub fn new(signal: PaddleSignal, hinge: [Real; 2], still_water: Real) -> Result<Self> {
-        let lever = still_water - hinge[1];
-        if !(hinge[0].is_finite() && lever.is_finite() && lever > 0.0) {
-            return Err(Error::InvalidParameter {
-                name: "hinge",
-                value: hinge[1],
-                reason: "the hinge must lie below the still water level",
-            });
-        }
         Ok(Self {
             signal,
-            hinge: (hinge[0], hinge[1]),
-            lever,
+            hinge: Hinge::new(hinge, still_water)?,
         })
     }
 
@@ -74,15 +64,12 @@ impl FlapPaddle {
 
     /// The hinge's height below the still water level l (m).
     pub fn lever(&self) -> Real {
-        self.lever
+        self.hinge.lever
     }
 
     /// The angle theta(t) (rad) and its rate (rad/s).
     pub fn angle(&self, t: Real) -> (Real, Real) {
-        let (x, dx) = self.signal.at(t);
-        let l = self.lever;
-        // d/dt atan(X / l) = l X' / (l^2 + X^2).
-        ((x / l).atan(), l * dx / (l * l + x * x))
+        self.hinge.angle(self.signal.at(t))
     }
 }
 
@@ -97,28 +84,107 @@ impl<const D: usize> Motion<D> for FlapPaddle {
         along_x(self.signal.at(t).1)
     }
 
-    /// The origin rotated by theta(t) about the hinge in the x-z plane (z the last
-    /// axis): x' = x_h + r_x cos theta + r_z sin theta, z' = z_h - r_x sin theta +
-    /// r_z cos theta, r = origin - hinge; unmoved below the hinge.
     fn position_of(&self, origin: &Vector<D>, t: Real) -> Vector<D> {
-        let (rx, rz) = (origin[0] - self.hinge.0, origin[D - 1] - self.hinge.1);
+        self.hinge.position_of(origin, self.signal.at(t))
+    }
+
+    fn velocity_of(&self, origin: &Vector<D>, t: Real) -> Vector<D> {
+        self.hinge.velocity_of(origin, self.signal.at(t))
+    }
+
+    fn turned(&self, origin: &Vector<D>, position: &Vector<D>, v: &Vector<D>) -> Vector<D> {
+        self.hinge.turned(origin, position, v)
+    }
+}
+
+/// A flap's hinge: the horizontal line (along y) through (x, z) about which the paddle
+/// turns, `lever` below the still water level, and the rigid rotation that puts the
+/// still-water point of the face X ahead of its rest (theta = atan(X / l)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Hinge {
+    x: Real,
+    z: Real,
+    pub(crate) lever: Real,
+}
+
+impl Hinge {
+    /// The hinge at `hinge` = (x_h, z_h) under a still water level at `still_water`.
+    ///
+    /// # Errors
+    /// A hinge that is not finite or not below the still water level.
+    pub(crate) fn new(hinge: [Real; 2], still_water: Real) -> Result<Self> {
+        let lever = still_water - hinge[1];
+        if !(hinge[0].is_finite() && lever.is_finite() && lever > 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "hinge",
+                value: hinge[1],
+                reason: "the hinge must lie below the still water level",
+            });
+        }
+        Ok(Self {
+            x: hinge[0],
+            z: hinge[1],
+            lever,
+        })
+    }
+
+    /// The angle theta (rad) and its rate (rad/s) for the still-water point's
+    /// displacement and velocity (X, dX/dt): d/dt atan(X / l) = l X' / (l^2 + X^2).
+    pub(crate) fn angle(&self, (x, dx): (Real, Real)) -> (Real, Real) {
+        let l = self.lever;
+        ((x / l).atan(), l * dx / (l * l + x * x))
+    }
+
+    /// The origin rotated by theta about the hinge in the x-z plane (z the last axis):
+    /// x' = x_h + r_x cos theta + r_z sin theta, z' = z_h - r_x sin theta + r_z cos
+    /// theta, r = origin - hinge; unmoved below the hinge.
+    pub(crate) fn position_of<const D: usize>(
+        &self,
+        origin: &Vector<D>,
+        face: (Real, Real),
+    ) -> Vector<D> {
+        let (rx, rz) = (origin[0] - self.x, origin[D - 1] - self.z);
         if rz < 0.0 {
             return *origin;
         }
-        let (s, c) = self.angle(t).0.sin_cos();
+        let (s, c) = self.angle(face).0.sin_cos();
         let mut p = *origin;
-        p[0] = self.hinge.0 + rx * c + rz * s;
-        p[D - 1] = self.hinge.1 - rx * s + rz * c;
+        p[0] = self.x + rx * c + rz * s;
+        p[D - 1] = self.z - rx * s + rz * c;
         p
     }
 
+    /// The time derivative of [`Self::position_of`]: theta' (-r_x sin theta + r_z cos
+    /// theta, -r_x cos theta - r_z sin theta).
+    pub(crate) fn velocity_of<const D: usize>(
+        &self,
+        origin: &Vector<D>,
+        face: (Real, Real),
+    ) -> Vector<D> {
+        let (rx, rz) = (origin[0] - self.x, origin[D - 1] - self.z);
+        let mut v = Vector::<D>::zeros();
+        if rz < 0.0 {
+            return v;
+        }
+        let (theta, rate) = self.angle(face);
+        let (s, c) = theta.sin_cos();
+        v[0] = rate * (-rx * s + rz * c);
+        v[D - 1] = rate * (-rx * c - rz * s);
+        v
+    }
+
     /// `v` turned by the rotation that took the particle from `origin` to `position`
-    /// about the hinge, the rotation of [`Motion::position_of`]: with a = origin - hinge
+    /// about the hinge, the rotation of [`Self::position_of`]: with a = origin - hinge
     /// and b = position - hinge in the x-z plane, cos theta = a . b / (|a| |b|) and
     /// sin theta = (a_z b_x - a_x b_z) / (|a| |b|); unturned below the hinge (and at it).
-    fn turned(&self, origin: &Vector<D>, position: &Vector<D>, v: &Vector<D>) -> Vector<D> {
-        let (ax, az) = (origin[0] - self.hinge.0, origin[D - 1] - self.hinge.1);
-        let (bx, bz) = (position[0] - self.hinge.0, position[D - 1] - self.hinge.1);
+    pub(crate) fn turned<const D: usize>(
+        &self,
+        origin: &Vector<D>,
+        position: &Vector<D>,
+        v: &Vector<D>,
+    ) -> Vector<D> {
+        let (ax, az) = (origin[0] - self.x, origin[D - 1] - self.z);
+        let (bx, bz) = (position[0] - self.x, position[D - 1] - self.z);
         let norms = (ax * ax + az * az).sqrt() * (bx * bx + bz * bz).sqrt();
         if az < 0.0 || norms == 0.0 {
             return *v;
@@ -128,20 +194,5 @@ impl<const D: usize> Motion<D> for FlapPaddle {
         turned[0] = v[0] * c + v[D - 1] * s;
         turned[D - 1] = -v[0] * s + v[D - 1] * c;
         turned
-    }
-
-    /// The time derivative of [`Motion::position_of`]: theta' (-r_x sin theta + r_z cos
-    /// theta, -r_x cos theta - r_z sin theta).
-    fn velocity_of(&self, origin: &Vector<D>, t: Real) -> Vector<D> {
-        let (rx, rz) = (origin[0] - self.hinge.0, origin[D - 1] - self.hinge.1);
-        let mut v = Vector::<D>::zeros();
-        if rz < 0.0 {
-            return v;
-        }
-        let (theta, rate) = self.angle(t);
-        let (s, c) = theta.sin_cos();
-        v[0] = rate * (-rx * s + rz * c);
-        v[D - 1] = rate * (-rx * c - rz * s);
-        v
     }
 }

@@ -31,6 +31,7 @@
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
+mod awas_controllers;
 mod awas_pistons;
 mod flap_paddles;
 mod laws;
@@ -43,7 +44,8 @@ pub mod spectra;
 pub mod theory;
 mod wave_paddles;
 
-pub use awas_pistons::{AwasPiston, AwasSetup};
+pub use awas_controllers::AwasSetup;
+pub use awas_pistons::AwasPiston;
 pub use flap_paddles::FlapPaddle;
 pub use laws::{Goring1978, KdV, Rayleigh, SolitaryLaw, WaveLaw};
 pub use piston_paddles::PistonPaddle;

@@ -58,6 +58,10 @@ impl<const D: usize> Motion<D> for WavePaddle {
         each!(self, m => m.velocity_of(origin, t))
     }
 
+    fn turned(&self, origin: &Vector<D>, position: &Vector<D>, v: &Vector<D>) -> Vector<D> {
+        each!(self, m => m.turned(origin, position, v))
+    }
+
     fn surface_line(&self, t: Real) -> Option<SurfaceLine<D>> {
         each!(self, m => m.surface_line(t))
     }

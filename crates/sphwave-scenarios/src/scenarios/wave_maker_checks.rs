@@ -328,7 +328,7 @@ impl Scenario {
             return Err(c.fail(
                 "wave_maker.absorption",
                 "\"awas\"",
-                "AWAS absorbs at a piston that follows a regular, irregular or focused law (as DualSPHysics's, pistons only)",
+                "AWAS absorbs at a piston that follows a regular, irregular or focused law (at a flap, through the flap's transfer function, it went unstable: docs/validation.md)",
             ));
         }
         if let Some(v) = w.awas_offset {

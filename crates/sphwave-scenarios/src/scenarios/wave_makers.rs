@@ -307,7 +307,7 @@ impl Scenario {
         })
     }
 
-    /// Where an absorbing piston stands and reads: its face, the floor, its gauge's
+    /// Where an absorbing paddle stands and reads: its face, the floor, its gauge's
     /// offset (default 5 dp) in the middle of the tank's width (3D), its drift time
     /// constant (default ten periods) and its start (default the paddle's).
     fn awas_setup(&self, w: &WaveMaker, period: Real) -> AwasSetup {
