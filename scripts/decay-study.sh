@@ -5,11 +5,12 @@
 # model and with one change at a time among the remedies of the literature: laminar
 # viscosity instead of artificial, no density diffusion or Molteni & Colagrossi's
 # instead of Fourtakas's, a larger h (coefh 1.5), particle shifting (Lind et al.
-# 2012), mDBC, the low-dissipation Riemann solver of Zhang, Hu & Adams (2017) with
-# laminar viscosity and no diffusion (`riemann`: the hydrostatic part of the pressure
-# out of its velocity jump; `zhang2017`: as published). Then the heights along the
-# tank (zero crossings over the last 10 periods) from the runs' own series, by
-# `results-table wave-heights`.
+# 2012), mDBC (and mDBC with free-slip walls: no friction at the bed), the
+# low-dissipation Riemann solver of Zhang, Hu & Adams (2017) with laminar viscosity and
+# no diffusion (`riemann`: the hydrostatic part of the pressure out of its velocity
+# jump; `zhang2017`: as published). Then the heights along the tank (zero crossings
+# over the last 10 periods) from the runs' own series, by `results-table
+# wave-heights`.
 #
 #   scripts/decay-study.sh OUT_DIR [D_OVER_DP] [WAVELENGTHS] [VARIANT...]
 #
@@ -18,55 +19,64 @@
 # At d/dp = 40 (H/dp = 8, the issue's) a run of 8 wavelengths is about 8 x 10^10
 # particle-steps: hours on 2 cores; d/dp = 20 and 4 wavelengths, about 15 min a run.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-out=${1:-out/decay-study}
-d_over_dp=${2:-20}
-wavelengths=${3:-4}
-shift $(( $# < 3 ? $# : 3 ))
-variants=("$@")
-if [[ ${#variants[@]} -eq 0 ]]; then
-    variants=(default laminar no-diffusion molteni-colagrossi coefh1.5 shifting mdbc)
-fi
-mkdir -p "$out"
-cargo build --release -p sphwave-examples --bin wave-tank --bin results-table
-cargo build --release -p sphwave-cli --bin sphwave
-bin=$(mktemp -d)
-# Copies, so that a rebuild during the study cannot replace a running binary.
-cp target/release/wave-tank target/release/results-table target/release/sphwave "$bin/"
-"$bin/wave-tank" --d-over-dp "$d_over_dp" --wavelengths "$wavelengths" --scenario-only --out "$out/base"
-base="$out/base/wave_tank.toml"
-physics_of() {
-    case $1 in
-        default) echo "" ;;
-        laminar) echo 'viscosity = "laminar"' ;;
-        no-diffusion) echo 'diffusion = "none"' ;;
-        molteni-colagrossi) echo 'diffusion = "molteni-colagrossi"' ;;
-        coefh1.5) echo 'coefh = 1.5' ;;
-        shifting) echo 'shifting = "lind2012"' ;;
-        mdbc) echo 'boundary = "mdbc"' ;;
-        # Zhang, Hu & Adams (2017): its jumps replace the artificial viscosity and the
-        # diffusion (awk reads the \n of -v as a line break).
-        riemann) echo 'formulation = "riemann"\ndiffusion = "none"\nviscosity = "laminar"' ;;
-        zhang2017) echo 'formulation = "zhang2017"\ndiffusion = "none"\nviscosity = "laminar"' ;;
-        *) echo "unknown variant $1" >&2; exit 2 ;;
-    esac
-}
-dirs=()
-for v in "${variants[@]}"; do
-    scenario="$out/$v.toml"
-    # The variant's line goes under [physics], after its coefsound.
-    awk -v line="$(physics_of "$v")" '{ print } /^coefsound/ && line != "" { print line }' "$base" >"$scenario"
-    run="$out/$v"
-    dirs+=("$run")
-    if [[ -f "$run/done" ]]; then
-        echo "$v: done before"
-        continue
+# The whole script is one function, read before it runs: a run takes hours, and bash
+# reads a script as it goes, so an edit of this file during a study would otherwise
+# change what the running study does next.
+main() {
+    cd "$(dirname "$0")/.."
+    out=${1:-out/decay-study}
+    d_over_dp=${2:-20}
+    wavelengths=${3:-4}
+    shift $(( $# < 3 ? $# : 3 ))
+    variants=("$@")
+    if [[ ${#variants[@]} -eq 0 ]]; then
+        variants=(default laminar no-diffusion molteni-colagrossi coefh1.5 shifting mdbc)
     fi
-    where=(--out "$run" --force)
-    if [[ -f "$run/wave_tank.checkpoint" ]]; then where=(--resume "$run"); fi
-    echo "$v: $(physics_of "$v")"
-    "$bin/sphwave" run "$scenario" "${where[@]}" >"$out/$v.log" 2>&1
-    touch "$run/done"
-done
-t_end=$(awk -F' = ' '/^t_end/ { print $2 }' "$base")
-"$bin/results-table" wave-heights 0.08 "$(echo "$t_end - 14" | bc -l)" "$t_end" "${dirs[@]}"
+    mkdir -p "$out"
+    cargo build --release -p sphwave-examples --bin wave-tank --bin results-table
+    cargo build --release -p sphwave-cli --bin sphwave
+    bin=$(mktemp -d)
+    # Copies, so that a rebuild during the study cannot replace a running binary.
+    cp target/release/wave-tank target/release/results-table target/release/sphwave "$bin/"
+    "$bin/wave-tank" --d-over-dp "$d_over_dp" --wavelengths "$wavelengths" --scenario-only --out "$out/base"
+    base="$out/base/wave_tank.toml"
+    physics_of() {
+        case $1 in
+            default) echo "" ;;
+            laminar) echo 'viscosity = "laminar"' ;;
+            no-diffusion) echo 'diffusion = "none"' ;;
+            molteni-colagrossi) echo 'diffusion = "molteni-colagrossi"' ;;
+            coefh1.5) echo 'coefh = 1.5' ;;
+            shifting) echo 'shifting = "lind2012"' ;;
+            mdbc) echo 'boundary = "mdbc"' ;;
+            # mDBC whose walls show the fluid a free-slip velocity: no friction at the bed.
+            mdbc-free-slip) echo 'boundary = "mdbc"\nboundary_velocity = "free-slip"' ;;
+            # Zhang, Hu & Adams (2017): its jumps replace the artificial viscosity and the
+            # diffusion (awk reads the \n of -v as a line break).
+            riemann) echo 'formulation = "riemann"\ndiffusion = "none"\nviscosity = "laminar"' ;;
+            zhang2017) echo 'formulation = "zhang2017"\ndiffusion = "none"\nviscosity = "laminar"' ;;
+            *) echo "unknown variant $1" >&2; exit 2 ;;
+        esac
+    }
+    dirs=()
+    for v in "${variants[@]}"; do
+        scenario="$out/$v.toml"
+        # The variant's line goes under [physics], after its coefsound.
+        awk -v line="$(physics_of "$v")" '{ print } /^coefsound/ && line != "" { print line }' "$base" >"$scenario"
+        run="$out/$v"
+        dirs+=("$run")
+        if [[ -f "$run/done" ]]; then
+            echo "$v: done before"
+            continue
+        fi
+        where=(--out "$run" --force)
+        if [[ -f "$run/wave_tank.checkpoint" ]]; then where=(--resume "$run"); fi
+        echo "$v: $(physics_of "$v")"
+        "$bin/sphwave" run "$scenario" "${where[@]}" >"$out/$v.log" 2>&1
+        touch "$run/done"
+    done
+    t_end=$(awk -F' = ' '/^t_end/ { print $2 }' "$base")
+    "$bin/results-table" wave-heights 0.08 "$(echo "$t_end - 14" | bc -l)" "$t_end" "${dirs[@]}"
+}
+main "$@"
+exit
