@@ -5,12 +5,12 @@
 # model and with one change at a time among the remedies of the literature: laminar
 # viscosity instead of artificial, no density diffusion or Molteni & Colagrossi's
 # instead of Fourtakas's, a larger h (coefh 1.5), particle shifting (Lind et al.
-# 2012), mDBC (and mDBC with free-slip walls: no friction at the bed), the
-# low-dissipation Riemann solver of Zhang, Hu & Adams (2017) with laminar viscosity and
-# no diffusion (`riemann`: the hydrostatic part of the pressure out of its velocity
-# jump; `zhang2017`: as published). Then the heights along the tank (zero crossings
-# over the last 10 periods) from the runs' own series, by `results-table
-# wave-heights`.
+# 2012), mDBC (and mDBC with free-slip walls: no friction at the bed), DBC walls
+# without viscous friction (`wall-viscosity0`), the low-dissipation Riemann solver of
+# Zhang, Hu & Adams (2017) with laminar viscosity and no diffusion (`riemann`: the
+# hydrostatic part of the pressure out of its velocity jump; `zhang2017`: as
+# published). Then the heights along the tank (zero crossings over the last 10
+# periods) from the runs' own series, by `results-table wave-heights`.
 #
 #   scripts/decay-study.sh OUT_DIR [D_OVER_DP] [WAVELENGTHS] [VARIANT...]
 #
@@ -51,6 +51,8 @@ main() {
             mdbc) echo 'boundary = "mdbc"' ;;
             # mDBC whose walls show the fluid a free-slip velocity: no friction at the bed.
             mdbc-free-slip) echo 'boundary = "mdbc"\nboundary_velocity = "free-slip"' ;;
+        # DBC walls without viscous friction (DualSPHysics's ViscoBoundFactor = 0).
+        wall-viscosity0) echo 'wall_viscosity = 0' ;;
             # Zhang, Hu & Adams (2017): its jumps replace the artificial viscosity and the
             # diffusion (awk reads the \n of -v as a line break).
             riemann) echo 'formulation = "riemann"\ndiffusion = "none"\nviscosity = "laminar"' ;;

@@ -40,6 +40,9 @@ pub(crate) struct PairSweep<'a, const D: usize, K, V, Df> {
     /// part removed from its velocity jump for
     /// [`ContinuityForm::RiemannHydrostaticRemoved`]).
     pub riemann: Zhang2017Riemann,
+    /// The factor on the viscous term of a pair with a boundary particle
+    /// (`Parameters::wall_viscosity`; 1: as between fluid particles).
+    pub wall_viscosity: Real,
     /// Whether the diffusion rates go to the window's separate sums and wall marks (to
     /// be dropped next to walls) rather than straight into the density rates.
     pub diffusion_apart: bool,
@@ -254,9 +257,8 @@ where
             let g = self.momentum_per_mass(
                 &pair,
                 me,
-                lanes.p_over_rho2[l],
-                lanes.pressure[l],
-                lanes.inv_rho[l],
+                (lanes.p_over_rho2[l], lanes.pressure[l], lanes.inv_rho[l]),
+                me.fluid && lanes.fluid[l],
             );
             let a_i = g * pair.mass_j;
             let a_j = g * -me.mass;
@@ -320,15 +322,15 @@ where
     }
 
     /// G_ij, the pressure (paper eq. 4, in the [`PressureForm`] chosen) and viscous
-    /// (eq. 7-8) acceleration per unit mass of j, given j's P / rho^2, P and 1 / rho.
+    /// (eq. 7-8) acceleration per unit mass of j, given j's P / rho^2, P and 1 / rho;
+    /// the viscous part times the wall factor unless both are fluid.
     #[inline(always)]
     fn momentum_per_mass(
         &self,
         pair: &PairState<D>,
         me: &RowParticle<D>,
-        p_over_rho2_j: Real,
-        pressure_j: Real,
-        inv_rho_j: Real,
+        (p_over_rho2_j, pressure_j, inv_rho_j): (Real, Real, Real),
+        fluid_pair: bool,
     ) -> Vector<D> {
         let g_pressure = match self.formulation.pressure {
             PressureForm::OverDensitySquared => {
@@ -349,7 +351,9 @@ where
                 inv_rho_j,
             ),
         };
-        g_pressure + self.viscosity.acceleration_per_mass(pair)
+        let viscous = self.viscosity.acceleration_per_mass(pair);
+        let factor = if fluid_pair { 1.0 } else { self.wall_viscosity };
+        g_pressure + viscous * factor
     }
 
     /// The continuity rates of i and j (eq. 3, in the [`ContinuityForm`] chosen), given
@@ -401,6 +405,7 @@ where
             inv_rho,
             formulation,
             riemann,
+            wall_viscosity,
             diffusion_apart,
             grid,
             list,
@@ -476,7 +481,12 @@ where
                         inv_rho[j],
                     ),
                 };
-                let g = g_pressure + viscosity.acceleration_per_mass(&pair);
+                let factor = if fluid_i && fluid_j {
+                    1.0
+                } else {
+                    wall_viscosity
+                };
+                let g = g_pressure + viscosity.acceleration_per_mass(&pair) * factor;
                 let (mut d_i, mut d_j) = match formulation.continuity {
                     ContinuityForm::Mass => {
                         let continuity = density_rate_per_mass(&pair);
@@ -716,6 +726,7 @@ mod tests {
                 .unwrap()
                 .hydrostatic_removed(-9.81)
                 .unwrap(),
+            wall_viscosity: 0.5,
             diffusion_apart: apart,
             grid: &grid,
             list: &list,

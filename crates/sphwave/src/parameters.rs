@@ -32,7 +32,7 @@ pub enum SoundSpeed {
 
 /// The parameters of a run. [`Parameters::new`] gives DualSPHysics's usual values; the
 /// paper's cases override what they need.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 pub struct Parameters {
     /// The initial particle spacing dp (m).
     pub dp: Real,
@@ -52,6 +52,10 @@ pub struct Parameters {
     pub nu: Real,
     /// The delta-SPH coefficient delta (0.1).
     pub delta: Real,
+    /// The factor on the viscous term between a fluid particle and a boundary particle
+    /// (DualSPHysics's ViscoBoundFactor): 1 (the default) as between fluid particles,
+    /// 0 for walls without viscous friction.
+    pub wall_viscosity: Real,
     /// Fluid particles whose density leaves this range are excluded (kg/m^3).
     pub density_limits: (Real, Real),
     /// The neighbour-grid skin as a fraction of the support radius 2h: the grid is
@@ -65,6 +69,31 @@ pub struct Parameters {
     /// Particle shifting after every step ([`Lind2012Shifting`]; `None`, the default:
     /// none).
     pub shifting: Option<Lind2012Shifting>,
+}
+
+impl std::fmt::Debug for Parameters {
+    /// As derived, with `wall_viscosity` only where it is not 1: a run's fingerprint
+    /// (its case's description) stays what it was before the factor existed.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mut d = f.debug_struct("Parameters");
+        d.field("dp", &self.dp)
+            .field("rho0", &self.rho0)
+            .field("gravity", &self.gravity)
+            .field("smoothing", &self.smoothing)
+            .field("sound_speed", &self.sound_speed)
+            .field("cfl", &self.cfl)
+            .field("alpha", &self.alpha)
+            .field("nu", &self.nu)
+            .field("delta", &self.delta);
+        if self.wall_viscosity != 1.0 {
+            d.field("wall_viscosity", &self.wall_viscosity);
+        }
+        d.field("density_limits", &self.density_limits)
+            .field("skin_fraction", &self.skin_fraction)
+            .field("formulation", &self.formulation)
+            .field("shifting", &self.shifting)
+            .finish()
+    }
 }
 
 impl Parameters {
@@ -85,6 +114,7 @@ impl Parameters {
             alpha: 0.01,
             nu: 1e-6,
             delta: 0.1,
+            wall_viscosity: 1.0,
             density_limits: (700.0, 1300.0),
             skin_fraction: 0.1,
             formulation: Formulation::default(),
@@ -129,6 +159,7 @@ impl Parameters {
         require_non_negative("alpha", self.alpha)?;
         require_non_negative("nu", self.nu)?;
         require_non_negative("delta", self.delta)?;
+        require_non_negative("wall_viscosity", self.wall_viscosity)?;
         require_non_negative("skin_fraction", self.skin_fraction)?;
         if let Some(s) = &self.shifting {
             s.validate()?;
@@ -155,4 +186,22 @@ pub struct Derived {
     pub h: Real,
     /// The reference sound speed c0 (m/s).
     pub c0: Real,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_wall_factor_shows_in_the_description_only_where_it_acts() {
+        let mut p = Parameters::new(0.01);
+        let plain = format!("{p:?}");
+        assert!(plain.starts_with("Parameters { dp: 0.01, rho0: 1000.0,"));
+        assert!(!plain.contains("wall_viscosity"));
+        p.wall_viscosity = 0.0;
+        assert!(format!("{p:?}").contains("delta: 0.1, wall_viscosity: 0.0, density_limits"));
+        assert!(p.validate().is_ok());
+        p.wall_viscosity = -1.0;
+        assert!(p.validate().is_err());
+    }
 }

@@ -1048,6 +1048,7 @@ where
         let mut state = State::new(particles);
         state.bodies = self.floating;
         let mut forces = forces;
+        forces.wall_viscosity = parameters.wall_viscosity;
         if let Some(comm) = self.communicator.filter(|c| c.size() > 1) {
             if !(self.rebalance_above >= 1.0) {
                 return Err(Error::Decomposition {

@@ -13,10 +13,12 @@ use sphwave_fluid::{
 use sphwave_integrators::Rates;
 use sphwave_kernels::Kernel;
 
-/// The reference fluid's rho0 and c0, for the Riemann forms.
+/// The reference fluid's rho0 and c0, for the Riemann forms, and the factor on the
+/// viscous term of fluid-boundary pairs.
 struct Reference {
     rho0: Real,
     c0: Real,
+    wall_viscosity: Real,
 }
 
 /// Acceleration and density rate of every particle, by the definition (paper eq. 3-5,
@@ -34,7 +36,11 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
     gravity: Vector<2>,
     p_over_rho2: &[Real],
     formulation: Formulation,
-    Reference { rho0, c0 }: Reference,
+    Reference {
+        rho0,
+        c0,
+        wall_viscosity,
+    }: Reference,
 ) -> (Vec<Vector<2>>, Vec<Real>, Rates) {
     let h = kernel.smoothing_length();
     let support = kernel.support_radius();
@@ -93,7 +99,12 @@ fn reference_rates<K: Kernel<2>, V: Viscosity, Df: DensityDiffusion>(
                     pair.grad() * (-2.0 * p.mass[j] * p_star / (p.density[i] * p.density[j]))
                 }
             };
-            acc[i] += pressure + viscosity.acceleration(&pair);
+            let factor = if fluid_i && fluid_j {
+                1.0
+            } else {
+                wall_viscosity
+            };
+            acc[i] += pressure + viscosity.acceleration(&pair) * factor;
             drho[i] += match formulation.continuity {
                 ContinuityForm::Mass => density_rate(&pair),
                 ContinuityForm::Volume => {
@@ -129,13 +140,16 @@ fn the_pair_sweep_equals_the_sum_over_all_neighbours_in_every_formulation() {
         Formulation::riemann(),
         Formulation::zhang2017(),
     ] {
-        sweep_against_definition(formulation);
+        sweep_against_definition(formulation, 1.0);
     }
+    // And with half the viscous term between the fluid and the walls.
+    sweep_against_definition(Formulation::default(), 0.5);
 }
 
-fn sweep_against_definition(formulation: Formulation) {
+fn sweep_against_definition(formulation: Formulation, wall_viscosity: Real) {
     let (particles, mut parameters, lo, hi) = common::dam_break(0.01, 0.2, 0.3, 0.6);
     parameters.formulation = formulation;
+    parameters.wall_viscosity = wall_viscosity;
     let mut sim = SimulationBuilder::new(particles, parameters, lo, hi)
         .build()
         .unwrap();
@@ -162,6 +176,7 @@ fn sweep_against_definition(formulation: Formulation) {
         Reference {
             rho0: forces.eos().reference_density(),
             c0: forces.eos().reference_sound_speed(),
+            wall_viscosity,
         },
     );
     // The time step from the sweep's maxima against the one from the definition's.

@@ -129,6 +129,10 @@ pub struct PhysicsSection {
     /// The laminar kinematic viscosity nu (m^2/s; default 1e-6).
     #[serde(default = "defaults::nu")]
     pub nu: Real,
+    /// The factor on the viscous term between the fluid and the walls and bodies
+    /// (DualSPHysics's ViscoBoundFactor; default 1, as between fluid particles; 0:
+    /// walls without viscous friction).
+    pub wall_viscosity: Option<Real>,
     /// `"fourtakas"` (default), `"molteni-colagrossi"` (the paper's) or `"none"`.
     #[serde(default)]
     pub diffusion: DiffusionChoice,
@@ -213,6 +217,7 @@ impl Scenario {
         p.alpha = ph.alpha;
         p.nu = ph.nu;
         p.delta = ph.delta;
+        p.wall_viscosity = ph.wall_viscosity.unwrap_or(1.0);
         p.formulation = ph.formulation.formulation();
         if let Some(start) = ph.start {
             p.formulation.start = start.start();
@@ -255,6 +260,9 @@ impl Scenario {
         c.non_negative("physics.alpha", ph.alpha)?;
         c.non_negative("physics.nu", ph.nu)?;
         c.non_negative("physics.delta", ph.delta)?;
+        if let Some(v) = ph.wall_viscosity {
+            c.non_negative("physics.wall_viscosity", v)?;
+        }
         c.positive("physics.shifting_coefficient", ph.shifting_coefficient)?;
         if !(ph.shifting_threshold.is_finite() && (0.0..=3.0).contains(&ph.shifting_threshold)) {
             return Err(c.fail(
