@@ -51,6 +51,8 @@ main() {
             mdbc) echo 'boundary = "mdbc"' ;;
             # mDBC whose walls show the fluid a free-slip velocity: no friction at the bed.
             mdbc-free-slip) echo 'boundary = "mdbc"\nboundary_velocity = "free-slip"' ;;
+        # Laminar viscosity with mDBC free-slip walls: the two best single changes.
+        laminar-mdbc-free-slip) echo 'viscosity = "laminar"\nboundary = "mdbc"\nboundary_velocity = "free-slip"' ;;
         # DBC walls without viscous friction (DualSPHysics's ViscoBoundFactor = 0).
         wall-viscosity0) echo 'wall_viscosity = 0' ;;
             # Zhang, Hu & Adams (2017): its jumps replace the artificial viscosity and the
