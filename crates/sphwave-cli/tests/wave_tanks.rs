@@ -332,53 +332,54 @@ fn the_second_order_piston_suppresses_the_free_second_harmonic() {
 /// The study of docs/validation.md ("Second order"): the free second harmonic of the
 /// second-order flume from a piston (first order, Madsen 1971, Schäffer 1996) and a
 /// flap hinged at the bed (first order, Schäffer 1996, which the scenarios do not
-/// offer yet), both splits, and the free wave that the theory expects of the
-/// first-order motion. About 2 minutes a run on 2 cores:
+/// offer yet; and both again with walls without viscous friction), both splits, and
+/// the free wave that the theory expects of the first-order motion; then each
+/// correction's effect, the free wave of the first-order run less that of the
+/// corrected one, against the theory's. About 3 minutes a run on 2 cores:
 /// `cargo test --release -p sphwave-cli --test runner second_order_study -- --ignored
 /// --nocapture`.
 #[test]
 #[ignore]
 fn second_order_study() {
-    use sphwave::wavemakers::paddle_signals::PaddleSignal;
-    use sphwave::wavemakers::second_order::{Schaffer1996, SecondOrderTheory};
-    use sphwave::wavemakers::{FlapPaddle, WavePaddle};
+    use sphwave::wavemakers::second_order::Schaffer1996;
     let wave = second_order_wave();
     let flap = Paddle::Flap { hinge: 0.0 };
-    let flap_stokes2 = || {
-        let mut case = second_order_case("law = \"regular\"\npaddle = \"flap\"");
-        let signal =
-            PaddleSignal::stokes2(&wave, flap, SecondOrderTheory::Schaffer1996, 0.0, 4.0).unwrap();
-        case.wave_paddles[0].paddle =
-            WavePaddle::Flap(FlapPaddle::new(signal, [0.0, 0.0], 0.4).unwrap());
-        case
-    };
+    let piston = |law: &str| second_order_case(law);
+    let frictionless = |case: &str| case.to_owned() + "\nwall_viscosity = 0.0";
     let runs: Vec<(&str, Paddle, sphwave_scenarios::Case)> = vec![
         (
             "piston, first order",
             Paddle::Piston,
-            second_order_case("law = \"regular\""),
+            piston("law = \"regular\""),
         ),
         (
             "piston, Madsen 1971",
             Paddle::Piston,
-            second_order_case("law = \"stokes2\""),
+            piston("law = \"stokes2\""),
         ),
         (
             "piston, Schäffer 1996",
             Paddle::Piston,
-            second_order_case("law = \"stokes2\"\nsecond_order = \"schaffer1996\""),
+            piston("law = \"stokes2\"\nsecond_order = \"schaffer1996\""),
+        ),
+        ("flap, first order", flap, flap_case("", None)),
+        ("flap, Schäffer 1996", flap, flap_case("", Some(&wave))),
+        (
+            "flap, first order, wall_viscosity 0",
+            flap,
+            flap_case(&frictionless(""), None),
         ),
         (
-            "flap, first order",
+            "flap, Schäffer 1996, wall_viscosity 0",
             flap,
-            second_order_case("law = \"regular\"\npaddle = \"flap\""),
+            flap_case(&frictionless(""), Some(&wave)),
         ),
-        ("flap, Schäffer 1996", flap, flap_stokes2()),
     ];
     println!(
         "| run | first (m) | plane: free / bound | locked: bound (m) | free (m) | free / bound | free's phase (rad) | theory's first-order free wave (m, rad) |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- |");
+    let mut free_waves = Vec::new();
     for (name, paddle, case) in runs {
         let records = second_order_records(case);
         let (plane, locked) = (split(&records, false), split(&records, true));
@@ -396,7 +397,53 @@ fn second_order_study() {
             locked.free_phase,
             free * carried
         );
+        let polar = |r: f64, a: f64| (r * a.cos(), r * a.sin());
+        free_waves.push((
+            name,
+            polar(locked.free, locked.free_phase),
+            polar(free * carried, phase),
+        ));
     }
+    // A correction cancels the theory's first-order free wave: the free wave of the
+    // first-order run less the corrected run's is, by the theory, that wave.
+    println!(
+        "\n| correction | first-order free wave less the corrected one (m, rad) | the theory's (m, rad) | measured / theory | phase gap (rad) |"
+    );
+    println!("| --- | --- | --- | --- | --- |");
+    for (first, corrected) in [(0, 1), (0, 2), (3, 4), (5, 6)] {
+        let (_, f1, theory) = free_waves[first];
+        let (name, f2, _) = free_waves[corrected];
+        let change = (f1.0 - f2.0, f1.1 - f2.1);
+        let (size, phase) = (change.0.hypot(change.1), change.1.atan2(change.0));
+        let (theory_size, theory_phase) = (theory.0.hypot(theory.1), theory.1.atan2(theory.0));
+        println!(
+            "| {name} | {size:.5}, {phase:.2} | {theory_size:.5}, {theory_phase:.2} | {:.2} | {:.2} |",
+            size / theory_size,
+            phase_gap(phase, theory_phase)
+        );
+    }
+}
+
+/// The second-order flume with a flap hinged at the bed, `physics` added under
+/// `[physics]`; its motion first order, or Schäffer's (1996) second order for `wave`
+/// (the scenarios refuse `stokes2` on a flap).
+fn flap_case(physics: &str, second_order: Option<&LinearWave>) -> sphwave_scenarios::Case {
+    use sphwave::wavemakers::paddle_signals::PaddleSignal;
+    use sphwave::wavemakers::second_order::SecondOrderTheory;
+    use sphwave::wavemakers::{FlapPaddle, WavePaddle};
+    let text = second_order_flume("law = \"regular\"\npaddle = \"flap\"")
+        .replace("coefsound = 10.0", &format!("coefsound = 10.0{physics}"));
+    let mut case = Scenario::parse(&text, "second.toml")
+        .and_then(|s| s.build("second.toml", &text))
+        .unwrap();
+    if let Some(wave) = second_order {
+        let flap = Paddle::Flap { hinge: 0.0 };
+        let signal =
+            PaddleSignal::stokes2(wave, flap, SecondOrderTheory::Schaffer1996, 0.0, 4.0).unwrap();
+        case.wave_paddles[0].paddle =
+            WavePaddle::Flap(FlapPaddle::new(signal, [0.0, 0.0], 0.4).unwrap());
+    }
+    case
 }
 
 /// The coarse flume of [`flume`] with a damping zone from 4.6 m, driven by `law` (its

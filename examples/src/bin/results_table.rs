@@ -49,6 +49,10 @@
 //!   up-crossing (`sphwave_analysis::zero_crossings`, the series interpolated linearly
 //!   onto an even 0.01 s grid first): their count, mean height, significant height and
 //!   mean period, the heights over the target H (m).
+//! - `results-table wave-heights-figure PICTURE H FROM TO DIR...`: the same mean
+//!   heights over H against the distance from the paddle in wavelengths, read from the
+//!   gauges' names (`x4L`), one curve a run folder (labelled by its last two path
+//!   components), as a PNG at PICTURE.
 //! - `results-table reflection H T D DIR NAME=X NAME=X NAME=X`: a wave-tank run's
 //!   incident and reflected waves from three of its gauges (name and x, m) by Mansard
 //!   & Funke (`sphwave_analysis::reflections`), in windows of four periods T from the
@@ -113,6 +117,18 @@ fn try_main() -> Result<()> {
                 &args[4..],
             )
         }
+        Some("wave-heights-figure") if args.len() >= 6 => {
+            let number = |s: &str, what: &str| -> Result<f64> {
+                s.parse()
+                    .with_context(|| format!("{what}: a number, not {s:?}"))
+            };
+            wave_heights_figure(
+                Path::new(&args[1]),
+                number(&args[2], "H")?,
+                (number(&args[3], "FROM")?, number(&args[4], "TO")?),
+                &args[5..],
+            )
+        }
         Some("reflection") if args.len() == 8 => {
             let number = |k: usize| -> Result<f64> {
                 args[k]
@@ -162,7 +178,7 @@ fn try_main() -> Result<()> {
             )
         }
         _ => bail!(
-            "usage: results-table crests H DIR... | box SUMMARY.csv... | box-figures OUT DIR... | flume SUMMARY.csv... | beach SUMMARY.csv... | floating SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
+            "usage: results-table crests H DIR... | wave-heights H FROM TO DIR... | wave-heights-figure PICTURE H FROM TO DIR... | reflection H T D DIR NAME=X NAME=X NAME=X | box SUMMARY.csv... | box-figures OUT DIR... | flume SUMMARY.csv... | beach SUMMARY.csv... | floating SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
         ),
     }
 }
@@ -420,18 +436,7 @@ fn wave_heights(h: f64, (from, to): (f64, f64), dirs: &[String]) -> Result<()> {
     println!("| run | gauge | waves | H_mean / H | H_1/3 / H | T_z (s) |");
     println!("| --- | --- | --- | --- | --- | --- |");
     for dir in dirs {
-        let csv = std::fs::read_dir(dir)
-            .with_context(|| format!("reading {dir}"))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .find(|p| p.to_string_lossy().ends_with("_gauges.csv"))
-            .with_context(|| format!("no *_gauges.csv in {dir}"))?;
-        let (names, rows) = sphwave_outputs::series::read_csv_series(&csv)?;
-        for (k, name) in names.iter().enumerate() {
-            let samples: Vec<(f64, f64)> = rows
-                .iter()
-                .filter_map(|(t, v)| v[k].map(|z| (*t, z)))
-                .filter(|(t, _)| *t >= from && *t <= to)
-                .collect();
+        for (name, samples) in gauge_windows(Path::new(dir), (from, to))? {
             let dt = 0.01;
             let even = evenly_sampled(&samples, dt);
             match sphwave_analysis::zero_crossings::wave_heights(&even, dt) {
@@ -447,6 +452,85 @@ fn wave_heights(h: f64, (from, to): (f64, f64), dirs: &[String]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// `results-table wave-heights-figure PICTURE H FROM TO DIR...`: the mean zero-crossing
+/// height between FROM and TO s over H, against the distance from the paddle in
+/// wavelengths read from the gauges' names (`x2L`, `x1.25L`: the `wave-tank` example's),
+/// one curve a run folder, drawn as a PNG at PICTURE; the gauges whose names carry no
+/// distance are left out.
+fn wave_heights_figure(
+    picture: &Path,
+    h: f64,
+    (from, to): (f64, f64),
+    dirs: &[String],
+) -> Result<()> {
+    use sphwave_examples::plots::{Curve, line_chart};
+    let mut runs: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for dir in dirs {
+        let mut points = Vec::new();
+        for (name, samples) in gauge_windows(Path::new(dir), (from, to))? {
+            let Some(x) = name
+                .strip_prefix('x')
+                .and_then(|n| n.strip_suffix('L'))
+                .and_then(|n| n.parse::<f64>().ok())
+            else {
+                continue;
+            };
+            let dt = 0.01;
+            let heights =
+                sphwave_analysis::zero_crossings::wave_heights(&evenly_sampled(&samples, dt), dt)
+                    .with_context(|| format!("{dir}: gauge {name}"))?;
+            points.push((x, heights.mean / h));
+        }
+        if points.is_empty() {
+            bail!("{dir}: no gauge named xNL (N wavelengths from the paddle)");
+        }
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let path = Path::new(dir);
+        let parent = path.parent().map(label).unwrap_or_default();
+        runs.push((format!("{parent}/{}", label(path)), points));
+    }
+    let curves: Vec<Curve<'_>> = runs
+        .iter()
+        .map(|(label, points)| Curve {
+            label,
+            points,
+            markers: true,
+        })
+        .collect();
+    line_chart(
+        picture,
+        &format!("mean wave height over {from:.1}-{to:.1} s"),
+        "distance from the paddle (wavelengths)",
+        "H_mean / H",
+        &curves,
+    )?;
+    println!("wrote {}", picture.display());
+    Ok(())
+}
+
+/// Every gauge of the run folder `dir` (its `*_gauges.csv`): its name and its samples
+/// (t, z) between `from` and `to` s.
+fn gauge_windows(dir: &Path, (from, to): (f64, f64)) -> Result<Vec<(String, Vec<(f64, f64)>)>> {
+    let csv = std::fs::read_dir(dir)
+        .with_context(|| format!("reading {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .find(|p| p.to_string_lossy().ends_with("_gauges.csv"))
+        .with_context(|| format!("no *_gauges.csv in {}", dir.display()))?;
+    let (names, rows) = sphwave_outputs::series::read_csv_series(&csv)?;
+    Ok(names
+        .into_iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let samples = rows
+                .iter()
+                .filter_map(|(t, v)| v[k].map(|z| (*t, z)))
+                .filter(|(t, _)| *t >= from && *t <= to)
+                .collect();
+            (name, samples)
+        })
+        .collect())
 }
 
 /// `results-table reflection`: the incident and reflected waves of a run folder's
