@@ -510,9 +510,12 @@ fn wave_heights_figure(
     Ok(())
 }
 
+/// A gauge's name and its samples (t, z).
+type NamedSeries = (String, Vec<(f64, f64)>);
+
 /// Every gauge of the run folder `dir` (its `*_gauges.csv`): its name and its samples
-/// (t, z) between `from` and `to` s.
-fn gauge_windows(dir: &Path, (from, to): (f64, f64)) -> Result<Vec<(String, Vec<(f64, f64)>)>> {
+/// between `from` and `to` s.
+fn gauge_windows(dir: &Path, (from, to): (f64, f64)) -> Result<Vec<NamedSeries>> {
     let csv = std::fs::read_dir(dir)
         .with_context(|| format!("reading {}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
