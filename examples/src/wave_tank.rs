@@ -35,6 +35,33 @@ pub struct WaveTankCase {
     pub t_end: Option<Real>,
     /// DualSPHysics's coefsound.
     pub coefsound: Real,
+    /// The fluid's and the walls' model.
+    pub model: TankModel,
+}
+
+/// The fluid's and the walls' model of the tank, from the decay study (docs/validation.md,
+/// "What dissipates the wave").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TankModel {
+    /// The solver's defaults (Monaghan's artificial viscosity, alpha = 0.01; Fourtakas's
+    /// diffusion; DBC walls): the scenario file's `[physics]` says nothing more.
+    SolverDefaults,
+    /// Laminar viscosity (nu = 1e-6 m^2/s, Lo & Shao 2002) instead of the artificial
+    /// one, and mDBC walls (English et al. 2022) that show the fluid a free-slip
+    /// velocity: the study's least dissipative model.
+    LowDissipation,
+}
+
+impl TankModel {
+    /// The `[physics]` lines of the model.
+    pub fn physics_lines(self) -> &'static str {
+        match self {
+            Self::SolverDefaults => "",
+            Self::LowDissipation => {
+                "viscosity = \"laminar\"\nboundary = \"mdbc\"\nboundary_velocity = \"free-slip\"\n"
+            }
+        }
+    }
 }
 
 impl Default for WaveTankCase {
@@ -51,6 +78,7 @@ impl Default for WaveTankCase {
             flap: false,
             t_end: None,
             coefsound: 20.0,
+            model: TankModel::SolverDefaults,
         }
     }
 }
@@ -132,13 +160,14 @@ impl WaveTankCase {
         let end = (self.wavelengths as Real + 2.0) * l;
         let damping = self.wavelengths as Real * l + 0.25 * l;
         let mut s = format!(
-            "# Written by `wave-tank` (sphwave-examples).\nname = \"{}\"\n\n[domain]\nmin = [{}, {}]\nmax = [{}, {}]\n\n[physics]\ndp = {dp}\ncoefsound = {}\n\n[[fluid]]\nmin = [0.0, 0.0]\nmax = [{end}, {d}]\n\n[tank]\nmin = [{}, 0.0]\nmax = [{end}, {}]\nopen = [\"left\", \"top\"]\n\n",
+            "# Written by `wave-tank` (sphwave-examples).\nname = \"{}\"\n\n[domain]\nmin = [{}, {}]\nmax = [{}, {}]\n\n[physics]\ndp = {dp}\ncoefsound = {}\n{}\n[[fluid]]\nmin = [0.0, 0.0]\nmax = [{end}, {d}]\n\n[tank]\nmin = [{}, 0.0]\nmax = [{end}, {}]\nopen = [\"left\", \"top\"]\n\n",
             self.name(),
             -0.1 * l - 10.0 * dp,
             -5.0 * dp,
             end + 5.0 * dp,
             2.0 * d,
             self.coefsound,
+            self.model.physics_lines(),
             -5.0 * dp,
             1.75 * d,
         );

@@ -2,19 +2,24 @@
 //! sea and paddle, and a short regular run reads the wave height one wavelength out near
 //! the target and a reflection coefficient below 10 % from its damping zone.
 
-use sphwave_examples::wave_tank::{WaveTankCase, WaveTankResult};
+use sphwave_examples::wave_tank::{TankModel, WaveTankCase, WaveTankResult};
 use sphwave_scenarios::runs::{NoHook, Quiet, RunOptions};
 
 #[test]
 fn every_kind_of_tank_builds() {
-    for (irregular, flap) in [(false, false), (true, false), (false, true), (true, true)] {
+    let kinds = [(false, false), (true, false), (false, true), (true, true)];
+    let models = [TankModel::SolverDefaults, TankModel::LowDissipation];
+    for ((irregular, flap), model) in kinds.into_iter().flat_map(|k| models.map(|m| (k, m))) {
         let case = WaveTankCase {
             irregular,
             flap,
             layers_in_depth: 8,
+            model,
             ..WaveTankCase::default()
         };
         let built = case.case().unwrap();
+        let mdbc = built.physics.boundary == sphwave_scenarios::cases::BoundaryChoice::Mdbc;
+        assert_eq!(mdbc, model == TankModel::LowDissipation, "{model:?}");
         assert_eq!(built.wave_paddles.len(), 1);
         assert_eq!(built.damping.len(), 1);
         assert_eq!(built.gauges.len(), 3 + 4, "{:?}", case.gauges());

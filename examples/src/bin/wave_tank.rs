@@ -7,7 +7,7 @@
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use sphwave_examples::run_args::RunArgs;
-use sphwave_examples::wave_tank::{WaveTankCase, WaveTankResult};
+use sphwave_examples::wave_tank::{TankModel, WaveTankCase, WaveTankResult};
 use sphwave_scenarios::runs::{NoHook, ProgressBar, REFERENCE_SPEED};
 use std::path::PathBuf;
 
@@ -43,6 +43,14 @@ struct Args {
     /// DualSPHysics's coefsound: c0 = coefsound sqrt(g d).
     #[arg(long, default_value_t = 20.0, help_heading = "Physics")]
     coefsound: f64,
+    /// The fluid's and the walls' model (docs/validation.md, "What dissipates the wave").
+    #[arg(
+        long,
+        value_enum,
+        default_value = "solver-defaults",
+        help_heading = "Physics"
+    )]
+    model: TankModel,
     /// Output folder.
     #[arg(long, default_value = "out/wave-tank", help_heading = "Output")]
     out: PathBuf,
@@ -75,6 +83,7 @@ fn try_main() -> Result<()> {
         flap: args.flap,
         t_end: args.t_end,
         coefsound: args.coefsound,
+        model: args.model,
     };
     if args.scenario_only {
         std::fs::create_dir_all(&args.out)
