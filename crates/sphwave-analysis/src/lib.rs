@@ -4,7 +4,8 @@
 //! Hm0 = 4 sqrt(m0) and the peak period ([`spectra`]); and the incident and reflected
 //! waves from three gauges, with the reflection coefficient, by Mansard & Funke's
 //! (1980) least squares ([`reflections`]); and a regular wave's second harmonic split
-//! into its bound and free parts from two or more gauges ([`second_harmonics`]).
+//! into its bound and free parts from two or more gauges ([`second_harmonics`]), each
+//! harmonic a record's Fourier coefficient at its frequency ([`harmonics`]).
 //!
 //! Every function takes a series sampled at a constant interval (the gauges'
 //! `sample_interval`), in metres, and refuses a series that is too short or not finite
@@ -25,6 +26,7 @@
 //! approx::assert_relative_eq!(spectrum.peak_period(), 1.4, max_relative = 1e-2);
 //! ```
 
+pub mod harmonics;
 pub mod reflections;
 pub mod second_harmonics;
 pub mod spectra;

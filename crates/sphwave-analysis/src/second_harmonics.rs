@@ -18,6 +18,7 @@
 //! gauges' mean first amplitude.
 
 use crate::check_series;
+use crate::harmonics::fourier_coefficient as coefficient;
 use rustfft::num_complex::Complex64;
 use sphwave_core::{Error, Real, Result};
 use sphwave_wavemakers::linear::wavenumber;
@@ -35,16 +36,6 @@ pub struct SecondHarmonics {
     /// The free second harmonic's phase arg F (rad): its elevation Re(F e^(i (2 omega
     /// t - k_2 x))), t from the records' first sample, x from the gauges' origin.
     pub free_phase: Real,
-}
-
-/// The Fourier coefficient (2 / N) sum eta_j e^(-i omega t_j) of a record at `omega`.
-fn coefficient(eta: &[Real], dt: Real, omega: Real) -> Complex64 {
-    let n = eta.len() as Real;
-    eta.iter()
-        .enumerate()
-        .map(|(j, &e)| Complex64::from_polar(e, -omega * j as Real * dt))
-        .sum::<Complex64>()
-        * (2.0 / n)
 }
 
 /// The first harmonic and the bound and free second harmonics of a regular wave of

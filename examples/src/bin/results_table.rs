@@ -53,6 +53,11 @@
 //!   heights over H against the distance from the paddle in wavelengths, read from the
 //!   gauges' names (`x4L`), one curve a run folder (labelled by its last two path
 //!   components), as a PNG at PICTURE.
+//! - `results-table box-waves PICTURE T=DIR...`: the paper's box in regular waves, a run
+//!   folder of `examples/box_regular_waves.toml` a period T: the incident wave and
+//!   reflection ahead of the box, its load coefficients' mean and harmonics, the
+//!   first harmonics per unit incident height (`sphwave_examples::box_in_waves`), and
+//!   those against T as a PNG at PICTURE.
 //! - `results-table reflection H T D DIR NAME=X NAME=X NAME=X`: a wave-tank run's
 //!   incident and reflected waves from three of its gauges (name and x, m) by Mansard
 //!   & Funke (`sphwave_analysis::reflections`), in windows of four periods T from the
@@ -129,6 +134,7 @@ fn try_main() -> Result<()> {
                 &args[5..],
             )
         }
+        Some("box-waves") if args.len() >= 3 => box_waves(Path::new(&args[1]), &args[2..]),
         Some("reflection") if args.len() == 8 => {
             let number = |k: usize| -> Result<f64> {
                 args[k]
@@ -178,7 +184,7 @@ fn try_main() -> Result<()> {
             )
         }
         _ => bail!(
-            "usage: results-table crests H DIR... | wave-heights H FROM TO DIR... | wave-heights-figure PICTURE H FROM TO DIR... | reflection H T D DIR NAME=X NAME=X NAME=X | box SUMMARY.csv... | box-figures OUT DIR... | flume SUMMARY.csv... | beach SUMMARY.csv... | floating SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
+            "usage: results-table crests H DIR... | wave-heights H FROM TO DIR... | wave-heights-figure PICTURE H FROM TO DIR... | reflection H T D DIR NAME=X NAME=X NAME=X | box-waves PICTURE T=DIR... | box SUMMARY.csv... | box-figures OUT DIR... | flume SUMMARY.csv... | beach SUMMARY.csv... | floating SUMMARY.csv... | still-box DIR... | convergence SUMMARY.csv SUMMARY.csv SUMMARY.csv... | resummarise WINDOW SETTLE DIR | filters WINDOWS DIR... | twin WINDOW FROM TO DIR_2D DIR_3D PICTURE_PREFIX"
         ),
     }
 }
@@ -534,6 +540,30 @@ fn gauge_windows(dir: &Path, (from, to): (f64, f64)) -> Result<Vec<NamedSeries>>
             (name, samples)
         })
         .collect())
+}
+
+/// `results-table box-waves PICTURE T=DIR...`: the paper's box in regular waves, one run
+/// folder of `examples/box_regular_waves.toml` a period T (`sphwave_examples::box_in_waves`):
+/// the table, and the first-harmonic loads per unit incident height against T at
+/// PICTURE.
+fn box_waves(picture: &Path, runs: &[String]) -> Result<()> {
+    use sphwave_examples::box_in_waves::{BoxInWaves, figure, print_table};
+    let rows = runs
+        .iter()
+        .map(|run| {
+            let (period, dir) = run
+                .split_once('=')
+                .with_context(|| format!("{run:?} is not T=DIR"))?;
+            let period: f64 = period
+                .parse()
+                .with_context(|| format!("{run:?}: the period {period:?} is not a number"))?;
+            Ok((dir.to_owned(), BoxInWaves::read(Path::new(dir), period)?))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    print_table(&rows);
+    figure(&rows, picture)?;
+    println!("\nwrote {}", picture.display());
+    Ok(())
 }
 
 /// `results-table reflection`: the incident and reflected waves of a run folder's
