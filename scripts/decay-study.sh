@@ -38,7 +38,9 @@ main() {
     bin=$(mktemp -d)
     # Copies, so that a rebuild during the study cannot replace a running binary.
     cp target/release/wave-tank target/release/results-table target/release/sphwave "$bin/"
-    "$bin/wave-tank" --d-over-dp "$d_over_dp" --wavelengths "$wavelengths" --scenario-only --out "$out/base"
+    # The solver's defaults as the base, each variant's lines added to it.
+    "$bin/wave-tank" --d-over-dp "$d_over_dp" --wavelengths "$wavelengths" --model solver-defaults \
+        --scenario-only --out "$out/base"
     base="$out/base/wave_tank.toml"
     physics_of() {
         case $1 in

@@ -250,7 +250,9 @@ mod tests {
     /// gauges (linear theory's wavenumber), C_x = a cos(omega t) + b cos(2 omega t)
     /// and C_z = 0.4 + c sin(omega t).
     fn synthetic(dir: &Path, period: Real, h: Real, [a, b, c]: [Real; 3]) {
-        let k = LinearWave::new(h, period, DEPTH, 9.81).unwrap().wavenumber();
+        let k = LinearWave::new(h, period, DEPTH, 9.81)
+            .unwrap()
+            .wavenumber();
         let omega = 2.0 * PI / period;
         let (mut gauges, mut loads) = (
             String::from("time,x35,x35.72,x36.8\n"),

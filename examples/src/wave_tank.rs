@@ -66,7 +66,8 @@ impl TankModel {
 
 impl Default for WaveTankCase {
     /// The tank: H = 0.08 m, T = 1.4 s, d = 0.4 m at d/dp = 20, eight
-    /// wavelengths, regular waves from a piston.
+    /// wavelengths, regular waves from a piston; the low-dissipation model, which the
+    /// decay study chose (docs/validation.md, "What dissipates the wave").
     fn default() -> Self {
         Self {
             height: 0.08,
@@ -78,7 +79,7 @@ impl Default for WaveTankCase {
             flap: false,
             t_end: None,
             coefsound: 20.0,
-            model: TankModel::SolverDefaults,
+            model: TankModel::LowDissipation,
         }
     }
 }

@@ -48,8 +48,9 @@ fn a_coarse_regular_tank_reads_its_wave_and_absorbs_it() {
     result.write(dir.path()).unwrap();
     let at_one = &result.gauges[0];
     println!("{:?}, reflection {:.3}", result.gauges, result.reflection);
-    // d/dp = 8, H/dp = 0.8: 82 % of H one wavelength out (92 % at d/dp = 10).
-    assert!((at_one.mean_height - 1.0).abs() < 0.25, "{at_one:?}");
+    // d/dp = 8, H/dp = 0.8, the low-dissipation model (the default): 101 % of H one
+    // wavelength out (the solver's defaults: 82 %).
+    assert!((at_one.mean_height - 1.0).abs() < 0.1, "{at_one:?}");
     assert!((at_one.peak_period / 1.4 - 1.0).abs() < 0.05, "{at_one:?}");
     assert!(result.reflection < 0.1, "{}", result.reflection);
     assert!(dir.path().join("wave_tank_heights.png").exists());

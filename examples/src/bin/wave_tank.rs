@@ -43,11 +43,12 @@ struct Args {
     /// DualSPHysics's coefsound: c0 = coefsound sqrt(g d).
     #[arg(long, default_value_t = 20.0, help_heading = "Physics")]
     coefsound: f64,
-    /// The fluid's and the walls' model (docs/validation.md, "What dissipates the wave").
+    /// The fluid's and the walls' model (docs/validation.md, "What dissipates the wave":
+    /// low-dissipation carries the wave furthest).
     #[arg(
         long,
         value_enum,
-        default_value = "solver-defaults",
+        default_value = "low-dissipation",
         help_heading = "Physics"
     )]
     model: TankModel,
