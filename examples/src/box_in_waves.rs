@@ -13,6 +13,7 @@
 //! (`scripts/box-waves-study.sh`), then `results-table box-waves PICTURE T=DIR...`.
 
 use crate::plots::{Curve, line_chart};
+use crate::records::{resampled, run_file};
 use anyhow::{Context, Result, bail};
 use sphwave::core::Real;
 use sphwave::wavemakers::linear::LinearWave;
@@ -20,7 +21,7 @@ use sphwave_analysis::harmonics::fourier_coefficient;
 use sphwave_analysis::reflections::{GaugeArray, mansard_funke};
 use sphwave_outputs::series::read_csv_series;
 use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The scenario's still depth (m).
 pub const DEPTH: Real = 1.0;
@@ -126,11 +127,7 @@ impl BoxInWaves {
 /// The columns `names` of the run folder's file ending in `suffix`, from `from` s on,
 /// resampled every [`DT`] s by linear interpolation.
 fn columns(dir: &Path, suffix: &str, names: &[&str], from: Real) -> Result<Vec<Vec<Real>>> {
-    let path: PathBuf = std::fs::read_dir(dir)
-        .with_context(|| format!("reading {}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .find(|p| p.to_string_lossy().ends_with(suffix))
-        .with_context(|| format!("no *{suffix} in {}", dir.display()))?;
+    let path = run_file(dir, suffix)?;
     let (header, rows) = read_csv_series(&path)?;
     names
         .iter()
@@ -143,35 +140,7 @@ fn columns(dir: &Path, suffix: &str, names: &[&str], from: Real) -> Result<Vec<V
                 .iter()
                 .filter_map(|(t, v)| v[k].map(|x| (*t, x)))
                 .collect();
-            Ok(resampled(&samples, from, DT))
-        })
-        .collect()
-}
-
-/// `samples` (t, x), sorted by t, linearly interpolated every `dt` s from `from` to
-/// their last time.
-pub fn resampled(samples: &[(Real, Real)], from: Real, dt: Real) -> Vec<Real> {
-    let Some(last) = samples.last() else {
-        return Vec::new();
-    };
-    let count = ((last.0 - from) / dt).floor();
-    if count < 0.0 {
-        return Vec::new();
-    }
-    let mut j = 0;
-    (0..=count as usize)
-        .map(|i| {
-            let t = from + i as Real * dt;
-            while j + 2 < samples.len() && samples[j + 1].0 < t {
-                j += 1;
-            }
-            let (a, b) = (samples[j], samples[(j + 1).min(samples.len() - 1)]);
-            let w = if b.0 > a.0 {
-                ((t - a.0) / (b.0 - a.0)).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            a.1 + w * (b.1 - a.1)
+            Ok(resampled(&samples, Some(from), DT))
         })
         .collect()
 }
@@ -237,14 +206,6 @@ pub fn figure(rows: &[(String, BoxInWaves)], path: &Path) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn resampling_interpolates_and_starts_at_from() {
-        let samples = [(0.0, 0.0), (1.0, 2.0), (2.0, 0.0)];
-        let x = resampled(&samples, 0.5, 0.5);
-        assert_eq!(x, vec![1.0, 2.0, 1.0, 0.0]);
-        assert!(resampled(&samples, 3.0, 0.5).is_empty());
-    }
 
     /// A run folder of synthetic records: an incident wave of height `h` at the
     /// gauges (linear theory's wavenumber), C_x = a cos(omega t) + b cos(2 omega t)

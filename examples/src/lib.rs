@@ -5,6 +5,7 @@ pub mod box_in_waves;
 pub mod dam_break;
 pub mod floating_box;
 pub mod plots;
+pub mod records;
 pub mod run_args;
 pub mod solitary_beach;
 pub mod solitary_box;

@@ -522,11 +522,7 @@ type NamedSeries = (String, Vec<(f64, f64)>);
 /// Every gauge of the run folder `dir` (its `*_gauges.csv`): its name and its samples
 /// between `from` and `to` s.
 fn gauge_windows(dir: &Path, (from, to): (f64, f64)) -> Result<Vec<NamedSeries>> {
-    let csv = std::fs::read_dir(dir)
-        .with_context(|| format!("reading {}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .find(|p| p.to_string_lossy().ends_with("_gauges.csv"))
-        .with_context(|| format!("no *_gauges.csv in {}", dir.display()))?;
+    let csv = sphwave_examples::records::run_file(dir, "_gauges.csv")?;
     let (names, rows) = sphwave_outputs::series::read_csv_series(&csv)?;
     Ok(names
         .into_iter()
@@ -574,11 +570,7 @@ fn reflection(
     gauges: [(String, f64); 3],
 ) -> Result<()> {
     use sphwave_analysis::reflections::{GaugeArray, mansard_funke};
-    let csv = std::fs::read_dir(dir)
-        .with_context(|| format!("reading {}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .find(|p| p.to_string_lossy().ends_with("_gauges.csv"))
-        .with_context(|| format!("no *_gauges.csv in {}", dir.display()))?;
+    let csv = sphwave_examples::records::run_file(dir, "_gauges.csv")?;
     let (names, rows) = sphwave_outputs::series::read_csv_series(&csv)?;
     let dt = 0.01;
     let mut records = Vec::new();
@@ -642,26 +634,7 @@ fn reflection(
 /// The series (t, z) interpolated linearly onto the times t_0 + k dt (the runner
 /// samples at the first step past each sampling time, a step late at most).
 fn evenly_sampled(samples: &[(f64, f64)], dt: f64) -> Vec<f64> {
-    let (Some(first), Some(last)) = (samples.first(), samples.last()) else {
-        return Vec::new();
-    };
-    let n = ((last.0 - first.0) / dt).floor() as usize + 1;
-    let mut j = 0;
-    (0..n)
-        .map(|i| {
-            let t = first.0 + i as f64 * dt;
-            while j + 2 < samples.len() && samples[j + 1].0 < t {
-                j += 1;
-            }
-            let (a, b) = (samples[j], samples[(j + 1).min(samples.len() - 1)]);
-            let w = if b.0 > a.0 {
-                ((t - a.0) / (b.0 - a.0)).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            a.1 + w * (b.1 - a.1)
-        })
-        .collect()
+    sphwave_examples::records::resampled(samples, None, dt)
 }
 
 fn flume_rows(files: &[String]) -> Result<()> {
@@ -777,11 +750,7 @@ fn still_box(dirs: &[PathBuf]) -> Result<()> {
     );
     println!("| --- | --- | --- | --- | --- |");
     for dir in dirs {
-        let file = std::fs::read_dir(dir)
-            .with_context(|| format!("reading {}", dir.display()))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .find(|p| p.to_string_lossy().ends_with("_loads.csv"))
-            .with_context(|| format!("{}: no *_loads.csv", dir.display()))?;
+        let file = sphwave_examples::records::run_file(dir, "_loads.csv")?;
         let (columns, rows) = sphwave_outputs::series::read_csv_series(&file)
             .with_context(|| format!("reading {}", file.display()))?;
         let cz = columns
@@ -994,11 +963,7 @@ fn convergence(files: &[String]) -> Result<()> {
 
 /// The series of `column` in the run folder's `*_SUFFIX.csv`.
 fn run_column(dir: &Path, suffix: &str, column: &str) -> Result<Vec<(f64, f64)>> {
-    let file = std::fs::read_dir(dir)
-        .with_context(|| format!("reading {}", dir.display()))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .find(|p| p.to_string_lossy().ends_with(suffix))
-        .with_context(|| format!("{}: no *{suffix}", dir.display()))?;
+    let file = sphwave_examples::records::run_file(dir, suffix)?;
     let (names, rows) = sphwave_outputs::series::read_csv_series(&file)?;
     let c = names
         .iter()
