@@ -55,6 +55,14 @@ main() {
             mdbc-free-slip) echo 'boundary = "mdbc"\nboundary_velocity = "free-slip"' ;;
         # Laminar viscosity with mDBC free-slip walls: the two best single changes.
         laminar-mdbc-free-slip) echo 'viscosity = "laminar"\nboundary = "mdbc"\nboundary_velocity = "free-slip"' ;;
+        # Laminar viscosity with one more change: no diffusion, half its delta, a
+        # smaller or larger h, particle shifting.
+        laminar-no-diffusion) echo 'viscosity = "laminar"\ndiffusion = "none"' ;;
+        laminar-delta0.05) echo 'viscosity = "laminar"\ndelta = 0.05' ;;
+        laminar-coefh1.0) echo 'viscosity = "laminar"\ncoefh = 1.0' ;;
+        laminar-coefh1.5) echo 'viscosity = "laminar"\ncoefh = 1.5' ;;
+        laminar-shifting) echo 'viscosity = "laminar"\nshifting = "lind2012"' ;;
+        laminar-mdbc-free-slip-coefh1.5) echo 'viscosity = "laminar"\nboundary = "mdbc"\nboundary_velocity = "free-slip"\ncoefh = 1.5' ;;
         # DBC walls without viscous friction (DualSPHysics's ViscoBoundFactor = 0).
         wall-viscosity0) echo 'wall_viscosity = 0' ;;
             # Zhang, Hu & Adams (2017): its jumps replace the artificial viscosity and the
