@@ -13,13 +13,12 @@
 //! (`scripts/box-waves-study.sh`), then `results-table box-waves PICTURE T=DIR...`.
 
 use crate::plots::{Curve, line_chart};
-use crate::records::{resampled, run_file};
-use anyhow::{Context, Result, bail};
+use crate::records::{resampled, run_columns};
+use anyhow::{Result, bail};
 use sphwave::core::Real;
 use sphwave::wavemakers::linear::LinearWave;
 use sphwave_analysis::harmonics::fourier_coefficient;
 use sphwave_analysis::reflections::{GaugeArray, mansard_funke};
-use sphwave_outputs::series::read_csv_series;
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -91,7 +90,6 @@ impl BoxInWaves {
             );
         }
         let n = periods * per_period;
-        let cut = |v: &Vec<Real>| v[..n].to_vec();
         let eta: Vec<Vec<Real>> = gauges
             .iter()
             .map(|g| g[..n].iter().map(|z| z - DEPTH).collect())
@@ -105,7 +103,7 @@ impl BoxInWaves {
         let split = mansard_funke([&eta[0], &eta[1], &eta[2]], DT, &array, band)?;
         let omega = 2.0 * PI / period;
         let harmonic =
-            |k: usize, m: Real| fourier_coefficient(&cut(&loads[k]), DT, m * omega).norm();
+            |k: usize, m: Real| fourier_coefficient(&loads[k][..n], DT, m * omega).norm();
         let mean = |k: usize| loads[k][..n].iter().sum::<Real>() / n as Real;
         Ok(Self {
             period,
@@ -127,22 +125,10 @@ impl BoxInWaves {
 /// The columns `names` of the run folder's file ending in `suffix`, from `from` s on,
 /// resampled every [`DT`] s by linear interpolation.
 fn columns(dir: &Path, suffix: &str, names: &[&str], from: Real) -> Result<Vec<Vec<Real>>> {
-    let path = run_file(dir, suffix)?;
-    let (header, rows) = read_csv_series(&path)?;
-    names
+    Ok(run_columns(dir, suffix, names)?
         .iter()
-        .map(|name| {
-            let k = header
-                .iter()
-                .position(|h| h == name)
-                .with_context(|| format!("{}: no column {name}", path.display()))?;
-            let samples: Vec<(Real, Real)> = rows
-                .iter()
-                .filter_map(|(t, v)| v[k].map(|x| (*t, x)))
-                .collect();
-            Ok(resampled(&samples, Some(from), DT))
-        })
-        .collect()
+        .map(|samples| resampled(samples, Some(from), DT))
+        .collect())
 }
 
 /// Prints the rows as a Markdown table.

@@ -18,6 +18,29 @@ pub fn run_file(dir: &Path, suffix: &str) -> Result<PathBuf> {
         .with_context(|| format!("no *{suffix} in {}", dir.display()))
 }
 
+/// The columns `names` of the run folder's file ending in `suffix` ([`run_file`]), each
+/// as its samples (t, x), the file read once.
+///
+/// # Errors
+/// The file missing or unreadable, or a column not in it (named, with the file).
+pub fn run_columns(dir: &Path, suffix: &str, names: &[&str]) -> Result<Vec<Vec<(Real, Real)>>> {
+    let file = run_file(dir, suffix)?;
+    let (header, rows) = sphwave_outputs::series::read_csv_series(&file)?;
+    names
+        .iter()
+        .map(|name| {
+            let k = header
+                .iter()
+                .position(|h| h == name)
+                .with_context(|| format!("{}: no column {name}", file.display()))?;
+            Ok(rows
+                .iter()
+                .filter_map(|(t, v)| v[k].map(|x| (*t, x)))
+                .collect())
+        })
+        .collect()
+}
+
 /// `samples` (t, x), sorted by t, linearly interpolated every `dt` s from `from` to
 /// their last time (from their first time where `from` is `None`).
 ///

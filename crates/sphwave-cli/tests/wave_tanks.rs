@@ -344,23 +344,22 @@ fn second_order_study() {
     use sphwave::wavemakers::second_order::Schaffer1996;
     let wave = second_order_wave();
     let flap = Paddle::Flap { hinge: 0.0 };
-    let piston = |law: &str| second_order_case(law);
     let frictionless = |case: &str| case.to_owned() + "\nwall_viscosity = 0.0";
     let runs: Vec<(&str, Paddle, sphwave_scenarios::Case)> = vec![
         (
             "piston, first order",
             Paddle::Piston,
-            piston("law = \"regular\""),
+            second_order_case("law = \"regular\""),
         ),
         (
             "piston, Madsen 1971",
             Paddle::Piston,
-            piston("law = \"stokes2\""),
+            second_order_case("law = \"stokes2\""),
         ),
         (
             "piston, Schäffer 1996",
             Paddle::Piston,
-            piston("law = \"stokes2\"\nsecond_order = \"schaffer1996\""),
+            second_order_case("law = \"stokes2\"\nsecond_order = \"schaffer1996\""),
         ),
         ("flap, first order", flap, flap_case("", None)),
         ("flap, Schäffer 1996", flap, flap_case("", Some(&wave))),

@@ -963,16 +963,8 @@ fn convergence(files: &[String]) -> Result<()> {
 
 /// The series of `column` in the run folder's `*_SUFFIX.csv`.
 fn run_column(dir: &Path, suffix: &str, column: &str) -> Result<Vec<(f64, f64)>> {
-    let file = sphwave_examples::records::run_file(dir, suffix)?;
-    let (names, rows) = sphwave_outputs::series::read_csv_series(&file)?;
-    let c = names
-        .iter()
-        .position(|n| n == column)
-        .with_context(|| format!("{}: no column {column}", file.display()))?;
-    Ok(rows
-        .iter()
-        .filter_map(|r| r.1[c].map(|v| (r.0, v)))
-        .collect())
+    let mut columns = sphwave_examples::records::run_columns(dir, suffix, &[column])?;
+    Ok(columns.remove(0))
 }
 
 /// The `twin` table and pictures: a 2D run against its periodic 3D twin.
